@@ -1,0 +1,440 @@
+#include "ocp/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace mpcb::ocp {
+
+namespace {
+
+std::invalid_argument close_error(const std::string& what) {
+  return std::invalid_argument("[mpcb::ocp::Problem] " + what);
+}
+
+void check_inputs_and_horizon(const InputSpace& inputs, const Horizon& horizon) {
+  if (inputs.names.empty()) throw close_error("the input space is empty");
+  for (std::size_t i = 0; i < inputs.names.size(); ++i) {
+    const std::string& n = inputs.names[i];
+    if (n.empty() || n.find('.') != std::string::npos) {
+      throw close_error("input name '" + n + "' is empty or has a '.'");
+    }
+    for (std::size_t j = i + 1; j < inputs.names.size(); ++j) {
+      if (inputs.names[j] == n) throw close_error("input '" + n + "' is named twice");
+    }
+  }
+  if (horizon.steps < 1) throw close_error("horizon needs at least one step");
+  if (!(horizon.dt > 0.0) || !std::isfinite(horizon.dt)) {
+    throw close_error("horizon step dt must be positive and finite");
+  }
+}
+
+void check_categories(const Primitive& composed) {
+  const Category exclusive[] = {Category::kEgoDynamics, Category::kLateral,
+                                Category::kLongitudinal};
+  for (Category c : exclusive) {
+    std::vector<std::string> names;
+    for (const auto& m : composed.members()) {
+      if (m->category == c) names.push_back(m->name);
+    }
+    if (names.size() > 1) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+      throw close_error(std::string("more than one ") + to_string(c) + " primitive in " +
+                        composed.describe() + ": " + list);
+    }
+  }
+}
+
+}  // namespace
+
+Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
+                 CompositionRules rules)
+    : primitive_(composed), inputs_(std::move(inputs)), horizon_(horizon) {
+  check_inputs_and_horizon(inputs_, horizon_);
+  if (rules.driving_categories) check_categories(composed);
+  nu_ = static_cast<int>(inputs_.names.size());
+
+  // X = X_1 × X_2 × …, in member order.
+  const auto& members = composed.members();
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    for (const StateBlock& b : members[m]->blocks) {
+      blocks_.push_back(BlockLayout{b.name, b.variables, nx_, static_cast<int>(m), false});
+      nx_ += static_cast<int>(b.variables.size());
+    }
+  }
+
+  // Parameters of all members, contiguous.
+  members_.reserve(members.size());
+  for (const auto& def : members) {
+    MemberLayout ml;
+    ml.name = def->name;
+    ml.category = def->category;
+    ml.parameter_offset = static_cast<int>(parameters_.size());
+    ml.num_parameters = static_cast<int>(def->parameter_names.size());
+    for (std::size_t i = 0; i < def->parameter_names.size(); ++i) {
+      parameter_names_.push_back(def->name + "." + def->parameter_names[i]);
+      parameters_.push_back(def->parameter_defaults[i]);
+    }
+    members_.push_back(std::move(ml));
+  }
+
+  // Resolve every term, member by member: f, J, g and h stack in member order.
+  int state_row = 0;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    const PrimitiveDefinition& def = *members[m];
+    const int mi = static_cast<int>(m);
+    MemberLayout& ml = members_[m];
+    std::vector<Term> block_dynamics;
+    for (const StateBlock& b : def.blocks) block_dynamics.push_back(b.dynamics);
+    for (auto& r : resolve(block_dynamics, def.name, mi, ml.parameter_offset, state_row, false)) {
+      dynamics_.push_back(r);
+    }
+    int unused = 0;
+    for (auto& r : resolve(def.stage_costs, def.name, mi, ml.parameter_offset, unused, false)) {
+      stage_costs_.push_back(r);
+    }
+    for (auto& r : resolve(def.terminal_costs, def.name, mi, ml.parameter_offset, unused, true)) {
+      terminal_costs_.push_back(r);
+    }
+    ml.num_stage_costs = static_cast<int>(def.stage_costs.size());
+    ml.num_terminal_costs = static_cast<int>(def.terminal_costs.size());
+    ml.inequality_offset = ng_;
+    for (auto& r : resolve(def.inequalities, def.name, mi, ml.parameter_offset, ng_, false)) {
+      inequalities_.push_back(r);
+    }
+    ml.num_inequalities = ng_ - ml.inequality_offset;
+    ml.equality_offset = nh_;
+    for (auto& r : resolve(def.equalities, def.name, mi, ml.parameter_offset, nh_, false)) {
+      equalities_.push_back(r);
+    }
+    ml.num_equalities = nh_ - ml.equality_offset;
+  }
+
+  // Controlled blocks: dynamics read an input or a controlled block (fixed point).
+  std::vector<char> controlled_var(static_cast<std::size_t>(nz()), 0);
+  for (int i = nx_; i < nz(); ++i) controlled_var[static_cast<std::size_t>(i)] = 1;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      if (blocks_[b].controlled) continue;
+      const Resolved& r = dynamics_[b];
+      const int* idx = args_of(r);
+      if (std::any_of(idx, idx + r.num_args,
+                      [&](int i) { return controlled_var[static_cast<std::size_t>(i)] != 0; })) {
+        blocks_[b].controlled = true;
+        for (int v = 0; v < blocks_[b].size(); ++v) {
+          controlled_var[static_cast<std::size_t>(blocks_[b].offset + v)] = 1;
+        }
+        changed = true;
+      }
+    }
+  }
+  for (std::size_t b = 0; b < blocks_.size(); ++b) dynamics_[b].controlled = blocks_[b].controlled;
+
+  auto row_owner = [](const std::vector<Resolved>& terms, int rows) {
+    std::vector<int> owner(static_cast<std::size_t>(rows));
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      for (int i = 0; i < terms[t].num_outputs; ++i) {
+        owner[static_cast<std::size_t>(terms[t].out_offset + i)] = static_cast<int>(t);
+      }
+    }
+    return owner;
+  };
+  dynamics_term_of_row_ = row_owner(dynamics_, nx_);
+  inequality_term_of_row_ = row_owner(inequalities_, ng_);
+  equality_term_of_row_ = row_owner(equalities_, nh_);
+}
+
+std::vector<Problem::Resolved> Problem::resolve(const std::vector<Term>& terms,
+                                                const std::string& member_name, int member,
+                                                int param_offset, int& row_offset,
+                                                bool states_only) {
+  std::vector<Resolved> out;
+  for (const Term& t : terms) {
+    const std::string where = "primitive '" + member_name + "', term '" + t.label + "'";
+    Resolved r;
+    r.function = t.function.get();
+    r.num_args = t.function->num_args();
+    r.num_outputs = t.function->num_outputs();
+    if (r.num_args > kMaxTermArgs || r.num_outputs > kMaxTermOutputs) {
+      throw close_error(where + " has " + std::to_string(r.num_args) + " arguments and " +
+                        std::to_string(r.num_outputs) + " outputs; at most " +
+                        std::to_string(kMaxTermArgs) + " and " + std::to_string(kMaxTermOutputs));
+    }
+    r.arg_begin = static_cast<int>(arg_index_.size());
+    r.param_offset = param_offset;
+    r.out_offset = row_offset;
+    r.member = member;
+    for (const std::string& a : t.args) {
+      const auto dot = a.rfind('.');
+      const std::string block = a.substr(0, dot);
+      const std::string var = a.substr(dot + 1);
+      if (block == kInputBlock) {
+        if (states_only) throw close_error(where + " reads input '" + a + "'");
+        const auto it = std::find(inputs_.names.begin(), inputs_.names.end(), var);
+        if (it == inputs_.names.end()) {
+          throw close_error(where + " reads input '" + var + "', which is not in the input space");
+        }
+        arg_index_.push_back(nx_ + static_cast<int>(it - inputs_.names.begin()));
+        continue;
+      }
+      const int bi = find_block(block);
+      if (bi < 0) {
+        throw close_error(where + " reads block '" + block + "', which no primitive of " +
+                          primitive_.describe() + " brings");
+      }
+      const BlockLayout& bl = blocks_[static_cast<std::size_t>(bi)];
+      const auto it = std::find(bl.variables.begin(), bl.variables.end(), var);
+      if (it == bl.variables.end()) {
+        throw close_error(where + " reads '" + a + "', but block '" + block + "' (brought by '" +
+                          members_[static_cast<std::size_t>(bl.member)].name +
+                          "') has no variable '" + var + "'");
+      }
+      arg_index_.push_back(bl.offset + static_cast<int>(it - bl.variables.begin()));
+    }
+    row_offset += r.num_outputs;
+    out.push_back(r);
+  }
+  return out;
+}
+
+int Problem::find_block(const std::string& name) const {
+  for (std::size_t i = 0; i < blocks_.size(); ++i) {
+    if (blocks_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Problem::index_of(const std::string& variable) const {
+  const auto dot = variable.rfind('.');
+  if (dot != std::string::npos) {
+    const std::string block = variable.substr(0, dot), var = variable.substr(dot + 1);
+    if (block == kInputBlock) {
+      const auto it = std::find(inputs_.names.begin(), inputs_.names.end(), var);
+      if (it != inputs_.names.end()) return nx_ + static_cast<int>(it - inputs_.names.begin());
+    } else if (const int bi = find_block(block); bi >= 0) {
+      const BlockLayout& bl = blocks_[static_cast<std::size_t>(bi)];
+      const auto it = std::find(bl.variables.begin(), bl.variables.end(), var);
+      if (it != bl.variables.end()) return bl.offset + static_cast<int>(it - bl.variables.begin());
+    }
+  }
+  throw std::invalid_argument("[mpcb::ocp::Problem::index_of] no variable '" + variable + "' in " +
+                              primitive_.describe());
+}
+
+int Problem::parameter_index(const std::string& qualified_name) const {
+  const auto it = std::find(parameter_names_.begin(), parameter_names_.end(), qualified_name);
+  if (it == parameter_names_.end()) {
+    throw std::invalid_argument("[mpcb::ocp::Problem::parameter_index] no parameter '" +
+                                qualified_name + "' in " + primitive_.describe());
+  }
+  return static_cast<int>(it - parameter_names_.begin());
+}
+
+namespace {
+std::vector<std::string> row_labels(const Primitive& p, std::vector<Term> PrimitiveDefinition::*terms) {
+  std::vector<std::string> labels;
+  for (const auto& m : p.members()) {
+    for (const Term& t : (*m).*terms) {
+      for (int i = 0; i < t.function->num_outputs(); ++i) {
+        labels.push_back(m->name + "/" + t.label + "[" + std::to_string(i) + "]");
+      }
+    }
+  }
+  return labels;
+}
+}  // namespace
+
+std::vector<std::string> Problem::inequality_labels() const {
+  return row_labels(primitive_, &PrimitiveDefinition::inequalities);
+}
+std::vector<std::string> Problem::equality_labels() const {
+  return row_labels(primitive_, &PrimitiveDefinition::equalities);
+}
+
+void Problem::gather(const Resolved& r, const double* z, double* a) const {
+  const int* idx = args_of(r);
+  for (int i = 0; i < r.num_args; ++i) a[i] = z[idx[i]];
+}
+
+bool Problem::selected(const Resolved& r, Blocks which) {
+  switch (which) {
+    case Blocks::kAll: return true;
+    case Blocks::kControlled: return r.controlled;
+    case Blocks::kUncontrolled: return !r.controlled;
+  }
+  return true;
+}
+
+// The evaluation loops below share one shape: gather a term's arguments, call it, scatter.
+// Scratch lives on the stack, sized by the limits checked when closing.
+
+void Problem::dynamics(const double* z, double* f, Blocks which) const {
+  double a[kMaxTermArgs];
+  for (const Resolved& r : dynamics_) {
+    if (!selected(r, which)) continue;
+    gather(r, z, a);
+    r.function->value(a, parameters_.data() + r.param_offset, f + r.out_offset);
+  }
+}
+
+namespace {
+/// grad[idx[c]] += Σ_i w[i] jac[i][c]
+inline void add_vjp(int rows, int cols, const double* jac, const double* w, const int* idx,
+                    double* grad) {
+  for (int i = 0; i < rows; ++i) {
+    const double wi = w[i];
+    if (wi == 0.0) continue;
+    const double* row = jac + i * cols;
+    for (int c = 0; c < cols; ++c) grad[idx[c]] += wi * row[c];
+  }
+}
+}  // namespace
+
+void Problem::dynamics_vjp(const double* z, const double* lambda, double* grad,
+                           Blocks which) const {
+  double a[kMaxTermArgs], y[kMaxTermOutputs], jac[kMaxTermArgs * kMaxTermOutputs];
+  for (const Resolved& r : dynamics_) {
+    if (!selected(r, which)) continue;
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, y, jac);
+    add_vjp(r.num_outputs, r.num_args, jac, lambda + r.out_offset, args_of(r), grad);
+  }
+}
+
+namespace {
+template <class Terms, class Gather>
+void dense_jacobian(const Terms& terms, int rows, int nz, const double* params, const int* arg_index,
+                    Gather gather, double* jac) {
+  std::fill(jac, jac + static_cast<std::ptrdiff_t>(rows) * nz, 0.0);
+  double a[Problem::kMaxTermArgs], y[Problem::kMaxTermOutputs],
+      local[Problem::kMaxTermArgs * Problem::kMaxTermOutputs];
+  for (const auto& r : terms) {
+    gather(r, a);
+    r.function->jacobian(a, params + r.param_offset, y, local);
+    const int* idx = arg_index + r.arg_begin;
+    for (int i = 0; i < r.num_outputs; ++i) {
+      for (int c = 0; c < r.num_args; ++c) {
+        jac[static_cast<std::ptrdiff_t>(r.out_offset + i) * nz + idx[c]] += local[i * r.num_args + c];
+      }
+    }
+  }
+}
+}  // namespace
+
+void Problem::dynamics_jacobian(const double* z, double* jac) const {
+  dense_jacobian(dynamics_, nx_, nz(), parameters_.data(), arg_index_.data(),
+                 [&](const Resolved& r, double* a) { gather(r, z, a); }, jac);
+}
+
+double Problem::stage_cost(const double* z) const {
+  double a[kMaxTermArgs], y = 0.0, total = 0.0;
+  for (const Resolved& r : stage_costs_) {
+    gather(r, z, a);
+    r.function->value(a, parameters_.data() + r.param_offset, &y);
+    total += y;
+  }
+  return total;
+}
+
+void Problem::stage_cost_by_member(const double* z, double* per_member) const {
+  std::fill(per_member, per_member + members_.size(), 0.0);
+  double a[kMaxTermArgs], y = 0.0;
+  for (const Resolved& r : stage_costs_) {
+    gather(r, z, a);
+    r.function->value(a, parameters_.data() + r.param_offset, &y);
+    per_member[r.member] += y;
+  }
+}
+
+void Problem::stage_cost_gradient(const double* z, double* grad) const {
+  double a[kMaxTermArgs], y = 0.0, jac[kMaxTermArgs];
+  const double one = 1.0;
+  for (const Resolved& r : stage_costs_) {
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, &y, jac);
+    add_vjp(1, r.num_args, jac, &one, args_of(r), grad);
+  }
+}
+
+double Problem::terminal_cost(const double* x) const {
+  // Terminal terms read states only, so x stands in for z.
+  double a[kMaxTermArgs], y = 0.0, total = 0.0;
+  for (const Resolved& r : terminal_costs_) {
+    gather(r, x, a);
+    r.function->value(a, parameters_.data() + r.param_offset, &y);
+    total += y;
+  }
+  return total;
+}
+
+void Problem::terminal_cost_gradient(const double* x, double* grad) const {
+  double a[kMaxTermArgs], y = 0.0, jac[kMaxTermArgs];
+  const double one = 1.0;
+  for (const Resolved& r : terminal_costs_) {
+    gather(r, x, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, &y, jac);
+    add_vjp(1, r.num_args, jac, &one, args_of(r), grad);
+  }
+}
+
+void Problem::inequalities(const double* z, double* g) const {
+  double a[kMaxTermArgs];
+  for (const Resolved& r : inequalities_) {
+    gather(r, z, a);
+    r.function->value(a, parameters_.data() + r.param_offset, g + r.out_offset);
+  }
+}
+
+void Problem::inequality_vjp(const double* z, const double* mu, double* grad) const {
+  double a[kMaxTermArgs], y[kMaxTermOutputs], jac[kMaxTermArgs * kMaxTermOutputs];
+  for (const Resolved& r : inequalities_) {
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, y, jac);
+    add_vjp(r.num_outputs, r.num_args, jac, mu + r.out_offset, args_of(r), grad);
+  }
+}
+
+void Problem::inequality_jacobian(const double* z, double* jac) const {
+  dense_jacobian(inequalities_, ng_, nz(), parameters_.data(), arg_index_.data(),
+                 [&](const Resolved& r, double* a) { gather(r, z, a); }, jac);
+}
+
+void Problem::equalities(const double* z, double* h) const {
+  double a[kMaxTermArgs];
+  for (const Resolved& r : equalities_) {
+    gather(r, z, a);
+    r.function->value(a, parameters_.data() + r.param_offset, h + r.out_offset);
+  }
+}
+
+void Problem::equality_vjp(const double* z, const double* nu, double* grad) const {
+  double a[kMaxTermArgs], y[kMaxTermOutputs], jac[kMaxTermArgs * kMaxTermOutputs];
+  for (const Resolved& r : equalities_) {
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, y, jac);
+    add_vjp(r.num_outputs, r.num_args, jac, nu + r.out_offset, args_of(r), grad);
+  }
+}
+
+void Problem::equality_jacobian(const double* z, double* jac) const {
+  dense_jacobian(equalities_, nh_, nz(), parameters_.data(), arg_index_.data(),
+                 [&](const Resolved& r, double* a) { gather(r, z, a); }, jac);
+}
+
+std::span<const int> Problem::dynamics_row_args(int row) const {
+  const Resolved& r = dynamics_[static_cast<std::size_t>(dynamics_term_of_row_[static_cast<std::size_t>(row)])];
+  return {args_of(r), static_cast<std::size_t>(r.num_args)};
+}
+std::span<const int> Problem::inequality_row_args(int row) const {
+  const Resolved& r = inequalities_[static_cast<std::size_t>(inequality_term_of_row_[static_cast<std::size_t>(row)])];
+  return {args_of(r), static_cast<std::size_t>(r.num_args)};
+}
+std::span<const int> Problem::equality_row_args(int row) const {
+  const Resolved& r = equalities_[static_cast<std::size_t>(equality_term_of_row_[static_cast<std::size_t>(row)])];
+  return {args_of(r), static_cast<std::size_t>(r.num_args)};
+}
+
+}  // namespace mpcb::ocp

@@ -1,0 +1,190 @@
+#pragma once
+/// The optimal control problem O_t = {U, X, f, J, g, h} closed from a composed primitive:
+///
+///   min  Σ_{k<N} ℓ(x_k, u_k) Δτ + φ(x_N)
+///   s.t. x_{k+1} = x_k + f(x_k, u_k) Δτ,  g(x_k, u_k) ≤ 0,  h(x_k, u_k) = 0,  x_0 = x(t).
+///
+/// Closing resolves every variable name to an index of the stage vector z = [x; u], checks the
+/// composition rules and fixes all sizes. Evaluation then only gathers arguments by index, calls
+/// the terms and scatters results: it never looks up a name and never allocates.
+///
+/// All functions of a stage take z (size nz = nx + nu). Functions ending in _vjp *add* the
+/// vector-Jacobian product to their output; _gradient functions *add* as well.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ocp/primitive.hpp"
+
+namespace mpcb::ocp {
+
+/// The common input space U (paper: U = {δ̇, ȧ} for every driving problem, any m in general).
+struct InputSpace {
+  std::vector<std::string> names;
+};
+
+/// Horizon length N and step Δτ (paper: N = 300, Δτ = 0.01 s).
+struct Horizon {
+  int steps = 300;
+  double dt = 0.01;
+};
+
+/// Composition rules checked when closing.
+struct CompositionRules {
+  /// The paper's classification: at most one ego-dynamics, one lateral and one longitudinal
+  /// primitive. Switch off for problems that are not driving problems.
+  bool driving_categories = true;
+};
+
+/// Which blocks an evaluation covers. A block is *controlled* when its dynamics read an input or
+/// a controlled block; the trajectory of an uncontrolled block (an agent with constant velocity)
+/// does not depend on U, so a solver propagates it once per update and needs no costate for it.
+enum class Blocks { kAll, kControlled, kUncontrolled };
+
+struct BlockLayout {
+  std::string name;
+  std::vector<std::string> variables;
+  int offset = 0;  ///< index of the first variable in x
+  int member = 0;  ///< index of the primitive that brings it
+  bool controlled = false;
+  int size() const { return static_cast<int>(variables.size()); }
+};
+
+/// Where each member primitive's elements sit in the composed problem.
+struct MemberLayout {
+  std::string name;
+  Category category = Category::kUser;
+  int parameter_offset = 0, num_parameters = 0;
+  int inequality_offset = 0, num_inequalities = 0;
+  int equality_offset = 0, num_equalities = 0;
+  int num_stage_costs = 0, num_terminal_costs = 0;
+};
+
+class Problem {
+ public:
+  /// Largest number of arguments and of outputs of one term (stack scratch in evaluation).
+  static constexpr int kMaxTermArgs = 32;
+  static constexpr int kMaxTermOutputs = 32;
+
+  /// Closes a composed primitive. Throws std::invalid_argument naming primitives and blocks when a
+  /// term reads a block or variable no primitive brings, a category rule is broken, or the
+  /// input space or horizon is malformed.
+  Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
+          CompositionRules rules = {});
+
+  int nx() const { return nx_; }
+  int nu() const { return nu_; }
+  int nz() const { return nx_ + nu_; }
+  int ng() const { return ng_; }
+  int nh() const { return nh_; }
+  const Horizon& horizon() const { return horizon_; }
+  const InputSpace& inputs() const { return inputs_; }
+  std::span<const BlockLayout> blocks() const { return blocks_; }
+  std::span<const MemberLayout> members() const { return members_; }
+  const Primitive& primitive() const { return primitive_; }
+  /// Index of a block by name, or -1.
+  int find_block(const std::string& name) const;
+  /// Index in z of "block.variable" or "u.input"; throws if there is none.
+  int index_of(const std::string& variable) const;
+  /// Labels of g (and h) rows, "primitive/term[i]", for messages and reports.
+  std::vector<std::string> inequality_labels() const;
+  std::vector<std::string> equality_labels() const;
+
+  // Parameters: one contiguous vector; change them every cycle without recomposing.
+  std::span<double> parameters() { return parameters_; }
+  std::span<const double> parameters() const { return parameters_; }
+  /// Index of parameter "primitive.name"; throws if there is none.
+  int parameter_index(const std::string& qualified_name) const;
+  void set_parameter(int index, double value) { parameters_[static_cast<std::size_t>(index)] = value; }
+
+  // --- stage evaluation -------------------------------------------------------------------
+  /// f(x, u) for the chosen blocks (other entries of f are left untouched).
+  void dynamics(const double* z, double* f, Blocks which = Blocks::kAll) const;
+  /// grad += (∂f/∂z)ᵀ λ over the chosen blocks; λ has nx entries.
+  void dynamics_vjp(const double* z, const double* lambda, double* grad,
+                    Blocks which = Blocks::kAll) const;
+  /// jac (nx × nz, row-major) = ∂f/∂z; entries not touched by any term are set to zero.
+  void dynamics_jacobian(const double* z, double* jac) const;
+
+  double stage_cost(const double* z) const;
+  void stage_cost_gradient(const double* z, double* grad) const;
+  /// φ(x_N) and its gradient; x has nx entries.
+  double terminal_cost(const double* x) const;
+  void terminal_cost_gradient(const double* x, double* grad) const;
+
+  void inequalities(const double* z, double* g) const;
+  void inequality_vjp(const double* z, const double* mu, double* grad) const;
+  void inequality_jacobian(const double* z, double* jac) const;  ///< ng × nz
+
+  /// Σ_i ψ(g_i) with ψ any smooth penalty (a relaxed barrier), and grad += Σ_i ψ'(g_i) ∇g_i, in
+  /// one pass over the terms. Penalty: `void operator()(double g, int row, double& psi,
+  /// double& slope) const`.
+  template <class Penalty>
+  double penalized_inequalities(const double* z, const Penalty& penalty, double* grad) const;
+
+  void equalities(const double* z, double* h) const;
+  void equality_vjp(const double* z, const double* nu, double* grad) const;
+  void equality_jacobian(const double* z, double* jac) const;  ///< nh × nz
+
+  /// Per-member stage cost (size members().size()), for reports and for the ⊕ tests.
+  void stage_cost_by_member(const double* z, double* per_member) const;
+
+  /// For sparse solvers: the z indices read by row r of f, g or h.
+  std::span<const int> dynamics_row_args(int row) const;
+  std::span<const int> inequality_row_args(int row) const;
+  std::span<const int> equality_row_args(int row) const;
+
+ private:
+  /// A term with its arguments resolved to z indices.
+  struct Resolved {
+    const Function* function = nullptr;
+    int num_args = 0, num_outputs = 0;
+    int arg_begin = 0;     // into arg_index_
+    int param_offset = 0;  // into parameters_
+    int out_offset = 0;    // first row in f (state index), g or h
+    int member = 0;
+    bool controlled = true;  // for dynamics: the block is controlled
+  };
+
+  std::vector<Resolved> resolve(const std::vector<Term>& terms, const std::string& member_name,
+                                int member, int param_offset, int& row_offset, bool states_only);
+  const int* args_of(const Resolved& r) const { return arg_index_.data() + r.arg_begin; }
+  void gather(const Resolved& r, const double* z, double* a) const;
+  static bool selected(const Resolved& r, Blocks which);
+
+  Primitive primitive_;
+  InputSpace inputs_;
+  Horizon horizon_;
+  int nx_ = 0, nu_ = 0, ng_ = 0, nh_ = 0;
+  std::vector<BlockLayout> blocks_;
+  std::vector<MemberLayout> members_;
+  std::vector<std::string> parameter_names_;
+  std::vector<double> parameters_;
+  std::vector<int> arg_index_;
+  std::vector<Resolved> dynamics_, stage_costs_, terminal_costs_, inequalities_, equalities_;
+  std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
+};
+
+template <class Penalty>
+double Problem::penalized_inequalities(const double* z, const Penalty& penalty,
+                                       double* grad) const {
+  double a[kMaxTermArgs], y[kMaxTermOutputs], jac[kMaxTermArgs * kMaxTermOutputs];
+  double total = 0.0;
+  for (const Resolved& r : inequalities_) {
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, y, jac);
+    const int* idx = args_of(r);
+    for (int i = 0; i < r.num_outputs; ++i) {
+      double psi = 0.0, slope = 0.0;
+      penalty(y[i], r.out_offset + i, psi, slope);
+      total += psi;
+      if (slope == 0.0) continue;
+      const double* row = jac + i * r.num_args;
+      for (int c = 0; c < r.num_args; ++c) grad[idx[c]] += slope * row[c];
+    }
+  }
+  return total;
+}
+
+}  // namespace mpcb::ocp

@@ -1,0 +1,74 @@
+// Evaluation of a closed problem must not touch the heap: count every operator new.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "ocp/test/test_primitives.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+// GCC 12 reports malloc/free pairs in replacement operators as mismatched; they are matched here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mpcb::ocp {
+namespace {
+
+struct QuadraticPenalty {
+  void operator()(double g, int, double& psi, double& slope) const {
+    psi = g > 0 ? g * g : 0.0;
+    slope = g > 0 ? 2 * g : 0.0;
+  }
+};
+
+TEST(Allocation, EvaluationAllocatesNothing) {
+  Primitive p = testing::vehicle() + testing::tracker() + testing::speed() + testing::coupling();
+  for (int i = 0; i < 14; ++i) p = p + testing::agent(i);
+  Problem prob(p, testing::two_inputs(), {});
+  std::vector<double> z(static_cast<std::size_t>(prob.nz()), 0.3), f(static_cast<std::size_t>(prob.nx())),
+      lambda(f.size(), 0.1), grad(z.size()), g(static_cast<std::size_t>(prob.ng())), mu(g.size(), 0.2),
+      h(static_cast<std::size_t>(prob.nh())), nu(h.size(), 0.5),
+      jf(static_cast<std::size_t>(prob.nx() * prob.nz()));
+  const QuadraticPenalty pen;
+
+  const long before = g_allocations.load();
+  for (int k = 0; k < 300; ++k) {
+    prob.dynamics(z.data(), f.data());
+    prob.dynamics(z.data(), f.data(), Blocks::kControlled);
+    prob.dynamics_vjp(z.data(), lambda.data(), grad.data());
+    prob.dynamics_jacobian(z.data(), jf.data());
+    (void)prob.stage_cost(z.data());
+    prob.stage_cost_gradient(z.data(), grad.data());
+    (void)prob.terminal_cost(z.data());
+    prob.terminal_cost_gradient(z.data(), grad.data());
+    prob.inequalities(z.data(), g.data());
+    prob.inequality_vjp(z.data(), mu.data(), grad.data());
+    (void)prob.penalized_inequalities(z.data(), pen, grad.data());
+    prob.equalities(z.data(), h.data());
+    prob.equality_vjp(z.data(), nu.data(), grad.data());
+    prob.set_parameter(0, 2.7);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+
+  // The counter works: closing a problem does allocate.
+  const long before_close = g_allocations.load();
+  Problem again(p, testing::two_inputs(), {});
+  EXPECT_GT(g_allocations.load() - before_close, 0);
+}
+
+}  // namespace
+}  // namespace mpcb::ocp
