@@ -34,6 +34,11 @@ include(GoogleTest)
 
 # One library per layer of the architecture; each depends only on the ones above it.
 add_subdirectory(ocp)
+add_subdirectory(solver)
+add_subdirectory(primitives)
+add_subdirectory(builder)
+add_subdirectory(sim)
+add_subdirectory(report)
 add_subdirectory(apps)
 add_subdirectory(examples)
 if(MPCB_BUILD_BENCHMARKS)

@@ -1,0 +1,47 @@
+#pragma once
+/// What the MPC Builder receives every control cycle from the layers above it (perception and
+/// localisation, route planner). Everything is expressed in the Frenet frame of the reference line
+/// the route planner chose: s is arc length along it, d the lateral offset (positive to the left),
+/// headings are relative to the line's tangent.
+
+#include <vector>
+
+namespace mpcb::builder {
+
+/// Curvature of the reference line as a function of s: piecewise constant, κ = kappa[i] on
+/// [s_start[i], s_start[i+1]); the MPC's model smooths the steps. Empty means straight.
+struct CurvatureProfile {
+  std::vector<double> s_start;
+  std::vector<double> kappa;
+};
+
+/// Measured ego state; the same quantities as the ego block of the MPC (see primitives/ego_state.hpp).
+struct EgoObservation {
+  double s = 0.0, d = 0.0, heading = 0.0;  ///< Frenet pose
+  double v = 0.0;                          ///< longitudinal speed [m/s]
+  double a = 0.0;                          ///< longitudinal acceleration [m/s²]
+  double delta = 0.0;                      ///< front steering angle [rad]
+  double vy = 0.0;                         ///< lateral velocity in the body frame [m/s]
+  double yaw_rate = 0.0;                   ///< [rad/s]
+};
+
+enum class AgentKind { kVehicle, kPedestrian, kObstacle };
+
+struct AgentObservation {
+  int id = 0;
+  AgentKind kind = AgentKind::kVehicle;
+  double s = 0.0, d = 0.0;    ///< Frenet position of the centre
+  double vs = 0.0, vd = 0.0;  ///< Frenet velocity
+  double heading = 0.0;       ///< relative to the reference line
+  double length = 4.5, width = 1.8;  ///< footprint; a pedestrian has length = width = 2 r
+};
+
+struct Observation {
+  double time = 0.0;
+  EgoObservation ego;
+  std::vector<AgentObservation> agents;
+  CurvatureProfile curvature;
+  double d_min = -1.75, d_max = 1.75;  ///< lateral bounds of the drivable road around the line
+};
+
+}  // namespace mpcb::builder
