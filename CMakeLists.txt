@@ -16,6 +16,8 @@ option(MPCB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MPCB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# No errno from math functions: lets sqrt and friends compile to single instructions.
+add_compile_options(-fno-math-errno)
 if(MPCB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
