@@ -1,0 +1,54 @@
+#pragma once
+/// The Aggregator (paper, "Aggregator"): selects the primitive set of this cycle by simple rules.
+///  - the task command picks the lateral (LK, LC, Avoid) and longitudinal (CS, ACC, Stop) primitive;
+///  - the measured speed picks the ego model: KBM at ≤ 5.0 m/s, DBM above (with a hysteresis band
+///    so that the model does not chatter around the threshold);
+///  - one safety primitive per considered agent (PED for pedestrians, CV for vehicles crossing the
+///    reference line, PV for the others and for obstacles that are not the one being avoided),
+///    nearest first, within a distance, capped per kind. A vehicle the task refers to (ACC's lead)
+///    is always considered.
+
+#include "builder/observation.hpp"
+#include "builder/primitive_set.hpp"
+#include "builder/task_command.hpp"
+
+namespace mpcb::builder {
+
+struct AggregatorSettings {
+  double kbm_max_speed = 5.0;  ///< [m/s] KBM at or below, DBM above (paper)
+  double hysteresis = 0.25;    ///< [m/s] half-width of the switching band around kbm_max_speed
+  double consider_distance = 60.0;  ///< [m] agents farther from the ego are left out
+  int max_parallel = 8;        ///< PV cap
+  int max_crossing = 3;        ///< CV cap
+  int max_pedestrians = 3;     ///< PED cap
+  /// A vehicle is crossing when its heading relative to the reference line is farther than this
+  /// from 0 and from π [rad].
+  double crossing_heading = 0.6;
+
+  /// Throws std::invalid_argument naming the setting when a value is out of range.
+  void validate() const;
+};
+
+class Aggregator {
+ public:
+  explicit Aggregator(AggregatorSettings settings = {});
+
+  /// Fills `out` (its storage is reused across cycles). Throws std::invalid_argument when the
+  /// task names an agent that is not observed or a task parameter is not finite.
+  void select(const Observation& observation, const TaskCommand& task, PrimitiveSet& out);
+
+  const AggregatorSettings& settings() const { return settings_; }
+  /// Forget the ego-model state (the hysteresis), as at the start of a new drive.
+  void reset() { kinematic_ = true; }
+
+ private:
+  AggregatorSettings settings_;
+  bool kinematic_ = true;  // current ego model, for the hysteresis
+  std::vector<std::pair<double, int>> candidates_;  // (distance, agent index), reused
+};
+
+/// Checks that every number of an observation is finite and agent ids are unique; throws
+/// std::invalid_argument naming the field otherwise.
+void validate(const Observation& observation);
+
+}  // namespace mpcb::builder

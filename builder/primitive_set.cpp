@@ -1,0 +1,57 @@
+#include "builder/primitive_set.hpp"
+
+#include <charconv>
+#include <map>
+
+namespace mpcb::builder {
+
+std::string PrimitiveRequest::instance_name() const {
+  if (slot >= 0) return type + "[" + std::to_string(slot) + "]";
+  if (!reads_block.empty()) return type + "(" + reads_block + ")";
+  return type;
+}
+
+void PrimitiveSet::signature_into(std::string& out) const {
+  out.clear();
+  for (const PrimitiveRequest& r : requests) {
+    if (!out.empty()) out += ' ';
+    out += r.type;
+    if (r.slot >= 0) {
+      char digits[16];
+      const auto end = std::to_chars(digits, digits + sizeof digits, r.slot).ptr;
+      out += '[';
+      out.append(digits, end);
+      out += ']';
+    } else if (!r.reads_block.empty()) {
+      out += '(';
+      out += r.reads_block;
+      out += ')';
+    }
+  }
+}
+
+std::string PrimitiveSet::signature() const {
+  std::string s;
+  signature_into(s);
+  return s;
+}
+
+std::string PrimitiveSet::summary() const {
+  std::string s;
+  std::map<std::string, int> safety;  // counted by type, listed after the task primitives
+  std::vector<std::string> order;
+  for (const PrimitiveRequest& r : requests) {
+    if (r.slot >= 0) {
+      if (safety[r.type]++ == 0) order.push_back(r.type);
+      continue;
+    }
+    s += (s.empty() ? "" : ", ") + r.type;
+  }
+  for (const std::string& type : order) {
+    s += (s.empty() ? "" : ", ") + type;
+    if (safety[type] > 1) s += "×" + std::to_string(safety[type]);
+  }
+  return "{" + s + "}";
+}
+
+}  // namespace mpcb::builder

@@ -1,0 +1,165 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "builder/aggregator.hpp"
+
+namespace mpcb::builder {
+namespace {
+
+AgentObservation vehicle(int id, double s, double d, double heading = 0.0) {
+  AgentObservation a;
+  a.id = id;
+  a.kind = AgentKind::kVehicle;
+  a.s = s;
+  a.d = d;
+  a.vs = 10.0 * std::cos(heading);
+  a.vd = 10.0 * std::sin(heading);
+  a.heading = heading;
+  return a;
+}
+
+AgentObservation pedestrian(int id, double s, double d) {
+  AgentObservation a = vehicle(id, s, d);
+  a.kind = AgentKind::kPedestrian;
+  a.length = a.width = 0.6;
+  return a;
+}
+
+Observation at_speed(double v) {
+  Observation o;
+  o.ego.v = v;
+  return o;
+}
+
+std::vector<std::string> types(const PrimitiveSet& set) {
+  std::vector<std::string> t;
+  for (const auto& r : set.requests) t.push_back(r.instance_name());
+  return t;
+}
+
+TEST(Aggregator, SpeedPicksTheEgoModelWithHysteresis) {
+  Aggregator agg(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.25});
+  PrimitiveSet set;
+  const TaskCommand task;
+  const auto model = [&](double v) {
+    agg.select(at_speed(v), task, set);
+    return set.requests.front().type;
+  };
+  EXPECT_EQ(model(3.0), "KBM");
+  EXPECT_EQ(model(5.0), "KBM");
+  EXPECT_EQ(model(5.2), "KBM");  // inside the band: stays
+  EXPECT_EQ(model(5.3), "DBM");
+  EXPECT_EQ(model(4.9), "DBM");  // inside the band: stays
+  EXPECT_EQ(model(4.7), "KBM");
+
+  Aggregator sharp(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.0});
+  sharp.select(at_speed(5.0), task, set);
+  EXPECT_EQ(set.requests.front().type, "KBM");  // paper: KBM at ≤ 5.0 m/s
+  sharp.select(at_speed(5.01), task, set);
+  EXPECT_EQ(set.requests.front().type, "DBM");
+}
+
+TEST(Aggregator, TaskCommandPicksLateralAndLongitudinal) {
+  Aggregator agg;
+  PrimitiveSet set;
+  Observation o = at_speed(10.0);
+  o.agents = {vehicle(7, 30.0, 0.0), vehicle(3, 10.0, 3.5)};
+  o.agents.push_back(o.agents[0]);
+  o.agents.back().id = 9;
+  o.agents.back().kind = AgentKind::kObstacle;
+  o.agents.back().s = 45.0;
+
+  TaskCommand t;
+  agg.select(o, t, set);
+  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "LK", "CS", "PV[0]", "PV[1]", "PV[2]"}));
+
+  t.longitudinal = LongitudinalTask::kAdaptiveCruise;
+  t.lead_id = 7;
+  agg.select(o, t, set);
+  EXPECT_EQ(types(set)[2], "ACC(pv/0)");  // the lead takes the first slot
+  EXPECT_EQ(set.slots[0].track_id, 7);
+
+  t.lateral = LateralTask::kLaneChange;
+  t.d_ref = 3.5;
+  t.longitudinal = LongitudinalTask::kConstantSpeed;
+  agg.select(o, t, set);
+  EXPECT_EQ(types(set)[1], "LC(pv/0)");  // vehicle 3 (nearest) is in the target lane
+  EXPECT_EQ(set.slots[0].track_id, 3);
+
+  t.lateral = LateralTask::kAvoid;
+  t.avoid_id = 9;
+  t.longitudinal = LongitudinalTask::kStop;
+  agg.select(o, t, set);
+  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "Avoid", "Stop", "PV[0]", "PV[1]"}));
+  for (const auto& s : set.slots) EXPECT_NE(s.track_id, 9);  // the avoided obstacle is Avoid's
+}
+
+TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
+  Aggregator agg(AggregatorSettings{.consider_distance = 50.0, .max_parallel = 2, .max_crossing = 1,
+                                    .max_pedestrians = 2});
+  Observation o = at_speed(8.0);
+  o.agents = {vehicle(1, 40.0, 0.0),  vehicle(2, 10.0, 0.0),        vehicle(3, 20.0, 3.5),
+              vehicle(4, 60.0, 0.0),  // beyond the distance
+              vehicle(5, 15.0, 5.0, M_PI / 2), vehicle(6, 12.0, -5.0, -M_PI / 2),
+              pedestrian(7, 30.0, 2.0), pedestrian(8, 5.0, 2.0), pedestrian(9, 20.0, 2.0)};
+  PrimitiveSet set;
+  agg.select(o, TaskCommand{}, set);
+  std::vector<std::pair<std::string, int>> slots;
+  for (const auto& s : set.slots) slots.emplace_back(s.block, s.track_id);
+  const std::vector<std::pair<std::string, int>> expected{
+      {"ped/0", 8}, {"pv/0", 2}, {"cv/0", 6}, {"ped/1", 9}, {"pv/1", 3}};
+  EXPECT_EQ(slots, expected);  // slots are filled nearest first
+  // The set lists safety primitives in canonical order, whatever the distances.
+  EXPECT_EQ(set.signature(), "DBM LK CS PV[0] PV[1] CV[0] PED[0] PED[1]");
+  EXPECT_EQ(set.summary(), "{DBM, LK, CS, PV×2, CV, PED×2}");
+}
+
+TEST(Aggregator, TaskNamingAnUnobservedAgentIsAnError) {
+  Aggregator agg;
+  PrimitiveSet set;
+  TaskCommand t;
+  t.longitudinal = LongitudinalTask::kAdaptiveCruise;
+  t.lead_id = 42;
+  try {
+    agg.select(at_speed(10.0), t, set);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lead vehicle 42, which is not observed"), std::string::npos)
+        << e.what();
+  }
+  t = TaskCommand{};
+  t.lateral = LateralTask::kAvoid;
+  t.avoid_id = 5;
+  EXPECT_THROW(agg.select(at_speed(10.0), t, set), std::invalid_argument);
+  t = TaskCommand{};
+  t.v_ref = std::nan("");
+  EXPECT_THROW(agg.select(at_speed(10.0), t, set), std::invalid_argument);
+}
+
+TEST(Observation, NonFiniteValuesAreNamed) {
+  Observation o;
+  o.agents = {vehicle(1, 10.0, 0.0)};
+  EXPECT_NO_THROW(validate(o));
+  o.agents[0].vd = std::numeric_limits<double>::infinity();
+  try {
+    validate(o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("agents[0] (id 1).vd"), std::string::npos) << e.what();
+  }
+  o.agents[0].vd = 0.0;
+  o.ego.v = std::nan("");
+  EXPECT_THROW(validate(o), std::invalid_argument);
+  o.ego.v = 1.0;
+  o.agents.push_back(o.agents[0]);
+  EXPECT_THROW(validate(o), std::invalid_argument);  // id twice
+}
+
+TEST(AggregatorSettings, OutOfRangeIsRejected) {
+  EXPECT_THROW(Aggregator(AggregatorSettings{.max_parallel = -1}), std::invalid_argument);
+  EXPECT_THROW(Aggregator(AggregatorSettings{.consider_distance = 0.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mpcb::builder
