@@ -1,1 +1,7 @@
-# (filled as the part is built)
+add_library(mpcb_sim_summary timing_histogram.cpp scenario_summary.cpp)
+target_include_directories(mpcb_sim_summary PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpcb_sim_summary PUBLIC nlohmann_json::nlohmann_json)
+
+add_executable(sim_summary_tests test/scenario_summary_test.cpp)
+target_link_libraries(sim_summary_tests PRIVATE mpcb_sim_summary GTest::gtest_main)
+gtest_discover_tests(sim_summary_tests)
