@@ -6,8 +6,7 @@
 namespace mpcb::builder {
 
 std::string PrimitiveRequest::instance_name() const {
-  if (slot >= 0) return type + "[" + std::to_string(slot) + "]";
-  if (!reads_block.empty()) return type + "(" + reads_block + ")";
+  if (slot >= 0) return type + "(" + std::to_string(slot) + ")";
   return type;
 }
 
@@ -19,13 +18,12 @@ void PrimitiveSet::signature_into(std::string& out) const {
     if (r.slot >= 0) {
       char digits[16];
       const auto end = std::to_chars(digits, digits + sizeof digits, r.slot).ptr;
-      out += '[';
-      out.append(digits, end);
-      out += ']';
-    } else if (!r.reads_block.empty()) {
       out += '(';
-      out += r.reads_block;
+      out.append(digits, end);
       out += ')';
+    } else if (!r.reads_block.empty()) {
+      out += '>';  // ACC>pv/0: the block it reads is part of the shape
+      out += r.reads_block;
     }
   }
 }

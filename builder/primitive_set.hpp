@@ -19,7 +19,7 @@ struct PrimitiveRequest {
   int slot = -1;            ///< safety primitives: the slot of the agent they bring
   std::string reads_block;  ///< ACC / LC: the block of the vehicle they refer to, or empty
 
-  /// The instance name in the composed problem: "KBM", "PV[0]", "ACC(pv/0)".
+  /// The instance name in the composed problem: "KBM", "PV(0)", "ACC".
   std::string instance_name() const;
   bool operator==(const PrimitiveRequest&) const = default;
 };
@@ -37,7 +37,7 @@ struct PrimitiveSet {
   std::vector<PrimitiveRequest> requests;  ///< in composition order: ego, lateral, longitudinal, safety
   std::vector<SlotAssignment> slots;
 
-  /// The shape of the set, the Composer's cache key: "DBM LC(pv/1) CS PV[0] PV[1] PV[2]".
+  /// The shape of the set, the Composer's cache key: "DBM LC>pv/1 CS PV(0) PV(1) PV(2)".
   std::string signature() const;
   /// The same into a reused buffer (no allocation once its capacity suffices).
   void signature_into(std::string& out) const;

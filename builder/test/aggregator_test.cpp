@@ -72,26 +72,29 @@ TEST(Aggregator, TaskCommandPicksLateralAndLongitudinal) {
 
   TaskCommand t;
   agg.select(o, t, set);
-  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "LK", "CS", "PV[0]", "PV[1]", "PV[2]"}));
+  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "LK", "CS", "PV(0)", "PV(1)", "PV(2)"}));
 
   t.longitudinal = LongitudinalTask::kAdaptiveCruise;
   t.lead_id = 7;
   agg.select(o, t, set);
-  EXPECT_EQ(types(set)[2], "ACC(pv/0)");  // the lead takes the first slot
+  EXPECT_EQ(types(set)[2], "ACC");  // the lead takes the first slot
+  EXPECT_EQ(set.requests[2].reads_block, "pv/0");
   EXPECT_EQ(set.slots[0].track_id, 7);
 
   t.lateral = LateralTask::kLaneChange;
   t.d_ref = 3.5;
   t.longitudinal = LongitudinalTask::kConstantSpeed;
   agg.select(o, t, set);
-  EXPECT_EQ(types(set)[1], "LC(pv/0)");  // vehicle 3 (nearest) is in the target lane
+  EXPECT_EQ(types(set)[1], "LC");  // vehicle 3 (nearest) is in the target lane
+  EXPECT_EQ(set.requests[1].reads_block, "pv/0");
+  EXPECT_EQ(set.signature(), "DBM LC>pv/0 CS PV(0) PV(1) PV(2)");
   EXPECT_EQ(set.slots[0].track_id, 3);
 
   t.lateral = LateralTask::kAvoid;
   t.avoid_id = 9;
   t.longitudinal = LongitudinalTask::kStop;
   agg.select(o, t, set);
-  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "Avoid", "Stop", "PV[0]", "PV[1]"}));
+  EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "Avoid", "Stop", "PV(0)", "PV(1)"}));
   for (const auto& s : set.slots) EXPECT_NE(s.track_id, 9);  // the avoided obstacle is Avoid's
 }
 
@@ -111,7 +114,7 @@ TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
       {"ped/0", 8}, {"pv/0", 2}, {"cv/0", 6}, {"ped/1", 9}, {"pv/1", 3}};
   EXPECT_EQ(slots, expected);  // slots are filled nearest first
   // The set lists safety primitives in canonical order, whatever the distances.
-  EXPECT_EQ(set.signature(), "DBM LK CS PV[0] PV[1] CV[0] PED[0] PED[1]");
+  EXPECT_EQ(set.signature(), "DBM LK CS PV(0) PV(1) CV(0) PED(0) PED(1)");
   EXPECT_EQ(set.summary(), "{DBM, LK, CS, PV×2, CV, PED×2}");
 }
 

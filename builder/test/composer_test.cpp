@@ -47,7 +47,7 @@ TEST(Composer, ComposesTheSetAndCachesItBySignature) {
   EXPECT_TRUE(built);
   EXPECT_EQ(two.nx(), 8 + 2 * 2);
   EXPECT_EQ(two.ng(), 2 + 2);
-  EXPECT_EQ(two.primitive().describe(), "VEH ⊕ TRK ⊕ AG[0] ⊕ AG[1]");
+  EXPECT_EQ(two.primitive().describe(), "VEH ⊕ TRK ⊕ AG(0) ⊕ AG(1)");
 
   ocp::Problem& again = composer.compose(set_with_agents(2), &built);
   EXPECT_FALSE(built);
