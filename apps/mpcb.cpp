@@ -1,11 +1,27 @@
 // mpcb: the command line of mpc-builder.
-#include <CLI/CLI.hpp>
 #include <iostream>
+
+#include "apps/commands.hpp"
+
+namespace mpcb::apps {
+namespace {
+int g_exit_code = 0;
+}
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+}  // namespace mpcb::apps
 
 int main(int argc, char** argv) {
   CLI::App app{"mpcb: compose nonlinear MPC problems from primitives and solve them in real time"};
-  app.require_subcommand(0, 1);
-  CLI11_PARSE(app, argc, argv);
-  if (app.get_subcommands().empty()) std::cout << app.help();
-  return 0;
+  app.require_subcommand(1);
+  mpcb::apps::add_compose_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "mpcb: " << e.what() << "\n";
+    return 1;
+  }
+  return mpcb::apps::exit_code();
 }

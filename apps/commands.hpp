@@ -1,0 +1,12 @@
+#pragma once
+// Each subcommand of mpcb lives in its own file and registers itself with add_<name>_command.
+// A subcommand's callback runs the command and records its exit code with set_exit_code;
+// errors are exceptions, printed by main.
+#include <CLI/CLI.hpp>
+
+namespace mpcb::apps {
+void set_exit_code(int code);
+int exit_code();
+
+void add_compose_command(CLI::App& app);
+}  // namespace mpcb::apps

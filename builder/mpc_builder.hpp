@@ -1,0 +1,104 @@
+#pragma once
+/// The MPC Builder facade a planner calls every control cycle (paper, Fig. "System overview"):
+///
+///   observation + task command → Aggregator → primitive set → Composer (⊕, cached) → problem O_t
+///   → C/GMRES → input (δ̇, ȧ) and the predicted trajectory of every block.
+///
+/// Per cycle it sets the parameters of the (possibly cached) problem from the observation and the
+/// task — references, observed agent headings and sizes, obstacle position, road bounds, the
+/// curvature of the reference line — and the initial state of every block. When the set changes
+/// shape the solver switches problems and keeps its solution (no restart from zero).
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "builder/aggregator.hpp"
+#include "builder/composer.hpp"
+#include "builder/observation.hpp"
+#include "builder/primitive_pool.hpp"
+#include "builder/task_command.hpp"
+#include "primitives/config.hpp"
+#include "primitives/primitives.hpp"
+#include "solver/cgmres.hpp"
+#include "solver/settings.hpp"
+
+namespace mpcb::builder {
+
+struct MpcBuilderSettings {
+  primitives::Config primitives;  ///< weights, limits, horizon (config/default.yaml)
+  AggregatorSettings aggregator;
+  solver::Settings solver;        ///< steps and dt are taken from primitives.horizon
+};
+
+/// The predicted trajectory of one block: its state at stages 0 … N.
+struct PredictedBlock {
+  std::string block;  ///< "ego", "pv/0", …
+  int track_id = -1;  ///< observed agent id; -1 for the ego
+  int offset = 0;     ///< first state index in the problem's x
+  int size = 0;
+};
+
+struct StepResult {
+  double ddelta = 0.0, da = 0.0;  ///< the input to apply: δ̇, ȧ
+  int state_dim = 0;
+  std::string set_summary;        ///< "{DBM, LC, CS, PV×3}"
+  std::string signature;          ///< the Composer's key
+  bool composed_now = false;      ///< the set's problem was built this cycle (first time seen)
+  bool switched = false;          ///< the problem differs from the previous cycle's
+  double build_ms = 0.0;          ///< select + compose + parameters + initial state
+  double solve_ms = 0.0;          ///< the C/GMRES update
+  double residual = 0.0;          ///< ‖F‖ the solver tracks
+  int gmres_iterations = 0;
+  solver::Status status = solver::Status::kOk;
+  std::vector<PredictedBlock> blocks;
+};
+
+class MpcBuilder {
+ public:
+  explicit MpcBuilder(MpcBuilderSettings settings);
+
+  /// Register user primitives here before the first step.
+  PrimitivePool& pool() { return pool_; }
+
+  /// One control cycle. Throws std::invalid_argument for a malformed observation (NaN/Inf) or a
+  /// task naming an agent that is not observed; a failing solver is reported in the result's
+  /// status (its input is then the shifted previous solution).
+  const StepResult& step(const Observation& observation, const TaskCommand& task);
+
+  /// Stage vectors z_k = [x_k; u_k], k = 0 … N, of the last step (nz per row).
+  std::span<const double> trajectory() const;
+  int stage_size() const;
+  const ocp::Problem* problem() const { return problem_; }
+  /// Start a new drive: forget the warm start and the hysteresis (the cache stays).
+  void reset();
+
+ private:
+  /// Parameter indices of a composed problem, found once when it is first composed.
+  struct Handles {
+    primitives::CurvatureSlots curvature;
+    int y_ref = -1, y_min = -1, y_max = -1;
+    int v_ref = -1, d_acc = -1, lead_length = -1, x_stop = -1, x_o = -1, y_o = -1;
+    struct Agent { int heading = -1, length = -1, width = -1, radius = -1; };
+    std::vector<Agent> agents;  // in the order of the set's slots
+  };
+  Handles find_handles(const ocp::Problem& problem, const PrimitiveSet& set) const;
+  void set_parameters(ocp::Problem& problem, const Handles& h, const Observation& obs,
+                      const TaskCommand& task);
+  void set_initial_state(const ocp::Problem& problem, const Observation& obs);
+
+  MpcBuilderSettings settings_;
+  PrimitivePool pool_;
+  Aggregator aggregator_;
+  Composer composer_;
+  std::map<const ocp::Problem*, Handles> handles_;
+  std::unique_ptr<solver::CGMRES> solver_;
+  ocp::Problem* problem_ = nullptr;
+  PrimitiveSet set_;
+  std::vector<double> x0_;
+  StepResult result_;
+};
+
+}  // namespace mpcb::builder
