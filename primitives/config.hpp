@@ -1,0 +1,148 @@
+#pragma once
+/// Configuration of the primitive library: horizon, vehicle, limits, footprints and the weights,
+/// limits and safety distances of every primitive. A plain struct whose defaults are exactly
+/// config/default.yaml (a test keeps the two equal); every key is documented there.
+///
+/// Loading is strict: every key of the file must be known, have the right type and a valid value,
+/// and every key must be present (a configuration is a complete copy of default.yaml, changed).
+/// Any violation throws std::invalid_argument "<file>:<line>:<column>: key '<a.b.c>': <what>".
+
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "ocp/problem.hpp"
+
+namespace mpcb::primitives {
+
+/// SCENARIOS.md, "Ego vehicle".
+struct VehicleConfig {
+  double length = 4.5, width = 1.8;
+  double wheelbase = 2.7, l_f = 1.2, l_r = 1.5;       ///< l_f + l_r = wheelbase
+  double front_overhang = 0.9, rear_overhang = 0.9;   ///< axle to bumper
+  double mass = 1500.0, yaw_inertia = 2250.0;
+  double cornering_stiffness_front = 80000.0, cornering_stiffness_rear = 80000.0;
+  /// Centre of gravity to front / rear bumper.
+  double cg_to_front() const { return l_f + front_overhang; }
+  double cg_to_rear() const { return l_r + rear_overhang; }
+};
+
+/// Physical limits. Table I's g uses delta_*, a_* and y_*; ddelta_max and jerk_max are the plant's
+/// input saturation, kept here for the solver (no primitive of Table I constrains the inputs).
+struct LimitsConfig {
+  double delta_min = -0.6, delta_max = 0.6;
+  double ddelta_max = 1.0;
+  double a_min = -8.0, a_max = 3.0;
+  double jerk_max = 15.0;
+  double y_min = -5.0, y_max = 5.0;  ///< default lateral bounds of the ego centre; set per cycle
+};
+
+struct ReferenceLineConfig {
+  double curvature_smoothing = 0.5;  ///< width of the logistic steps of κ(s) [m]
+};
+
+struct FootprintConfig {
+  int ego_circles = 3;      ///< circles covering the ego along its length (1..4)
+  int vehicle_circles = 3;  ///< circles covering another vehicle (1..4)
+};
+
+struct KbmConfig {
+  double lag_time = 0.05;  ///< time constant of vy, r towards their kinematic values [s]
+};
+
+struct DbmConfig {
+  double speed_floor = 1.0;        ///< smooth floor of v in the slip angles [m/s]
+  double speed_floor_width = 0.2;  ///< softness of that floor [m/s]
+};
+
+struct LaneKeepConfig {
+  double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+};
+
+struct AvoidConfig {
+  double q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  double obstacle_size = 1.5;  ///< side of the square obstacle [m]
+  double margin = 0.5;         ///< d_safe^av = r_ego + r_obstacle + margin [m]
+};
+
+struct LaneChangeConfig {
+  double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  double d_safe = 10.0;  ///< d_safe^lc, longitudinal distance to the target-lane vehicle [m]
+};
+
+struct ConstantSpeedConfig {
+  double q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
+};
+
+struct AccConfig {
+  double q_gap = 0.1, q_a = 0.5, q_jerk = 0.1;
+  double d_acc = 20.0;        ///< default target gap (bumper to bumper) [m]
+  double d_safe = 5.0;        ///< d_safe^acc, smallest gap (bumper to bumper) [m]
+  double lead_length = 4.5;   ///< default length of the lead vehicle [m]
+};
+
+struct StopConfig {
+  double q_x = 0.1, q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
+  double target_gap = 0.5;  ///< the front bumper aims at x_stop − target_gap [m]
+  double d_safe = 0.1;      ///< the front bumper stays d_safe before x_stop [m]
+};
+
+/// Table I's {‖v‖²}_Q of PED and CV, scaled by proximity: q · v² · σ((range − d) / width).
+struct SpeedCostConfig {
+  double q = 0.5;
+  double range = 15.0;  ///< distance at which the weight is half [m]
+  double width = 3.0;   ///< logistic width of the fade-out [m]
+};
+
+struct PedConfig {
+  double radius = 0.3;  ///< default pedestrian radius [m]
+  double margin = 1.0;  ///< d_safe^ped = r_ego + radius + margin [m]
+  SpeedCostConfig speed{};
+};
+
+struct VehicleAgentConfig {
+  double length = 4.5, width = 1.8;  ///< default footprint of the other vehicle [m]
+  double margin = 0.5;               ///< d_safe = r_ego + r_other + margin, per circle pair [m]
+};
+
+struct CvConfig : VehicleAgentConfig {
+  SpeedCostConfig speed{0.5, 20.0, 4.0};
+};
+
+struct CostConfig {
+  /// φ(x_N) = terminal_scale · Δτ · (state part of the stage cost at x_N). 1 is Table I's J_N,
+  /// one more stage; larger values weight the end of the horizon.
+  double terminal_scale = 1.0;
+};
+
+struct Config {
+  std::string source = "<defaults>";  ///< file the values came from, for messages
+  ocp::Horizon horizon{300, 0.01};
+  VehicleConfig vehicle{};
+  LimitsConfig limits{};
+  ReferenceLineConfig reference_line{};
+  FootprintConfig footprint{};
+  CostConfig cost{};
+  KbmConfig kbm{};
+  DbmConfig dbm{};
+  LaneKeepConfig lk{};
+  AvoidConfig avoid{};
+  LaneChangeConfig lc{};
+  ConstantSpeedConfig cs{};
+  AccConfig acc{};
+  StopConfig stop{};
+  PedConfig ped{};
+  VehicleAgentConfig pv{};
+  CvConfig cv{};
+};
+
+/// Reads a configuration file (see config/default.yaml). Throws std::invalid_argument naming the
+/// file, line and key on any error.
+Config load_config(const std::string& path);
+/// The same from YAML text; `source` names it in messages.
+Config parse_config(const std::string& yaml_text, const std::string& source);
+
+/// Names of the primitives a configuration has a section for ("kbm", "dbm", "lk", …).
+std::span<const std::string_view> known_primitive_sections();
+
+}  // namespace mpcb::primitives

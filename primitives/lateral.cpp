@@ -1,0 +1,119 @@
+// Lateral task primitives: LK, Avoid, LC (Table I, "Lateral Task").
+#include <cmath>
+
+#include "primitives/detail/math.hpp"
+#include "primitives/primitives.hpp"
+
+namespace mpcb::primitives {
+
+namespace {
+
+using namespace detail;  // NOLINT: the smooth math of the terms
+
+struct LateralWeights {
+  double q_y, q_theta, q_theta_dot, q_delta, q_delta_dot;
+};
+
+/// Table I's part shared by LK, Avoid and LC:
+///   J = {‖y − y_ref‖² + ‖θ‖² + ‖θ̇‖² + ‖δ‖² + ‖δ̇‖²}_Q   (the y term only with a reference)
+///   g = [y_min − y, y − y_max, δ_min − δ, δ − δ_max]
+/// θ̇ = r − κ(s) ṡ, the rate of the relative heading (ego_state.hpp). Terminal cost: the state
+/// part of J at x_N times terminal_weight = terminal_scale · Δτ.
+void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights& w,
+                        std::optional<double> y_ref) {
+  const int iyref = y_ref ? p.add_parameter("y_ref", *y_ref) : -1;
+  const int iymin = p.add_parameter("y_min", c.limits.y_min);
+  const int iymax = p.add_parameter("y_max", c.limits.y_max);
+  const int idmin = p.add_parameter("delta_min", c.limits.delta_min);
+  const int idmax = p.add_parameter("delta_max", c.limits.delta_max);
+  const int iqy = y_ref ? p.add_parameter("q_y", w.q_y) : -1;
+  const int iqth = p.add_parameter("q_theta", w.q_theta);
+  const int iqthd = p.add_parameter("q_theta_dot", w.q_theta_dot);
+  const int iqd = p.add_parameter("q_delta", w.q_delta);
+  const int iqdd = p.add_parameter("q_delta_dot", w.q_delta_dot);
+  const int iterm = p.add_parameter("terminal_weight", c.cost.terminal_scale * c.horizon.dt);
+  const int curv = add_curvature_parameters(p, c);
+
+  // a = x, y, theta, v, vy, r, delta [, ddelta]
+  const auto state_part = [=](const auto* a, const double* q) {
+    const auto rates = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
+    auto j = q[iqth] * square(a[2]) + q[iqthd] * square(rates.theta_dot) + q[iqd] * square(a[6]);
+    if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
+    return j;
+  };
+  std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
+                                   ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR),
+                                   ego::var(ego::kDelta)};
+  p.add_terminal_cost("J_N", ocp::make_function<7, 1>([=](const auto* a, const double* q, auto* y) {
+                        y[0] = q[iterm] * state_part(a, q);
+                      }),
+                      args);
+  args.push_back(input::var(input::kDdelta));
+  p.add_stage_cost("J", ocp::make_function<8, 1>([=](const auto* a, const double* q, auto* y) {
+                     y[0] = state_part(a, q) + q[iqdd] * square(a[7]);
+                   }),
+                   args);
+  p.add_inequality("bounds", ocp::make_function<2, 4>([=](const auto* a, const double* q, auto* y) {
+                     y[0] = q[iymin] - a[0];
+                     y[1] = a[0] - q[iymax];
+                     y[2] = q[idmin] - a[1];
+                     y[3] = a[1] - q[idmax];
+                   }),
+                   {ego::var(ego::kY), ego::var(ego::kDelta)});
+}
+
+}  // namespace
+
+ocp::Primitive make_lk(const Config& config, double y_ref) {
+  ocp::Primitive p(kLk, ocp::Category::kLateral);
+  const LaneKeepConfig& w = config.lk;
+  add_lateral_common(p, config, {w.q_y, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
+  return p;
+}
+
+ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
+  ocp::Primitive p(kAvoid, ocp::Category::kLateral);
+  const AvoidConfig& w = config.avoid;
+  add_lateral_common(p, config, {0.0, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot},
+                     std::nullopt);
+  const int ixo = p.add_parameter("x_o", x_o);
+  const int iyo = p.add_parameter("y_o", y_o);
+  const int isize = p.add_parameter("obstacle_size", w.obstacle_size);
+  const int imargin = p.add_parameter("margin", w.margin);
+  // d_safe^av − ‖c_i − (x_o, y_o)‖ ≤ 0 for each ego circle c_i = (x + o_i cosθ, y + o_i sinθ);
+  // d_safe^av = r_ego + size/√2 + margin (the square's circumscribed circle).
+  const VehicleConfig& veh = config.vehicle;
+  const int n = config.footprint.ego_circles;
+  const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
+  const double r_ego = circle_radius(veh.length, veh.width, n);
+  for (int i = 0; i < n; ++i) {
+    const double o = centre + circle_offset(veh.length, n, i);
+    p.add_inequality("obstacle[" + std::to_string(i) + "]",
+                     ocp::make_function<3, 1>([=](const auto* a, const double* q, auto* y) {
+                       const auto cx = a[0] + o * cos(a[2]);
+                       const auto cy = a[1] + o * sin(a[2]);
+                       const double d_safe = r_ego + q[isize] / std::sqrt(2.0) + q[imargin];
+                       y[0] = d_safe - distance(cx - q[ixo], cy - q[iyo]);
+                     }),
+                     {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta)});
+  }
+  return p;
+}
+
+ocp::Primitive make_lc(const Config& config, double y_ref, std::optional<std::string> target_block) {
+  ocp::Primitive p(kLc, ocp::Category::kLateral);
+  const LaneChangeConfig& w = config.lc;
+  add_lateral_common(p, config, {w.q_y, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
+  if (target_block) {
+    const int isafe = p.add_parameter("d_safe", w.d_safe);
+    // d_safe^lc − ‖x − x_pv‖ ≤ 0, along the path (Table I); ‖·‖ smoothed at 0.
+    p.add_inequality("target_distance",
+                     ocp::make_function<2, 1>([=](const auto* a, const double* q, auto* y) {
+                       y[0] = q[isafe] - sqrt(square(a[0] - a[1]) + square(kDistanceEpsilon));
+                     }),
+                     {ego::var(ego::kX), *target_block + ".x"});
+  }
+  return p;
+}
+
+}  // namespace mpcb::primitives

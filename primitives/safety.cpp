@@ -1,0 +1,132 @@
+// Safety primitives: PED, PV, CV (Table I, "Safety"). Each brings one agent's block
+// [x, y, vx, vy] with constant-velocity dynamics and keeps the ego clear of it.
+#include "primitives/detail/math.hpp"
+#include "primitives/primitives.hpp"
+
+namespace mpcb::primitives {
+
+std::string safety_name(const char* kind, int id) {
+  return std::string(kind) + "(" + std::to_string(id) + ")";
+}
+
+namespace {
+
+using namespace detail;  // NOLINT: the smooth math of the terms
+
+/// Brings the agent block with f = [vx, vy, 0, 0].
+std::string add_agent_block(ocp::Primitive& p, const char* kind, int id) {
+  const std::string block = agent::block(kind, id);
+  p.add_block(block, {agent::kNames.begin(), agent::kNames.end()},
+              ocp::make_function<2, 4>([](const auto* a, const double*, auto* y) {
+                y[0] = a[0];
+                y[1] = a[1];
+                y[2] = 0.0 * a[0];
+                y[3] = 0.0 * a[1];
+              }),
+              {block + ".vx", block + ".vy"});
+  return block;
+}
+
+/// Ego circle centres relative to the centre of gravity, along the heading.
+struct EgoCircles {
+  std::vector<double> offsets;
+  double radius;
+};
+EgoCircles ego_circles(const Config& c) {
+  const VehicleConfig& veh = c.vehicle;
+  const int n = c.footprint.ego_circles;
+  const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
+  EgoCircles e{{}, circle_radius(veh.length, veh.width, n)};
+  for (int i = 0; i < n; ++i) e.offsets.push_back(centre + circle_offset(veh.length, n, i));
+  return e;
+}
+
+/// Table I's {‖v‖²}_Q of PED and CV, faded out with the distance d between the ego's centre of
+/// gravity and the agent: q · v² · σ((range − d) / width). Far agents do not slow the ego.
+void add_speed_cost(ocp::Primitive& p, const SpeedCostConfig& s, const std::string& block) {
+  const int iq = p.add_parameter("q_speed", s.q);
+  const int irange = p.add_parameter("speed_range", s.range);
+  const int iwidth = p.add_parameter("speed_width", s.width);
+  p.add_stage_cost("speed", ocp::make_function<5, 1>([=](const auto* a, const double* q, auto* y) {
+                     const auto d = distance(a[0] - a[3], a[1] - a[4]);
+                     y[0] = q[iq] * square(a[2]) * logistic((q[irange] - d) / q[iwidth]);
+                   }),
+                   {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kV), block + ".x",
+                    block + ".y"});
+}
+
+/// d_safe − ‖c_i − c_j‖ ≤ 0 for every pair of an ego circle i and a circle j of the other
+/// vehicle (n_ego × n_other rows, i major). The other's circles lie along its heading (a
+/// parameter, observed) and follow its length and width (parameters):
+///   d_safe = r_ego + r_other + margin.
+void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentConfig& v,
+                         const std::string& block) {
+  const int iheading = p.add_parameter("heading", 0.0);
+  const int ilength = p.add_parameter("length", v.length);
+  const int iwidth = p.add_parameter("width", v.width);
+  const int imargin = p.add_parameter("margin", v.margin);
+  const EgoCircles ego = ego_circles(c);
+  const int m = c.footprint.vehicle_circles;
+  for (std::size_t i = 0; i < ego.offsets.size(); ++i) {
+    for (int j = 0; j < m; ++j) {
+      const double oi = ego.offsets[i];
+      const double r_ego = ego.radius;
+      p.add_inequality(
+          "distance[" + std::to_string(i) + "," + std::to_string(j) + "]",
+          ocp::make_function<5, 1>([=](const auto* a, const double* q, auto* y) {
+            const double length = q[ilength], width = q[iwidth], heading = q[iheading];
+            const double oj = circle_offset(length, m, j);
+            const auto ex = a[0] + oi * cos(a[2]);
+            const auto ey = a[1] + oi * sin(a[2]);
+            const auto ox = a[3] + oj * std::cos(heading);
+            const auto oy = a[4] + oj * std::sin(heading);
+            const double d_safe = r_ego + circle_radius(length, width, m) + q[imargin];
+            y[0] = d_safe - distance(ex - ox, ey - oy);
+          }),
+          {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), block + ".x",
+           block + ".y"});
+    }
+  }
+}
+
+}  // namespace
+
+ocp::Primitive make_ped(const Config& config, int id) {
+  ocp::Primitive p(safety_name(kPed, id), ocp::Category::kSafety);
+  const std::string block = add_agent_block(p, kPedBlock, id);
+  const int iradius = p.add_parameter("radius", config.ped.radius);
+  const int imargin = p.add_parameter("margin", config.ped.margin);
+  // d_safe^ped − ‖c_i − (x_ped, y_ped)‖ ≤ 0 per ego circle; d_safe^ped = r_ego + radius + margin.
+  const EgoCircles ego = ego_circles(config);
+  for (std::size_t i = 0; i < ego.offsets.size(); ++i) {
+    const double oi = ego.offsets[i];
+    const double r_ego = ego.radius;
+    p.add_inequality("distance[" + std::to_string(i) + "]",
+                     ocp::make_function<5, 1>([=](const auto* a, const double* q, auto* y) {
+                       const auto ex = a[0] + oi * cos(a[2]);
+                       const auto ey = a[1] + oi * sin(a[2]);
+                       y[0] = r_ego + q[iradius] + q[imargin] - distance(ex - a[3], ey - a[4]);
+                     }),
+                     {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), block + ".x",
+                      block + ".y"});
+  }
+  add_speed_cost(p, config.ped.speed, block);
+  return p;
+}
+
+ocp::Primitive make_pv(const Config& config, int id) {
+  ocp::Primitive p(safety_name(kPv, id), ocp::Category::kSafety);
+  const std::string block = add_agent_block(p, kPvBlock, id);
+  add_vehicle_circles(p, config, config.pv, block);
+  return p;
+}
+
+ocp::Primitive make_cv(const Config& config, int id) {
+  ocp::Primitive p(safety_name(kCv, id), ocp::Category::kSafety);
+  const std::string block = add_agent_block(p, kCvBlock, id);
+  add_vehicle_circles(p, config, config.cv, block);
+  add_speed_cost(p, config.cv.speed, block);
+  return p;
+}
+
+}  // namespace mpcb::primitives
