@@ -287,6 +287,14 @@ Config read(const YAML::Node& root, const std::string& source) {
 
 }  // namespace
 
+bool Config::operator==(const Config& o) const {
+  return horizon.steps == o.horizon.steps && horizon.dt == o.horizon.dt && vehicle == o.vehicle &&
+         limits == o.limits && reference_line == o.reference_line && footprint == o.footprint &&
+         cost == o.cost && kbm == o.kbm && dbm == o.dbm && lk == o.lk && avoid == o.avoid &&
+         lc == o.lc && cs == o.cs && acc == o.acc && stop == o.stop && ped == o.ped &&
+         pv == o.pv && cv == o.cv;
+}
+
 std::span<const std::string_view> known_primitive_sections() { return kPrimitiveSections; }
 
 Config parse_config(const std::string& yaml_text, const std::string& source) {

@@ -25,6 +25,7 @@ struct VehicleConfig {
   /// Centre of gravity to front / rear bumper.
   double cg_to_front() const { return l_f + front_overhang; }
   double cg_to_rear() const { return l_r + rear_overhang; }
+  bool operator==(const VehicleConfig&) const = default;
 };
 
 /// Physical limits. Table I's g uses delta_*, a_* and y_*; ddelta_max and jerk_max are the plant's
@@ -35,43 +36,52 @@ struct LimitsConfig {
   double a_min = -8.0, a_max = 3.0;
   double jerk_max = 15.0;
   double y_min = -5.0, y_max = 5.0;  ///< default lateral bounds of the ego centre; set per cycle
+  bool operator==(const LimitsConfig&) const = default;
 };
 
 struct ReferenceLineConfig {
   double curvature_smoothing = 0.5;  ///< width of the logistic steps of κ(s) [m]
+  bool operator==(const ReferenceLineConfig&) const = default;
 };
 
 struct FootprintConfig {
   int ego_circles = 3;      ///< circles covering the ego along its length (1..4)
   int vehicle_circles = 3;  ///< circles covering another vehicle (1..4)
+  bool operator==(const FootprintConfig&) const = default;
 };
 
 struct KbmConfig {
   double lag_time = 0.05;  ///< time constant of vy, r towards their kinematic values [s]
+  bool operator==(const KbmConfig&) const = default;
 };
 
 struct DbmConfig {
   double speed_floor = 1.0;        ///< smooth floor of v in the slip angles [m/s]
   double speed_floor_width = 0.2;  ///< softness of that floor [m/s]
+  bool operator==(const DbmConfig&) const = default;
 };
 
 struct LaneKeepConfig {
   double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  bool operator==(const LaneKeepConfig&) const = default;
 };
 
 struct AvoidConfig {
   double q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   double obstacle_size = 1.5;  ///< side of the square obstacle [m]
   double margin = 0.5;         ///< d_safe^av = r_ego + r_obstacle + margin [m]
+  bool operator==(const AvoidConfig&) const = default;
 };
 
 struct LaneChangeConfig {
   double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   double d_safe = 10.0;  ///< d_safe^lc, longitudinal distance to the target-lane vehicle [m]
+  bool operator==(const LaneChangeConfig&) const = default;
 };
 
 struct ConstantSpeedConfig {
   double q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
+  bool operator==(const ConstantSpeedConfig&) const = default;
 };
 
 struct AccConfig {
@@ -79,12 +89,14 @@ struct AccConfig {
   double d_acc = 20.0;        ///< default target gap (bumper to bumper) [m]
   double d_safe = 5.0;        ///< d_safe^acc, smallest gap (bumper to bumper) [m]
   double lead_length = 4.5;   ///< default length of the lead vehicle [m]
+  bool operator==(const AccConfig&) const = default;
 };
 
 struct StopConfig {
   double q_x = 0.1, q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
   double target_gap = 0.5;  ///< the front bumper aims at x_stop − target_gap [m]
   double d_safe = 0.1;      ///< the front bumper stays d_safe before x_stop [m]
+  bool operator==(const StopConfig&) const = default;
 };
 
 /// Table I's {‖v‖²}_Q of PED and CV, scaled by proximity: q · v² · σ((range − d) / width).
@@ -92,27 +104,32 @@ struct SpeedCostConfig {
   double q = 0.5;
   double range = 15.0;  ///< distance at which the weight is half [m]
   double width = 3.0;   ///< logistic width of the fade-out [m]
+  bool operator==(const SpeedCostConfig&) const = default;
 };
 
 struct PedConfig {
   double radius = 0.3;  ///< default pedestrian radius [m]
   double margin = 1.0;  ///< d_safe^ped = r_ego + radius + margin [m]
   SpeedCostConfig speed{};
+  bool operator==(const PedConfig&) const = default;
 };
 
 struct VehicleAgentConfig {
   double length = 4.5, width = 1.8;  ///< default footprint of the other vehicle [m]
   double margin = 0.5;               ///< d_safe = r_ego + r_other + margin, per circle pair [m]
+  bool operator==(const VehicleAgentConfig&) const = default;
 };
 
 struct CvConfig : VehicleAgentConfig {
   SpeedCostConfig speed{0.5, 20.0, 4.0};
+  bool operator==(const CvConfig&) const = default;
 };
 
 struct CostConfig {
   /// φ(x_N) = terminal_scale · Δτ · (state part of the stage cost at x_N). 1 is Table I's J_N,
   /// one more stage; larger values weight the end of the horizon.
   double terminal_scale = 1.0;
+  bool operator==(const CostConfig&) const = default;
 };
 
 struct Config {
@@ -134,6 +151,9 @@ struct Config {
   PedConfig ped{};
   VehicleAgentConfig pv{};
   CvConfig cv{};
+
+  /// Same values (the source is not compared).
+  bool operator==(const Config& o) const;
 };
 
 /// Reads a configuration file (see config/default.yaml). Throws std::invalid_argument naming the

@@ -1,0 +1,410 @@
+// Table I, term by term: each primitive's stage cost, terminal cost and constraint rows equal the
+// formulas (written again here, independently of the library) at sample points, with parameters
+// set by name to values other than their defaults.
+#include <random>
+
+#include "primitives/test/test_util.hpp"
+
+namespace mpcb::primitives {
+namespace {
+
+using testing::DefaultEgoCircles;
+using testing::sq;
+using testing::Stage;
+using testing::Vec;
+
+constexpr double kTol = 1e-10;
+/// Distances are smoothed as sqrt(d² + ε²), ε = 1 cm: within ε²/(2d) of Table I's distance d.
+double dist_tol(double d) { return 0.5e-4 / d + 1e-12; }
+
+/// Random sample states around a driving state, and a constant curvature κ on the whole line.
+class Samples {
+ public:
+  explicit Samples(unsigned seed) : rng_(seed) {}
+  double in(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  void ego(Stage& s) {
+    s.ego(ego::kX) = in(10.0, 40.0);
+    s.ego(ego::kY) = in(-1.5, 1.5);
+    s.ego(ego::kTheta) = in(-0.3, 0.3);
+    s.ego(ego::kV) = in(0.5, 20.0);
+    s.ego(ego::kA) = in(-3.0, 2.0);
+    s.ego(ego::kDelta) = in(-0.4, 0.4);
+    s.ego(ego::kVy) = in(-0.5, 0.5);
+    s.ego(ego::kR) = in(-0.5, 0.5);
+    s.u(input::kDdelta) = in(-1.0, 1.0);
+    s.u(input::kDa) = in(-5.0, 5.0);
+  }
+
+ private:
+  std::mt19937 rng_;
+};
+
+void set_constant_curvature(Stage& s, double kappa) {
+  builder::CurvatureProfile profile{{0.0}, {kappa}};
+  set_curvature(s.problem, curvature_slots(s.problem), profile);
+}
+
+/// θ̇ = r − κ ṡ with ṡ = (v cosθ − vy sinθ)/(1 − κ y), for constant κ.
+double theta_dot(Stage& s, double kappa) {
+  const double th = s.ego(ego::kTheta);
+  const double sdot = (s.ego(ego::kV) * std::cos(th) - s.ego(ego::kVy) * std::sin(th)) /
+                      (1.0 - kappa * s.ego(ego::kY));
+  return s.ego(ego::kR) - kappa * sdot;
+}
+
+/// Sets every named parameter of member `name` to a random value in [lo, hi].
+void randomize(Stage& s, Samples& r, const std::string& name, const std::vector<std::string>& params,
+               double lo = 0.2, double hi = 3.0) {
+  for (const auto& p : params) s.set_param(name + "." + p, r.in(lo, hi));
+}
+
+double terminal_cost(const Stage& s) {
+  return s.problem.terminal_cost(s.z.data());  // x is the first nx entries of z
+}
+
+// --- lateral ------------------------------------------------------------------------------
+
+TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_lk(cfg, 0.0));
+  Samples r(1);
+  const double kappa = 0.05;
+  set_constant_curvature(s, kappa);
+  randomize(s, r, "LK", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "terminal_weight"});
+  s.set_param("LK.y_ref", 0.7);
+  s.set_param("LK.y_min", -1.2);
+  s.set_param("LK.y_max", 2.3);
+  s.set_param("LK.delta_min", -0.5);
+  s.set_param("LK.delta_max", 0.45);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), d = s.ego(ego::kDelta);
+    const double state = s.param("LK.q_y") * sq(y - 0.7) + s.param("LK.q_theta") * sq(th) +
+                         s.param("LK.q_theta_dot") * sq(theta_dot(s, kappa)) +
+                         s.param("LK.q_delta") * sq(d);
+    EXPECT_NEAR(s.cost("LK"), state + s.param("LK.q_delta_dot") * sq(s.u(input::kDdelta)), kTol);
+    EXPECT_NEAR(terminal_cost(s), s.param("LK.terminal_weight") * state, kTol);
+    const Vec g = s.g("LK");
+    ASSERT_EQ(g.size(), 4u);
+    EXPECT_NEAR(g[0], -1.2 - y, kTol);
+    EXPECT_NEAR(g[1], y - 2.3, kTol);
+    EXPECT_NEAR(g[2], -0.5 - d, kTol);
+    EXPECT_NEAR(g[3], d - 0.45, kTol);
+  }
+}
+
+TEST(TableI, LaneKeepDefaultsComeFromTheConfiguration) {
+  Config cfg;
+  cfg.lk.q_y = 3.25;
+  cfg.limits.delta_max = 0.55;
+  cfg.cost.terminal_scale = 10.0;
+  Stage s(make_kbm(cfg) + make_lk(cfg, -0.5), cfg);
+  EXPECT_EQ(s.param("LK.q_y"), 3.25);
+  EXPECT_EQ(s.param("LK.delta_max"), 0.55);
+  EXPECT_EQ(s.param("LK.y_ref"), -0.5);
+  EXPECT_DOUBLE_EQ(s.param("LK.terminal_weight"), 10.0 * cfg.horizon.dt);
+  EXPECT_EQ(s.param("KBM.lag_time"), cfg.kbm.lag_time);
+}
+
+TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_avoid(cfg, 35.0, 0.5));
+  EXPECT_THROW(s.problem.parameter_index("Avoid.y_ref"), std::invalid_argument);
+  EXPECT_THROW(s.problem.parameter_index("Avoid.q_y"), std::invalid_argument);
+  Samples r(2);
+  const double kappa = -0.02;
+  set_constant_curvature(s, kappa);
+  randomize(s, r, "Avoid", {"q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
+  s.set_param("Avoid.x_o", 30.0);
+  s.set_param("Avoid.y_o", -0.4);
+  s.set_param("Avoid.obstacle_size", 2.0);
+  s.set_param("Avoid.margin", 0.3);
+  const DefaultEgoCircles circles;
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    const double x = s.ego(ego::kX), y = s.ego(ego::kY), th = s.ego(ego::kTheta);
+    const double d = s.ego(ego::kDelta);
+    EXPECT_NEAR(s.cost("Avoid"),
+                s.param("Avoid.q_theta") * sq(th) +
+                    s.param("Avoid.q_theta_dot") * sq(theta_dot(s, kappa)) +
+                    s.param("Avoid.q_delta") * sq(d) +
+                    s.param("Avoid.q_delta_dot") * sq(s.u(input::kDdelta)),
+                kTol);
+    const Vec g = s.g("Avoid");
+    ASSERT_EQ(g.size(), 4u + 3u);
+    EXPECT_NEAR(g[2], cfg.limits.delta_min - d, kTol);
+    const double d_safe = circles.radius + 2.0 / std::sqrt(2.0) + 0.3;
+    for (int i = 0; i < 3; ++i) {
+      const double cx = x + circles.offsets[i] * std::cos(th);
+      const double cy = y + circles.offsets[i] * std::sin(th);
+      const double dist = std::hypot(cx - 30.0, cy + 0.4);
+      EXPECT_NEAR(g[4 + static_cast<std::size_t>(i)], d_safe - dist, dist_tol(dist))
+          << "circle " << i;
+    }
+  }
+}
+
+TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_lc(cfg, 3.5, "pv/7") + make_pv(cfg, 7));
+  Samples r(3);
+  const double kappa = 0.01;
+  set_constant_curvature(s, kappa);
+  randomize(s, r, "LC", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
+  s.set_param("LC.d_safe", 12.0);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    s.at("pv/7.x") = s.ego(ego::kX) + r.in(-20.0, 20.0);
+    s.at("pv/7.y") = 3.5;
+    const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), d = s.ego(ego::kDelta);
+    EXPECT_NEAR(s.cost("LC"),
+                s.param("LC.q_y") * sq(y - 3.5) + s.param("LC.q_theta") * sq(th) +
+                    s.param("LC.q_theta_dot") * sq(theta_dot(s, kappa)) +
+                    s.param("LC.q_delta") * sq(d) +
+                    s.param("LC.q_delta_dot") * sq(s.u(input::kDdelta)),
+                kTol);
+    const Vec g = s.g("LC");
+    ASSERT_EQ(g.size(), 5u);
+    EXPECT_NEAR(g[1], y - cfg.limits.y_max, kTol);
+    const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
+    EXPECT_NEAR(g[4], 12.0 - dist, dist_tol(dist));
+  }
+  // Without a target vehicle there is no distance row.
+  Stage alone(make_kbm(cfg) + make_lc(cfg, 3.5));
+  EXPECT_EQ(alone.g("LC").size(), 4u);
+}
+
+// --- longitudinal -------------------------------------------------------------------------
+
+TEST(TableI, ConstantSpeedCostAndAccelerationBounds) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_cs(cfg, 12.0));
+  Samples r(4);
+  randomize(s, r, "CS", {"q_v", "q_a", "q_jerk", "terminal_weight"});
+  s.set_param("CS.a_min", -6.0);
+  s.set_param("CS.a_max", 2.5);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    const double v = s.ego(ego::kV), a = s.ego(ego::kA);
+    const double state = s.param("CS.q_v") * sq(v - 12.0) + s.param("CS.q_a") * sq(a);
+    EXPECT_NEAR(s.cost("CS"), state + s.param("CS.q_jerk") * sq(s.u(input::kDa)), kTol);
+    EXPECT_NEAR(terminal_cost(s), s.param("CS.terminal_weight") * state, kTol);
+    const Vec g = s.g("CS");
+    ASSERT_EQ(g.size(), 2u);
+    EXPECT_NEAR(g[0], -6.0 - a, kTol);
+    EXPECT_NEAR(g[1], a - 2.5, kTol);
+  }
+}
+
+TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_acc(cfg, 3, 25.0) + make_pv(cfg, 3));
+  EXPECT_EQ(s.param("ACC.d_acc"), 25.0);
+  Samples r(5);
+  randomize(s, r, "ACC", {"q_gap", "q_a", "q_jerk"});
+  s.set_param("ACC.d_safe", 6.0);
+  s.set_param("ACC.lead_length", 5.0);
+  // Bumper gap: x_pv − x − (CG to front bumper, 2.1 m) − lead_length / 2.
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    const double x = s.ego(ego::kX), a = s.ego(ego::kA);
+    const double x_pv = x + r.in(5.0, 50.0);
+    s.at("pv/3.x") = x_pv;
+    const double gap = x_pv - x - 2.1 - 2.5;
+    EXPECT_NEAR(s.cost("ACC"),
+                s.param("ACC.q_gap") * sq(gap - 25.0) + s.param("ACC.q_a") * sq(a) +
+                    s.param("ACC.q_jerk") * sq(s.u(input::kDa)),
+                kTol);
+    const Vec g = s.g("ACC");
+    ASSERT_EQ(g.size(), 3u);
+    EXPECT_NEAR(g[0], cfg.limits.a_min - a, kTol);
+    EXPECT_NEAR(g[1], a - cfg.limits.a_max, kTol);
+    EXPECT_NEAR(g[2], 6.0 - gap, kTol);
+  }
+  // Default d_acc from the configuration.
+  Stage d(make_kbm(cfg) + make_acc(cfg, 3) + make_pv(cfg, 3));
+  EXPECT_EQ(d.param("ACC.d_acc"), cfg.acc.d_acc);
+}
+
+TEST(TableI, StopAimsBeforeTheLineAndNeverPassesIt) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_stop(cfg, 130.0));
+  Samples r(6);
+  randomize(s, r, "Stop", {"q_x", "q_v", "q_a", "q_jerk", "terminal_weight"});
+  s.set_param("Stop.target_gap", 0.6);
+  s.set_param("Stop.d_safe", 0.2);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    s.ego(ego::kX) = r.in(100.0, 135.0);
+    const double x = s.ego(ego::kX), v = s.ego(ego::kV), a = s.ego(ego::kA);
+    const double front = x + 2.1;
+    const double state = s.param("Stop.q_x") * sq(front - (130.0 - 0.6)) +
+                         s.param("Stop.q_v") * sq(v) + s.param("Stop.q_a") * sq(a);
+    EXPECT_NEAR(s.cost("Stop"), state + s.param("Stop.q_jerk") * sq(s.u(input::kDa)), kTol);
+    EXPECT_NEAR(terminal_cost(s), s.param("Stop.terminal_weight") * state, kTol);
+    const Vec g = s.g("Stop");
+    ASSERT_EQ(g.size(), 3u);
+    EXPECT_NEAR(g[2], front - (130.0 - 0.2), kTol);
+  }
+}
+
+// --- safety -------------------------------------------------------------------------------
+
+TEST(TableI, PedestrianBlockConstraintAndSpeedCost) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_ped(cfg, 2));
+  Samples r(7);
+  s.set_param("PED(2).radius", 0.4);
+  s.set_param("PED(2).margin", 0.8);
+  s.set_param("PED(2).q_speed", 0.7);
+  const DefaultEgoCircles circles;
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    const double x = s.ego(ego::kX), y = s.ego(ego::kY), th = s.ego(ego::kTheta);
+    const double xp = x + r.in(-10.0, 10.0), yp = r.in(-4.0, 4.0);
+    s.at("ped/2.x") = xp;
+    s.at("ped/2.y") = yp;
+    s.at("ped/2.vx") = r.in(-1.0, 1.0);
+    s.at("ped/2.vy") = r.in(-1.0, 1.0);
+    // f_ped = [vx, vy, 0, 0]
+    const Vec f = s.f();
+    const int off = s.problem.index_of("ped/2.x");
+    EXPECT_EQ(f[static_cast<std::size_t>(off)], s.at("ped/2.vx"));
+    EXPECT_EQ(f[static_cast<std::size_t>(off + 1)], s.at("ped/2.vy"));
+    EXPECT_EQ(f[static_cast<std::size_t>(off + 2)], 0.0);
+    EXPECT_EQ(f[static_cast<std::size_t>(off + 3)], 0.0);
+    // g: d_safe^ped − distance per ego circle, d_safe^ped = r_ego + radius + margin.
+    const Vec g = s.g("PED(2)");
+    ASSERT_EQ(g.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      const double cx = x + circles.offsets[i] * std::cos(th);
+      const double cy = y + circles.offsets[i] * std::sin(th);
+      const double dist = std::hypot(cx - xp, cy - yp);
+      EXPECT_NEAR(g[static_cast<std::size_t>(i)], circles.radius + 0.4 + 0.8 - dist, dist_tol(dist));
+    }
+    // J = {‖v‖²}_Q_ped, faded with distance: q v² σ((range − d)/width).
+    const double d = std::hypot(x - xp, y - yp);
+    const double fade = 1.0 / (1.0 + std::exp(-(cfg.ped.speed.range - d) / cfg.ped.speed.width));
+    const double expected = 0.7 * sq(s.ego(ego::kV)) * fade;
+    EXPECT_NEAR(s.cost("PED(2)"), expected, 1e-6 * expected);  // d smoothed as above
+  }
+  // Near, the weight is (almost) Table I's; far, it fades out.
+  s.at("ped/2.x") = s.ego(ego::kX) + 2.0;
+  s.at("ped/2.y") = s.ego(ego::kY);
+  EXPECT_NEAR(s.cost("PED(2)"), 0.7 * sq(s.ego(ego::kV)), 0.02 * 0.7 * sq(s.ego(ego::kV)));
+  s.at("ped/2.x") = s.ego(ego::kX) + 60.0;
+  EXPECT_LT(s.cost("PED(2)"), 1e-5 * sq(s.ego(ego::kV)));
+}
+
+/// The circle-pair constraint of PV and CV written out: 3 × 3 rows, ego circle major.
+void expect_vehicle_rows(Stage& s, const std::string& name, const std::string& block, double heading,
+                         double length, double width, double margin) {
+  const DefaultEgoCircles ego_c;
+  const double x = s.ego(ego::kX), y = s.ego(ego::kY), th = s.ego(ego::kTheta);
+  const double xo = s.at(block + ".x"), yo = s.at(block + ".y");
+  const double r_other = std::sqrt(sq(length / 6.0) + sq(width / 2.0));
+  const Vec g = s.g(name);
+  ASSERT_EQ(g.size(), 9u);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double oj = -length / 2.0 + (j + 0.5) * length / 3.0;
+      const double ex = x + ego_c.offsets[i] * std::cos(th), ey = y + ego_c.offsets[i] * std::sin(th);
+      const double ox = xo + oj * std::cos(heading), oy = yo + oj * std::sin(heading);
+      const double dist = std::hypot(ex - ox, ey - oy);
+      EXPECT_NEAR(g[static_cast<std::size_t>(3 * i + j)], ego_c.radius + r_other + margin - dist,
+                  dist_tol(dist))
+          << name << " pair " << i << "," << j;
+    }
+  }
+}
+
+TEST(TableI, ParallelVehicleCirclePairsAndNoCost) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_pv(cfg, 4));
+  Samples r(8);
+  s.set_param("PV(4).heading", 0.1);
+  s.set_param("PV(4).length", 5.0);
+  s.set_param("PV(4).width", 2.0);
+  s.set_param("PV(4).margin", 0.4);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    s.at("pv/4.x") = s.ego(ego::kX) + r.in(-15.0, 15.0);
+    s.at("pv/4.y") = r.in(-4.0, 4.0);
+    expect_vehicle_rows(s, "PV(4)", "pv/4", 0.1, 5.0, 2.0, 0.4);
+    EXPECT_EQ(s.cost("PV(4)"), 0.0);
+  }
+}
+
+TEST(TableI, CrossingVehicleCirclePairsAndSpeedCost) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_cv(cfg, 1));
+  Samples r(9);
+  s.set_param("CV(1).heading", -1.5);
+  s.set_param("CV(1).q_speed", 1.3);
+  for (int k = 0; k < 5; ++k) {
+    r.ego(s);
+    s.at("cv/1.x") = s.ego(ego::kX) + r.in(-15.0, 15.0);
+    s.at("cv/1.y") = r.in(-8.0, 8.0);
+    s.at("cv/1.vy") = -10.0;
+    expect_vehicle_rows(s, "CV(1)", "cv/1", -1.5, cfg.cv.length, cfg.cv.width, cfg.cv.margin);
+    const double d = std::hypot(s.ego(ego::kX) - s.at("cv/1.x"), s.ego(ego::kY) - s.at("cv/1.y"));
+    const double fade = 1.0 / (1.0 + std::exp(-(cfg.cv.speed.range - d) / cfg.cv.speed.width));
+    const double expected = 1.3 * sq(s.ego(ego::kV)) * fade;
+    EXPECT_NEAR(s.cost("CV(1)"), expected, 1e-6 * expected);
+  }
+}
+
+// --- ego dynamics -------------------------------------------------------------------------
+
+TEST(TableI, EgoDynamicsBringTheEgoBlockAndNoCostOrConstraint) {
+  const Config cfg;
+  for (const ocp::Primitive& p : {make_kbm(cfg), make_dbm(cfg)}) {
+    Stage s(p);
+    ASSERT_EQ(s.problem.blocks().size(), 1u);
+    EXPECT_EQ(s.problem.blocks()[0].name, "ego");
+    const std::vector<std::string> expected = {"x", "y", "theta", "v", "a", "delta", "vy", "r"};
+    EXPECT_EQ(s.problem.blocks()[0].variables, expected);
+    EXPECT_EQ(s.problem.ng(), 0);
+    EXPECT_EQ(s.problem.nh(), 0);
+    testing::set_driving_state(s);
+    EXPECT_EQ(s.problem.stage_cost(s.z.data()), 0.0);
+  }
+}
+
+TEST(TableI, KinematicBicycleRowsAreTheTextbookModel) {
+  const Config cfg;
+  Stage s(make_kbm(cfg));
+  const double kappa = 0.04;
+  set_constant_curvature(s, kappa);
+  testing::set_driving_state(s);
+  const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), v = s.ego(ego::kV);
+  const double vy = s.ego(ego::kVy), r = s.ego(ego::kR), d = s.ego(ego::kDelta);
+  const Vec f = s.f();
+  const double sdot = (v * std::cos(th) - vy * std::sin(th)) / (1.0 - kappa * y);
+  EXPECT_NEAR(f[ego::kX], sdot, kTol);
+  EXPECT_NEAR(f[ego::kY], v * std::sin(th) + vy * std::cos(th), kTol);
+  EXPECT_NEAR(f[ego::kTheta], r - kappa * sdot, kTol);
+  EXPECT_EQ(f[ego::kV], s.ego(ego::kA));
+  EXPECT_EQ(f[ego::kA], s.u(input::kDa));
+  EXPECT_EQ(f[ego::kDelta], s.u(input::kDdelta));
+  // β = atan(l_r tanδ / L): vy → v tanβ, r → v tanδ / L, lag τ.
+  const double beta = std::atan(1.5 * std::tan(d) / 2.7);
+  EXPECT_NEAR(f[ego::kVy], (v * std::tan(beta) - vy) / 0.05, 1e-9);
+  EXPECT_NEAR(f[ego::kR], (v * std::tan(d) / 2.7 - r) / 0.05, 1e-9);
+}
+
+TEST(TableI, DynamicBicycleRowsAreLinearTyreModel) {
+  const Config cfg;
+  Stage s(make_dbm(cfg));
+  testing::set_driving_state(s);
+  const double v = s.ego(ego::kV), vy = s.ego(ego::kVy), r = s.ego(ego::kR), d = s.ego(ego::kDelta);
+  const Vec f = s.f();
+  // v = 8 m/s is far above the 1 m/s floor: the floor is invisible.
+  const double af = d - std::atan((vy + 1.2 * r) / v), ar = -std::atan((vy - 1.5 * r) / v);
+  const double ff = 80000.0 * af, fr = 80000.0 * ar;
+  EXPECT_NEAR(f[ego::kVy], (ff * std::cos(d) + fr) / 1500.0 - v * r, 1e-9);
+  EXPECT_NEAR(f[ego::kR], (1.2 * ff * std::cos(d) - 1.5 * fr) / 2250.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace mpcb::primitives
