@@ -10,3 +10,8 @@ target_link_libraries(primitives_tests PRIVATE mpcb_primitives GTest::gtest_main
 target_compile_definitions(primitives_tests PRIVATE
                            MPCB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/default.yaml")
 gtest_discover_tests(primitives_tests)
+
+# Its own program: it replaces the global operator new to count allocations.
+add_executable(primitives_allocation_tests test/allocation_test.cpp)
+target_link_libraries(primitives_allocation_tests PRIVATE mpcb_primitives GTest::gtest_main)
+gtest_discover_tests(primitives_allocation_tests)
