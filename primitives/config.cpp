@@ -46,6 +46,9 @@ class Section {
   /// Fails unless the map's keys are all in `allowed`. `noun` names what a key is ("key",
   /// "primitive") in the message.
   void only(std::initializer_list<std::string_view> allowed, const char* noun = "key") const {
+    only(std::span<const std::string_view>(allowed.begin(), allowed.size()), noun);
+  }
+  void only(std::span<const std::string_view> allowed, const char* noun) const {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string k = it->first.Scalar();
       bool known = false;
@@ -61,8 +64,10 @@ class Section {
     }
   }
 
-  Section child(const char* key, std::initializer_list<std::string_view> allowed,
-                const char* noun = "key") const {
+  Section child(const char* key, std::initializer_list<std::string_view> allowed) const {
+    return child(key, std::span<const std::string_view>(allowed.begin(), allowed.size()), "key");
+  }
+  Section child(const char* key, std::span<const std::string_view> allowed, const char* noun) const {
     const YAML::Node n = get(key);
     if (!n.IsMap()) fail(source_, n.Mark(), qualified(key), "expected a map, got " + kind_of(n));
     Section s(source_, n, qualified(key));
@@ -212,9 +217,7 @@ Config read(const YAML::Node& root, const std::string& source) {
   }
 
   {
-    const Section p = top.child("primitives", {"kbm", "dbm", "lk", "avoid", "lc", "cs", "acc",
-                                               "stop", "ped", "pv", "cv"},
-                                "primitive");
+    const Section p = top.child("primitives", kPrimitiveSections, "primitive");
 
     const Section kbm = p.child("kbm", {"lag_time"});
     c.kbm.lag_time = kbm.real("lag_time", Rule::kPositive);
