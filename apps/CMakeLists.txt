@@ -1,2 +1,17 @@
-add_executable(mpcb mpcb.cpp)
+add_executable(mpcb mpcb.cpp compose_command.cpp)
 target_link_libraries(mpcb PRIVATE mpcb_builder CLI11::CLI11)
+
+# The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's
+# speed cost of Table I) and g = [g_LK, g_CS, g_PED].
+add_test(NAME mpcb.compose_worked_example COMMAND mpcb compose KBM LK CS PED)
+set_tests_properties(mpcb.compose_worked_example PROPERTIES PASS_REGULAR_EXPRESSION
+  "X = X_ego x X_ped/0   \\(state dimension 12\\).*J = J_LK \\+ J_CS \\+ J_PED\\(0\\).*g = \\[g_LK, g_CS, g_PED\\(0\\)\\]")
+add_test(NAME mpcb.compose_rejects_two_lateral COMMAND mpcb compose KBM LK LC CS)
+set_tests_properties(mpcb.compose_rejects_two_lateral PROPERTIES PASS_REGULAR_EXPRESSION
+  "mpcb: .*more than one lateral primitive.*'LK', 'LC'")
+add_test(NAME mpcb.compose_rejects_unknown COMMAND mpcb compose KBM LK Teleport)
+set_tests_properties(mpcb.compose_rejects_unknown PROPERTIES PASS_REGULAR_EXPRESSION
+  "mpcb: .*unknown primitive 'Teleport'; the pool has: ACC, Avoid, CS, CV, DBM, KBM, LC, LK, PED, PV, Stop")
+add_test(NAME mpcb.compose_rejects_acc_without_lead COMMAND mpcb compose KBM LK ACC)
+set_tests_properties(mpcb.compose_rejects_acc_without_lead PROPERTIES PASS_REGULAR_EXPRESSION
+  "mpcb: .*'ACC'.*reads block 'pv/0', which no primitive")

@@ -14,7 +14,7 @@ int exit_code() { return g_exit_code; }
 int main(int argc, char** argv) {
   CLI::App app{"mpcb: compose nonlinear MPC problems from primitives and solve them in real time"};
   app.require_subcommand(1);
-  // compose: registered once the primitives land
+  mpcb::apps::add_compose_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
-add_library(mpcb_builder primitive_set.cpp primitive_pool.cpp aggregator.cpp composer.cpp)
+add_library(mpcb_builder primitive_set.cpp primitive_pool.cpp aggregator.cpp composer.cpp
+                         driving_pool.cpp)
 target_include_directories(mpcb_builder PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_builder PUBLIC mpcb_ocp)
+target_link_libraries(mpcb_builder PUBLIC mpcb_ocp mpcb_primitives)
 
 add_executable(builder_tests test/aggregator_test.cpp test/composer_test.cpp)
 target_link_libraries(builder_tests PRIVATE mpcb_builder GTest::gtest_main)
