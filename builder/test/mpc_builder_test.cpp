@@ -1,0 +1,128 @@
+// The MPC Builder with the solver, driving its own prediction model: each cycle the next state is
+// row 1 of the predicted trajectory (one Euler step of the composed model under u_0), so these
+// checks test the composed problems and the solver, not a plant mismatch.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "builder/mpc_builder.hpp"
+
+namespace mpcb::builder {
+namespace {
+
+namespace ego = primitives::ego;
+
+/// Moves the observation one control period along the builder's own prediction.
+void advance(const MpcBuilder& b, Observation& o, double period) {
+  const auto z = b.trajectory();
+  const int nz = b.stage_size();
+  const double dt = b.problem()->horizon().dt;
+  // Rows are Δτ apart; the period is a whole number of rows here (10 ms = 1 row).
+  const int row = static_cast<int>(std::lround(period / dt));
+  const double* x = z.data() + static_cast<std::ptrdiff_t>(row) * nz;
+  o.ego.s = x[ego::kX];
+  o.ego.d = x[ego::kY];
+  o.ego.heading = x[ego::kTheta];
+  o.ego.v = x[ego::kV];
+  o.ego.a = x[ego::kA];
+  o.ego.delta = x[ego::kDelta];
+  o.ego.vy = x[ego::kVy];
+  o.ego.yaw_rate = x[ego::kR];
+  for (AgentObservation& a : o.agents) {
+    a.s += a.vs * period;
+    a.d += a.vd * period;
+  }
+  o.time += period;
+}
+
+AgentObservation car(int id, double s, double d, double v) {
+  AgentObservation a;
+  a.id = id;
+  a.s = s;
+  a.d = d;
+  a.vs = v;
+  return a;
+}
+
+TEST(MpcBuilder, LaneChangeBesideAParallelVehicleMergesWithoutViolatingTheSafetyDistance) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  Observation o;
+  o.ego.v = 20.0;
+  o.d_min = -1.75;
+  o.d_max = 5.25;
+  o.agents = {car(7, 1.0, 3.5, 20.0)};  // right beside the ego in the target lane, same speed
+  TaskCommand t;
+  t.lateral = LateralTask::kLaneChange;
+  t.d_ref = 3.5;
+  t.v_ref = 20.0;
+  double worst = 1e9;
+  for (int k = 0; k < 1200; ++k) {
+    const StepResult& r = b.step(o, t);
+    ASSERT_EQ(r.status, solver::Status::kOk) << "cycle " << k;
+    advance(b, o, 0.01);
+    // Overlap of the footprints is what must never happen; check the true rectangles' gap.
+    const double ds = std::abs(o.ego.s - o.agents[0].s), dd = std::abs(o.ego.d - o.agents[0].d);
+    EXPECT_FALSE(ds < 4.5 && dd < 1.8) << "footprints overlap at cycle " << k;
+    worst = std::min(worst, ds > 4.5 ? 1e9 : dd - 1.8);
+  }
+  EXPECT_NEAR(o.ego.d, 3.5, 0.2);  // merged into the target lane
+  EXPECT_GT(std::abs(o.ego.s - o.agents[0].s), 4.5);  // ahead of or behind the other car
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(MpcBuilder, StopPrimitiveStopsAtTheLine) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  Observation o;
+  o.ego.v = 5.0;
+  TaskCommand t;
+  t.longitudinal = LongitudinalTask::kStop;
+  t.s_stop = 25.0;
+  for (int k = 0; k < 1500; ++k) {
+    ASSERT_EQ(b.step(o, t).status, solver::Status::kOk) << "cycle " << k;
+    advance(b, o, 0.01);
+  }
+  const double front = o.ego.s + 2.1;
+  EXPECT_LT(std::abs(o.ego.v), 0.05);
+  EXPECT_LE(front, t.s_stop);
+  EXPECT_NEAR(front, t.s_stop, 0.3);
+}
+
+TEST(MpcBuilder, SwitchingKbmAndDbmKeepsTheResidualBounded) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  Observation o;
+  o.ego.v = 4.0;
+  TaskCommand t;
+  t.v_ref = 7.0;
+  std::vector<std::string> models;
+  double worst = 0.0;
+  for (int k = 0; k < 800; ++k) {
+    if (k == 400) t.v_ref = 3.0;  // and back down through the threshold
+    const StepResult& r = b.step(o, t);
+    ASSERT_EQ(r.status, solver::Status::kOk) << "cycle " << k;
+    if (models.empty() || models.back() != r.set_summary) models.push_back(r.set_summary);
+    if (k > 20) worst = std::max(worst, r.residual);
+    advance(b, o, 0.01);
+  }
+  EXPECT_EQ(models, (std::vector<std::string>{"{KBM, LK, CS}", "{DBM, LK, CS}", "{KBM, LK, CS}"}));
+  EXPECT_LT(worst, 1.0);
+}
+
+TEST(MpcBuilder, BadObservationsAndTasksAreErrors) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  Observation o;
+  o.ego.v = 5.0;
+  TaskCommand t;
+  t.v_ref = 5.0;
+  o.ego.d = std::nan("");
+  EXPECT_THROW(b.step(o, t), std::invalid_argument);
+  o.ego.d = 0.0;
+  t.longitudinal = LongitudinalTask::kAdaptiveCruise;
+  t.lead_id = 3;
+  EXPECT_THROW(b.step(o, t), std::invalid_argument);
+  t = TaskCommand{};
+  t.v_ref = 5.0;
+  EXPECT_EQ(b.step(o, t).status, solver::Status::kOk);
+}
+
+}  // namespace
+}  // namespace mpcb::builder
