@@ -1,1 +1,23 @@
-# (filled as the part is built)
+# The simulator core: roads, plant, agents, scenarios, behaviour, end conditions, drive runner.
+add_library(mpcb_sim
+  geometry.cpp
+  collision.cpp
+  lanelet.cpp
+  reference_path.cpp
+  frenet.cpp
+  drivable_area.cpp
+  plant.cpp
+  agents.cpp
+  scenario.cpp
+  scenario_parser.cpp
+)
+target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(sim_tests
+  test/collision_test.cpp
+  test/reference_path_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(sim_tests)
