@@ -10,6 +10,13 @@ add_library(mpcb_sim
   agents.cpp
   scenario.cpp
   scenario_parser.cpp
+  scenario_road.cpp
+  spawner.cpp
+  behaviour.cpp
+  observation_builder.cpp
+  success.cpp
+  drive_log.cpp
+  drive_runner.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)

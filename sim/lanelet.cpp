@@ -1,6 +1,7 @@
 #include "sim/lanelet.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace mpcb::sim {
@@ -87,6 +88,33 @@ Polyline LaneletMap::chain_centre_line(const std::vector<int>& ids) const {
     out.insert(out.end(), first, c.end());
   }
   return out;
+}
+
+namespace {
+double distance_to_polyline(const Vec2& p, const Polyline& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < line.size(); ++i) best = std::min(best, distance_to_segment(p, line[i - 1], line[i]));
+  return best;
+}
+}  // namespace
+
+std::pair<double, double> LaneletMap::lateral_extent(int id, const Vec2& p) const {
+  // Walk outwards. `forward` says whether the current lanelet runs in the direction of `id`;
+  // in a reversed lanelet, "our left" is its right.
+  auto outer = [&](bool to_left) {
+    const Lanelet* cur = &get(id);
+    bool forward = true;
+    for (std::size_t guard = 0; guard < lanelets_.size(); ++guard) {
+      const bool use_left = (to_left == forward);
+      const auto& next = use_left ? cur->left_neighbour : cur->right_neighbour;
+      if (!next) break;
+      forward = next->same_direction ? forward : !forward;
+      cur = &get(next->id);
+    }
+    const bool use_left = (to_left == forward);
+    return distance_to_polyline(p, use_left ? cur->left : cur->right);
+  };
+  return {outer(true), outer(false)};
 }
 
 }  // namespace mpcb::sim

@@ -55,6 +55,12 @@ class LaneletMap {
   /// without repeating shared vertices. Throws if the chain is not linked.
   Polyline chain_centre_line(const std::vector<int>& ids) const;
 
+  /// Distances from `p` to the outer boundaries of the road lanelet `id` is part of: the left
+  /// (right) boundary of the farthest lanelet reached through left (right) neighbour links,
+  /// crossing to lanes of the opposite direction too (the road surface, not only the lane).
+  /// Returns {left distance, right distance}.
+  std::pair<double, double> lateral_extent(int id, const Vec2& p) const;
+
  private:
   std::vector<Lanelet> lanelets_;
   std::vector<std::pair<std::string, Polygon>> areas_;

@@ -64,8 +64,12 @@ ReferencePath ReferencePath::fit(const Polyline& pts, double tolerance) {
                                   " and " + std::to_string(i) + " coincide");
     }
   }
-  // Initial heading: tangent at pts[0] of the circle through the first three points.
+  // Initial heading: the chord pts[0] → pts[1], unless the first three points lie on a circle
+  // that a fourth point confirms (or there are only three): then that circle's tangent.
   double yaw = std::atan2((pts[1] - pts[0]).y(), (pts[1] - pts[0]).x());
+  auto on_circle = [&](const Vec2& centre_rel, const Vec2& q) {
+    return std::abs((q - pts[0] - centre_rel).norm() - centre_rel.norm()) <= tolerance;
+  };
   if (pts.size() >= 3) {
     const Vec2 a = pts[1] - pts[0], b = pts[2] - pts[0];
     const double den = 2.0 * cross(a, b);
@@ -74,7 +78,7 @@ ReferencePath ReferencePath::fit(const Polyline& pts, double tolerance) {
                    (a.x() * b.squaredNorm() - b.x() * a.squaredNorm()) / den);  // centre − pts[0]
       Vec2 t(c.y(), -c.x());  // perpendicular to the radius
       if (t.dot(a) < 0) t = -t;
-      yaw = std::atan2(t.y(), t.x());
+      if (pts.size() == 3 || on_circle(c, pts[3])) yaw = std::atan2(t.y(), t.x());
     }
   }
   // The arc from pts[i] with heading `yaw` through pts[j].

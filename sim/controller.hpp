@@ -1,0 +1,48 @@
+#pragma once
+/// The controller the drive runner closes the loop with: every control period it receives the
+/// observation and the task command and returns the input (δ̇, ȧ) — the MPC Builder, or a simple
+/// controller in tests. The runner applies δ_cmd = δ_observed + δ̇·T and a_cmd = a_observed + ȧ·T.
+
+#include <string>
+#include <vector>
+
+#include "builder/observation.hpp"
+#include "builder/task_command.hpp"
+
+namespace mpcb::sim {
+
+/// kFailed ends the drive with "solver_failure"; kNotConverged is only logged.
+enum class ControlStatus { kOk, kNotConverged, kFailed };
+const char* to_string(ControlStatus status);
+
+/// A predicted trajectory of one state block (the ego's or an agent's), in the Frenet frame of
+/// the observation's reference path, one point per prediction step.
+struct PredictedTrajectory {
+  std::string name;  ///< the block, e.g. "ego", "pv/7"
+  std::vector<double> s, d;
+};
+
+struct ControlOutput {
+  double ddelta = 0.0;  ///< δ̇ [rad/s]
+  double da = 0.0;      ///< ȧ [m/s³]
+  ControlStatus status = ControlStatus::kOk;
+  std::string message;  ///< why, when not kOk
+  double build_time = 0.0;  ///< [s] select + compose
+  double solve_time = 0.0;  ///< [s]
+  std::vector<PredictedTrajectory> predictions;  ///< optional
+  double prediction_dt = 0.0;                    ///< [s] between prediction points
+  std::string primitive_set;                     ///< e.g. "{DBM, LC, CS, PV×3}"
+  int state_dimension = 0;
+  double residual = 0.0;  ///< optimality residual ‖F‖ of the solver
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Called at the start of every drive (forget warm starts and caches of the last drive).
+  virtual void reset() {}
+  virtual ControlOutput step(const builder::Observation& observation,
+                             const builder::TaskCommand& task) = 0;
+};
+
+}  // namespace mpcb::sim

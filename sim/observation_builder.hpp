@@ -1,0 +1,20 @@
+#pragma once
+/// The observation the MPC Builder receives each cycle (builder/observation.hpp), built from the
+/// world with perfect states:
+///  - ego: Frenet pose of its centre of gravity on the ego's reference path; v, v_y, r, a, δ
+///    straight from the plant;
+///  - agents: every agent whose centre is within observation_radius of the ego's centre, nearest
+///    first (ties by id), as Frenet position of the centre, Frenet velocity (ṡ, ḋ; see
+///    sim/frenet.hpp), heading relative to the path and footprint;
+///  - curvature: the reference path's piecewise-constant κ(s) (exact: lines and arcs);
+///  - d_min, d_max: the road surface's lateral bounds around the path at the ego's s.
+
+#include "builder/observation.hpp"
+#include "sim/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace mpcb::sim {
+
+builder::Observation observe(const Scenario& scenario, const World& world);
+
+}  // namespace mpcb::sim
