@@ -24,6 +24,13 @@ target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nloh
 add_executable(sim_tests
   test/collision_test.cpp
   test/reference_path_test.cpp
+  test/plant_test.cpp
+  test/scenario_parser_test.cpp
+  test/scenario_road_test.cpp
+  test/spawner_test.cpp
+  test/behaviour_test.cpp
+  test/success_test.cpp
+  test/drive_runner_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -49,9 +49,9 @@ Plant::Vector Plant::derivative(const Vector& x, double delta_rate, double jerk)
 
   // Kinematic single track with relaxation of v_y, r onto their kinematic values.
   const double tan_d = std::tan(delta), cos_d = std::cos(delta);
-  const double steer_term = a * tan_d + v * delta_rate / (cos_d * cos_d);
+  const double dv_kin = (v <= 0.0 && a < 0.0) ? 0.0 : a;  // no reversing
+  const double steer_term = dv_kin * tan_d + v * delta_rate / (cos_d * cos_d);
   const double vy_kin = v * p.lr * tan_d / L, r_kin = v * tan_d / L;
-  const double dv_kin = a;
   const double dvy_kin = p.lr / L * steer_term + (vy_kin - vy) / p.relax_time;
   const double dr_kin = steer_term / L + (r_kin - r) / p.relax_time;
 

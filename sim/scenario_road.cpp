@@ -74,7 +74,7 @@ void intersection(ScenarioRoad& road, const TiSettings& ti) {
     add(Vec2(-0.5 * w, -h), 0.5 * pi);
     const Vec2 tangent_in(-0.5 * w, 0.5 * w - r);
     if (tangent_in.y() + h > 1e-9) add(tangent_in, 0.5 * pi);
-    const int arc_points = 31;  // every 3°
+    const int arc_points = 61;  // every 1.5°
     for (int i = 1; i < arc_points; ++i) {
       const double phi = pi - 0.5 * pi * i / (arc_points - 1);  // angle about the centre
       add(centre + r * Vec2(std::cos(phi), std::sin(phi)), phi - 0.5 * pi);

@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include "sim/scenario_parser.hpp"
+
+namespace mpcb::sim {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "t.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+void expect_same(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_TRUE(a.simulation == b.simulation);
+  EXPECT_TRUE(a.ego_vehicle == b.ego_vehicle);
+  EXPECT_TRUE(a.agents == b.agents);
+  EXPECT_TRUE(a.spawn == b.spawn);
+  EXPECT_TRUE(a.settings == b.settings);
+}
+
+TEST(ScenarioParser, ShippedFilesHoldExactlyTheDefaults) {
+  for (ScenarioKind kind : {ScenarioKind::kAL, ScenarioKind::kOA, ScenarioKind::kTI, ScenarioKind::kSD}) {
+    SCOPED_TRACE(to_string(kind));
+    const Scenario s = load_scenario(std::string(MPCB_SCENARIO_DIR) + "/" + to_string(kind) + ".yaml");
+    expect_same(s, default_scenario(kind));
+  }
+}
+
+TEST(ScenarioParser, MinimalFileGivesTheDefaultsAndKeysOverrideThem) {
+  expect_same(parse_scenario("scenario: TI\n"), default_scenario(ScenarioKind::kTI));
+  const Scenario s = parse_scenario("scenario: AL\nname: AL-fast\nlead:\n  speed: [20, 21]\n");
+  EXPECT_EQ(s.name, "AL-fast");
+  EXPECT_EQ(s.al().lead_speed, (Range{20.0, 21.0}));
+  EXPECT_EQ(s.al().lead_gap, (Range{25.0, 40.0}));
+}
+
+TEST(ScenarioParser, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = error_of("scenario: AL\nroad:\n  lanes: 2\n  lane_widht: 3.5\n");
+  EXPECT_NE(e.find("t.yaml:4:3: road.lane_widht: unknown key"), std::string::npos) << e;
+  const std::string top = error_of("scenario: SD\nroads: {}\n");
+  EXPECT_NE(top.find("t.yaml:2:1: roads: unknown key"), std::string::npos) << top;
+}
+
+TEST(ScenarioParser, WrongTypesAreNamed) {
+  const std::string e = error_of("scenario: AL\nroad:\n  lanes: two\n");
+  EXPECT_NE(e.find("t.yaml:3:10: road.lanes: expected an integer, got 'two'"), std::string::npos) << e;
+  const std::string f = error_of("scenario: OA\nego:\n  speed: [1, 2]\n");
+  EXPECT_NE(f.find("t.yaml:3:10: ego.speed: expected a number"), std::string::npos) << f;
+  const std::string g = error_of("scenario: OA\nparallel_traffic:\n  count: [2.5, 3]\n");
+  EXPECT_NE(g.find("parallel_traffic.count[0]: expected an integer"), std::string::npos) << g;
+  const std::string h = error_of("scenario: SD\nroad: 5\n");
+  EXPECT_NE(h.find("t.yaml:2:7: road: expected a mapping"), std::string::npos) << h;
+}
+
+TEST(ScenarioParser, OutOfRangeValuesAreNamed) {
+  const std::string a = error_of("scenario: OA\nobstacles:\n  extra_probability: 1.5\n");
+  EXPECT_NE(a.find("t.yaml:3:22: obstacles.extra_probability: value 1.5 is out of range [0, 1]"),
+            std::string::npos) << a;
+  const std::string b = error_of("scenario: AL\nlead:\n  gap: [40, 25]\n");
+  EXPECT_NE(b.find("lead.gap: min 40 is greater than max 25"), std::string::npos) << b;
+  const std::string c = error_of("scenario: AL\nego:\n  lane: 2\n");
+  EXPECT_NE(c.find("ego.lane: the road has only 2 lanes"), std::string::npos) << c;
+  const std::string d = error_of("scenario: TI\nroad:\n  turn_radius: 6.0\n");
+  EXPECT_NE(d.find("road.turn_radius: must lie in"), std::string::npos) << d;
+  const std::string e = error_of("scenario: SD\nsimulation:\n  plant_step: 0.003\n");
+  EXPECT_NE(e.find("simulation.plant_step: must divide control_period"), std::string::npos) << e;
+  const std::string f = error_of("scenario: SD\nego:\n  speed: .nan\n");
+  EXPECT_NE(f.find("ego.speed: expected a finite number"), std::string::npos) << f;
+}
+
+TEST(ScenarioParser, ScenarioKindIsRequiredAndChecked) {
+  EXPECT_NE(error_of("name: x\n").find("t.yaml: scenario: missing"), std::string::npos);
+  EXPECT_NE(error_of("scenario: XY\n").find("t.yaml:1:11: scenario: unknown scenario 'XY'"),
+            std::string::npos)
+      << error_of("scenario: XY\n");
+  EXPECT_NE(error_of("scenario: AL\nroad: [1\n").find("t.yaml:"), std::string::npos);
+  EXPECT_THROW(load_scenario("/nonexistent/x.yaml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace mpcb::sim
