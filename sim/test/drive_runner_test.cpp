@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "sim/drive_runner.hpp"
@@ -150,6 +152,22 @@ TEST(DriveRunner, SameSeedSameDriveAndLogFormat) {
   EXPECT_FALSE(ja["road"].empty());
   const DriveResult rc = run_drive(sc, 12, a);
   EXPECT_NE(to_json(rc.log).dump(), ja.dump());
+}
+
+TEST(DriveLog, WritesJsonThatReadsBack) {
+  Scenario sc = without_agents(ScenarioKind::kSD);
+  std::get<SdSettings>(sc.settings).time_limit = 0.5;
+  SimpleController ctl(sc.ego_vehicle);
+  const DriveResult r = run_drive(sc, 5, ctl);
+  const auto path = std::filesystem::temp_directory_path() / "mpcb_sim_drive_log_test.json";
+  write_json(r.log, path.string());
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::filesystem::remove(path);
+  EXPECT_EQ(j["cycles"].size(), 50u);
+  EXPECT_EQ(j["result"]["reason"], "timeout");
+  EXPECT_DOUBLE_EQ(j["cycles"][0]["ego"][3].get<double>(), 5.0);
+  EXPECT_THROW(write_json(r.log, "/nonexistent/dir/x.json"), std::runtime_error);
 }
 
 }  // namespace
