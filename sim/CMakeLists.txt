@@ -1,7 +1,41 @@
-add_library(mpcb_sim_summary timing_histogram.cpp scenario_summary.cpp)
-target_include_directories(mpcb_sim_summary PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_sim_summary PUBLIC nlohmann_json::nlohmann_json)
+# The simulator: roads, plant, agents, scenarios, behaviour, end conditions, drive runner, and the
+# statistics of a run.
+add_library(mpcb_sim
+  geometry.cpp
+  collision.cpp
+  lanelet.cpp
+  reference_path.cpp
+  frenet.cpp
+  drivable_area.cpp
+  plant.cpp
+  agents.cpp
+  scenario.cpp
+  scenario_parser.cpp
+  scenario_road.cpp
+  spawner.cpp
+  behaviour.cpp
+  observation_builder.cpp
+  success.cpp
+  drive_log.cpp
+  drive_runner.cpp
+  timing_histogram.cpp
+  scenario_summary.cpp
+)
+target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 
-add_executable(sim_summary_tests test/scenario_summary_test.cpp)
-target_link_libraries(sim_summary_tests PRIVATE mpcb_sim_summary GTest::gtest_main)
-gtest_discover_tests(sim_summary_tests)
+add_executable(sim_tests
+  test/collision_test.cpp
+  test/reference_path_test.cpp
+  test/plant_test.cpp
+  test/scenario_parser_test.cpp
+  test/scenario_road_test.cpp
+  test/spawner_test.cpp
+  test/behaviour_test.cpp
+  test/success_test.cpp
+  test/drive_runner_test.cpp
+  test/scenario_summary_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(sim_tests)
