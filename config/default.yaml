@@ -17,8 +17,8 @@ vehicle:
   wheelbase: 2.7        # L [m]; must equal l_f + l_r
   l_f: 1.2              # centre of gravity to front axle [m]
   l_r: 1.5              # centre of gravity to rear axle [m]
-  front_overhang: 0.9   # front axle to front bumper [m]
-  rear_overhang: 0.9    # rear axle to rear bumper [m]; l_f + l_r + overhangs must equal length
+  front_overhang: 1.05  # front axle to front bumper [m]; with these overhangs the CG is the centre of the footprint
+  rear_overhang: 0.75   # rear axle to rear bumper [m]; l_f + l_r + overhangs must equal length
   mass: 1500.0          # m [kg] (DBM)
   yaw_inertia: 2250.0   # I_z [kg m²] (DBM)
   cornering_stiffness_front: 80000.0  # C_f [N/rad] (DBM, linear tyres)

@@ -19,7 +19,7 @@ namespace mpcb::primitives {
 struct VehicleConfig {
   double length = 4.5, width = 1.8;
   double wheelbase = 2.7, l_f = 1.2, l_r = 1.5;       ///< l_f + l_r = wheelbase
-  double front_overhang = 0.9, rear_overhang = 0.9;   ///< axle to bumper
+  double front_overhang = 1.05, rear_overhang = 0.75;  ///< axle to bumper: the CG is the footprint centre
   double mass = 1500.0, yaw_inertia = 2250.0;
   double cornering_stiffness_front = 80000.0, cornering_stiffness_rear = 80000.0;
   /// Centre of gravity to front / rear bumper.

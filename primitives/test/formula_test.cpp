@@ -204,13 +204,13 @@ TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
   randomize(s, r, "ACC", {"q_gap", "q_a", "q_jerk"});
   s.set_param("ACC.d_safe", 6.0);
   s.set_param("ACC.lead_length", 5.0);
-  // Bumper gap: x_pv − x − (CG to front bumper, 2.1 m) − lead_length / 2.
+  // Bumper gap: x_pv − x − (CG to front bumper, 2.25 m) − lead_length / 2.
   for (int k = 0; k < 5; ++k) {
     r.ego(s);
     const double x = s.ego(ego::kX), a = s.ego(ego::kA);
     const double x_pv = x + r.in(5.0, 50.0);
     s.at("pv/3.x") = x_pv;
-    const double gap = x_pv - x - 2.1 - 2.5;
+    const double gap = x_pv - x - 2.25 - 2.5;
     EXPECT_NEAR(s.cost("ACC"),
                 s.param("ACC.q_gap") * sq(gap - 25.0) + s.param("ACC.q_a") * sq(a) +
                     s.param("ACC.q_jerk") * sq(s.u(input::kDa)),
@@ -237,7 +237,7 @@ TEST(TableI, StopAimsBeforeTheLineAndNeverPassesIt) {
     r.ego(s);
     s.ego(ego::kX) = r.in(100.0, 135.0);
     const double x = s.ego(ego::kX), v = s.ego(ego::kV), a = s.ego(ego::kA);
-    const double front = x + 2.1;
+    const double front = x + 2.25;
     const double state = s.param("Stop.q_x") * sq(front - (130.0 - 0.6)) +
                          s.param("Stop.q_v") * sq(v) + s.param("Stop.q_a") * sq(a);
     EXPECT_NEAR(s.cost("Stop"), state + s.param("Stop.q_jerk") * sq(s.u(input::kDa)), kTol);

@@ -48,7 +48,7 @@ TEST(SafetyDistance, CarAheadInTheSameLaneIsKeptClear) {
   // Overlapping footprints violate the most.
   EXPECT_GT(worst_pv_row(cfg, 52.0, 0.0), worst_pv_row(cfg, 54.5, 0.0));
   // A comfortable gap (10 m bumper to bumper) does not.
-  EXPECT_LT(worst_pv_row(cfg, 50.0 + 2.1 + 10.0 + 2.25, 0.0), 0.0);
+  EXPECT_LT(worst_pv_row(cfg, 50.0 + 2.25 + 10.0 + 2.25, 0.0), 0.0);
 }
 
 TEST(SafetyDistance, OneCirclePerVehicleCannotDoBoth) {
@@ -73,9 +73,9 @@ TEST(SafetyDistance, CrossingVehicleAcrossThePath) {
     return *std::max_element(g.begin(), g.end());
   };
   // Its side 1 m ahead of the ego's front bumper, straddling the path: violated.
-  EXPECT_GT(worst(50.0 + 2.1 + 1.0 + 0.9, 0.0), 0.0);
+  EXPECT_GT(worst(50.0 + 2.25 + 1.0 + 0.9, 0.0), 0.0);
   // Still 5 m short of the path (its front circle at y = 5 m): not violated.
-  EXPECT_LT(worst(50.0 + 2.1 + 1.0 + 0.9, 6.5), 0.0);
+  EXPECT_LT(worst(50.0 + 2.25 + 1.0 + 0.9, 6.5), 0.0);
   // Heading matters: centred 3 m beside the path, along it the car is clear, across it its front
   // reaches towards the path and is not.
   s.set_param("CV(1).heading", 0.0);
@@ -94,10 +94,10 @@ TEST(SafetyDistance, PedestrianCircleAgainstEgoCircles) {
     const Vec g = s.g("PED(1)");
     return *std::max_element(g.begin(), g.end());
   };
-  EXPECT_GT(worst(50.0 + 2.1 + 1.0, 0.0), 0.0);  // 1 m in front of the bumper
+  EXPECT_GT(worst(50.0 + 2.25 + 1.0, 0.0), 0.0);  // 1 m in front of the bumper
   EXPECT_GT(worst(50.0, 1.8), 0.0);              // 0.9 m beside the ego's side
   EXPECT_LT(worst(50.0, 3.5), 0.0);              // on the far side of the next lane
-  EXPECT_LT(worst(50.0 + 2.1 + 3.0, 0.0), 0.0);  // 3 m ahead of the bumper
+  EXPECT_LT(worst(50.0 + 2.25 + 3.0, 0.0), 0.0);  // 3 m ahead of the bumper
 }
 
 TEST(SafetyDistance, AvoidObstacleInLaneButNotInTheNextLane) {
@@ -110,7 +110,7 @@ TEST(SafetyDistance, AvoidObstacleInLaneButNotInTheNextLane) {
     const Vec g = s.g("Avoid");
     return *std::max_element(g.begin() + 4, g.end());
   };
-  EXPECT_GT(worst(50.0 + 2.1 + 0.75 + 0.5, 0.5), 0.0);  // just ahead, in the lane (offset 0.5 m)
+  EXPECT_GT(worst(50.0 + 2.25 + 0.75 + 0.5, 0.5), 0.0);  // just ahead, in the lane (offset 0.5 m)
   EXPECT_LT(worst(50.0, 3.5), 0.0);                     // beside, in the next lane
   EXPECT_LT(worst(50.0, 3.0), 0.0);                     // next lane, offset 0.5 m towards the ego
 }

@@ -75,10 +75,10 @@ inline void set_driving_state(Stage& s, double x = 20.0) {
 
 inline double sq(double x) { return x * x; }
 
-/// Ego covering circles from the default vehicle (4.5 × 1.8 m, CG 2.1 m behind the front bumper,
+/// Ego covering circles from the default vehicle (4.5 × 1.8 m, CG 2.25 m behind the front bumper,
 /// 3 circles), computed here independently of the library.
 struct DefaultEgoCircles {
-  double offsets[3] = {-0.15 - 1.5, -0.15, -0.15 + 1.5};
+  double offsets[3] = {-1.5, 0.0, 1.5};
   double radius = std::sqrt(sq(0.75) + sq(0.9));
 };
 
