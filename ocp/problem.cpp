@@ -304,6 +304,33 @@ void Problem::dynamics_vjp(const double* z, const double* lambda, double* grad,
   }
 }
 
+int Problem::dynamics_packed_size(Blocks which) const {
+  int n = 0;
+  for (const Resolved& r : dynamics_) {
+    if (selected(r, which)) n += r.num_outputs * r.num_args;
+  }
+  return n;
+}
+
+void Problem::dynamics_linearize(const double* z, double* f, double* packed, Blocks which) const {
+  double a[kMaxTermArgs];
+  for (const Resolved& r : dynamics_) {
+    if (!selected(r, which)) continue;
+    gather(r, z, a);
+    r.function->jacobian(a, parameters_.data() + r.param_offset, f + r.out_offset, packed);
+    packed += r.num_outputs * r.num_args;
+  }
+}
+
+void Problem::dynamics_packed_vjp(const double* packed, const double* lambda, double* grad,
+                                  Blocks which) const {
+  for (const Resolved& r : dynamics_) {
+    if (!selected(r, which)) continue;
+    add_vjp(r.num_outputs, r.num_args, packed, lambda + r.out_offset, args_of(r), grad);
+    packed += r.num_outputs * r.num_args;
+  }
+}
+
 namespace {
 template <class Terms, class Gather>
 void dense_jacobian(const Terms& terms, int rows, int nz, const double* params, const int* arg_index,

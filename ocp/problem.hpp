@@ -107,6 +107,18 @@ class Problem {
   /// jac (nx × nz, row-major) = ∂f/∂z; entries not touched by any term are set to zero.
   void dynamics_jacobian(const double* z, double* jac) const;
 
+  /// Linearise once, transpose later (for adjoint sweeps): the number of doubles that the
+  /// term-local Jacobians of the chosen blocks' dynamics take, Σ_terms (outputs × arguments).
+  int dynamics_packed_size(Blocks which = Blocks::kAll) const;
+  /// f(x, u) for the chosen blocks, as dynamics(), and their term-local Jacobians written to
+  /// `packed` (dynamics_packed_size(which) doubles, term order).
+  void dynamics_linearize(const double* z, double* f, double* packed,
+                          Blocks which = Blocks::kAll) const;
+  /// grad += (∂f/∂z)ᵀ λ from a `packed` linearisation made with the same `which`; evaluates no
+  /// term. Equals dynamics_vjp() at the linearisation point.
+  void dynamics_packed_vjp(const double* packed, const double* lambda, double* grad,
+                           Blocks which = Blocks::kAll) const;
+
   double stage_cost(const double* z) const;
   void stage_cost_gradient(const double* z, double* grad) const;
   /// φ(x_N) and its gradient; x has nx entries.

@@ -50,6 +50,8 @@ TEST(Allocation, EvaluationAllocatesNothing) {
     prob.dynamics(z.data(), f.data());
     prob.dynamics(z.data(), f.data(), Blocks::kControlled);
     prob.dynamics_vjp(z.data(), lambda.data(), grad.data());
+    prob.dynamics_linearize(z.data(), f.data(), jf.data(), Blocks::kControlled);
+    prob.dynamics_packed_vjp(jf.data(), lambda.data(), grad.data(), Blocks::kControlled);
     prob.dynamics_jacobian(z.data(), jf.data());
     (void)prob.stage_cost(z.data());
     prob.stage_cost_gradient(z.data(), grad.data());

@@ -99,6 +99,18 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
     prob.dynamics_vjp(z.data(), lambda.data(), split.data(), Blocks::kControlled);
     prob.dynamics_vjp(z.data(), lambda.data(), split.data(), Blocks::kUncontrolled);
     expect_close(split, vjp, "controlled + uncontrolled");
+    // A packed linearisation reproduces f and the product without evaluating terms again.
+    for (Blocks which : {Blocks::kAll, Blocks::kControlled, Blocks::kUncontrolled}) {
+      Vec packed(static_cast<std::size_t>(prob.dynamics_packed_size(which)));
+      Vec f_lin(static_cast<std::size_t>(nx), 0.0), f_ref(static_cast<std::size_t>(nx), 0.0);
+      prob.dynamics_linearize(z.data(), f_lin.data(), packed.data(), which);
+      prob.dynamics(z.data(), f_ref.data(), which);
+      expect_close(f_lin, f_ref, "linearised f");
+      Vec packed_vjp(static_cast<std::size_t>(nz), 0.0), direct(static_cast<std::size_t>(nz), 0.0);
+      prob.dynamics_packed_vjp(packed.data(), lambda.data(), packed_vjp.data(), which);
+      prob.dynamics_vjp(z.data(), lambda.data(), direct.data(), which);
+      expect_close(packed_vjp, direct, "packed f_z' lambda");
+    }
 
     // costs
     Vec gl(static_cast<std::size_t>(nz), 0.0);
