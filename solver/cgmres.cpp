@@ -1,0 +1,409 @@
+#include "solver/cgmres.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace mpcb::solver {
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kFailed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double micros_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+/// std::vector::resize never gives capacity back: once the largest shape was seen, resizing
+/// to any shape seen before allocates nothing.
+template <class T>
+void size_to(std::vector<T>& v, std::size_t n) {
+  v.resize(n);
+}
+
+std::size_t hash_name(const std::string& s) { return std::hash<std::string_view>{}(s); }
+
+void check_equalities_read_inputs(const ocp::Problem& p) {
+  for (int r = 0; r < p.nh(); ++r) {
+    const auto args = p.equality_row_args(r);
+    if (std::none_of(args.begin(), args.end(), [&](int i) { return i >= p.nx(); })) {
+      throw std::invalid_argument(
+          "[mpcb::solver::CGMRES] equality '" + p.equality_labels()[static_cast<std::size_t>(r)] +
+          "' of " + p.primitive().describe() +
+          " reads no input; single-shooting C/GMRES needs equalities that an input can satisfy");
+    }
+  }
+}
+
+}  // namespace
+
+CGMRES::CGMRES(const ocp::Problem& problem, const Settings& settings)
+    : settings_(settings),
+      barrier_((settings.validate(), settings.barrier_weight), settings.barrier_relaxation) {
+  steps_ = settings_.steps;
+  adopt(problem);
+  u_.assign(static_cast<std::size_t>(n_), 0.0);
+  udot_.assign(static_cast<std::size_t>(n_), 0.0);
+  members_.swap(members_next_);
+}
+
+void CGMRES::adopt(const ocp::Problem& p) {
+  check_equalities_read_inputs(p);
+  problem_ = &p;
+  nx_ = p.nx();
+  nu_ = p.nu();
+  nz_ = p.nz();
+  nh_ = p.nh();
+  nw_ = nu_ + nh_;
+  n_ = steps_ * nw_;
+  packed_ = p.dynamics_packed_size(ocp::Blocks::kControlled);
+
+  controlled_.clear();
+  uncontrolled_.clear();
+  controlled_.reserve(static_cast<std::size_t>(nx_));
+  uncontrolled_.reserve(static_cast<std::size_t>(nx_));
+  for (const ocp::BlockLayout& b : p.blocks()) {
+    auto& list = b.controlled ? controlled_ : uncontrolled_;
+    for (int v = 0; v < b.size(); ++v) list.push_back(b.offset + v);
+  }
+
+  const auto n = static_cast<std::size_t>(n_);
+  const auto N = static_cast<std::size_t>(steps_);
+  // u_ and udot_ are sized by the constructor and remapped by switch_problem().
+  for (auto* v : {&u_prev_, &u_trial_, &f0_, &f1_, &f2_, &r0_, &d_}) size_to(*v, n);
+  for (auto& z : z_) size_to(z, (N + 1) * static_cast<std::size_t>(nz_));
+  size_to(lin_, N * static_cast<std::size_t>(packed_));
+  size_to(grad_, N * static_cast<std::size_t>(nz_));
+  for (auto* v : {&fbuf_, &lambda_, &tmp_, &x1_}) size_to(*v, static_cast<std::size_t>(nz_));
+  size_to(gbuf_, static_cast<std::size_t>(p.ng()));
+  gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
+
+  members_next_.clear();
+  members_next_.reserve(p.members().size());
+  for (const ocp::MemberLayout& m : p.members()) {
+    members_next_.push_back({hash_name(m.name), m.equality_offset, m.num_equalities});
+  }
+}
+
+void CGMRES::switch_problem(const ocp::Problem& problem) {
+  if (problem.nu() != nu_) {
+    throw std::invalid_argument("[mpcb::solver::CGMRES::switch_problem] " +
+                                problem.primitive().describe() + " has " +
+                                std::to_string(problem.nu()) + " inputs, the solver " +
+                                std::to_string(nu_));
+  }
+  // Keep the old unknowns, then take the new shape.
+  const int old_nw = nw_;
+  const auto old_n = static_cast<std::size_t>(n_);
+  size_to(old_u_, old_n);
+  size_to(old_udot_, old_n);
+  std::copy(u_.begin(), u_.begin() + n_, old_u_.begin());
+  std::copy(udot_.begin(), udot_.begin() + n_, old_udot_.begin());
+  adopt(problem);
+  size_to(u_, static_cast<std::size_t>(n_));
+  size_to(udot_, static_cast<std::size_t>(n_));
+
+  // Stage by stage: inputs carried over, multipliers by member (name and row count).
+  for (int k = 0; k < steps_; ++k) {
+    const double* ou = old_u_.data() + static_cast<std::ptrdiff_t>(k) * old_nw;
+    const double* od = old_udot_.data() + static_cast<std::ptrdiff_t>(k) * old_nw;
+    double* w = u_.data() + static_cast<std::ptrdiff_t>(k) * nw_;
+    double* wd = udot_.data() + static_cast<std::ptrdiff_t>(k) * nw_;
+    std::copy(ou, ou + nu_, w);
+    std::copy(od, od + nu_, wd);
+    std::fill(w + nu_, w + nw_, 0.0);
+    std::fill(wd + nu_, wd + nw_, 0.0);
+    for (const MemberRows& m : members_next_) {
+      if (m.count == 0) continue;
+      for (const MemberRows& o : members_) {
+        if (o.name_hash == m.name_hash && o.count == m.count) {
+          std::copy(ou + nu_ + o.offset, ou + nu_ + o.offset + o.count, w + nu_ + m.offset);
+          std::copy(od + nu_ + o.offset, od + nu_ + o.offset + o.count, wd + nu_ + m.offset);
+          break;
+        }
+      }
+    }
+  }
+  members_.swap(members_next_);
+  pending_newton_ = settings_.switch_newton_iterations;
+}
+
+double CGMRES::stage_dt(double t) const {
+  if (settings_.horizon_growth <= 0.0) return settings_.dt;
+  const double elapsed = t0_set_ ? std::max(0.0, t - t0_) : 0.0;
+  return settings_.dt * (1.0 - std::exp(-settings_.horizon_growth * elapsed));
+}
+
+void CGMRES::prepare_slot(int slot, const double* x0, double dtau) {
+  double* Z = z_[slot].data();
+  std::copy(x0, x0 + nx_, Z);
+  std::fill(Z + nx_, Z + nz_, 0.0);
+  if (uncontrolled_.empty()) return;
+  const ocp::Problem& p = *problem_;
+  double* f = fbuf_.data();
+  for (int k = 0; k < steps_; ++k) {
+    const double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
+    double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
+    p.dynamics(z, f, ocp::Blocks::kUncontrolled);
+    for (int i : uncontrolled_) next[i] = z[i] + dtau * f[i];
+  }
+}
+
+void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
+  const ocp::Problem& p = *problem_;
+  double* Z = z_[slot].data();
+  double* f = fbuf_.data();
+  // Forward sweep: states, linearisation of f, stage gradients, equality values.
+  for (int k = 0; k < steps_; ++k) {
+    double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
+    const double* w = U + static_cast<std::ptrdiff_t>(k) * nw_;
+    std::copy(w, w + nu_, z + nx_);
+    double* lin = lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_;
+    p.dynamics_linearize(z, f, lin, ocp::Blocks::kControlled);
+    double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
+    for (int i : controlled_) next[i] = z[i] + dtau * f[i];
+    double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+    std::fill(g, g + nz_, 0.0);
+    p.stage_cost_gradient(z, g);
+    if (p.ng() > 0) p.penalized_inequalities(z, barrier_, g);
+    if (nh_ > 0) {
+      p.equality_vjp(z, w + nu_, g);
+      p.equalities(z, F + static_cast<std::ptrdiff_t>(k) * nw_ + nu_);
+    }
+  }
+  // Backward sweep: λ_N = φ_x(x_N); H_z = ∇(ℓ + Σψ + νᵀh) + f_zᵀ λ_{k+1}; λ_k = λ_{k+1} + H_x Δτ.
+  double* lambda = lambda_.data();
+  double* hz = tmp_.data();
+  std::fill(lambda, lambda + nx_, 0.0);
+  p.terminal_cost_gradient(Z + static_cast<std::ptrdiff_t>(steps_) * nz_, lambda);
+  for (int k = steps_ - 1; k >= 0; --k) {
+    const double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+    std::copy(g, g + nz_, hz);
+    p.dynamics_packed_vjp(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, lambda, hz,
+                          ocp::Blocks::kControlled);
+    std::copy(hz + nx_, hz + nz_, F + static_cast<std::ptrdiff_t>(k) * nw_);
+    for (int i : controlled_) lambda[i] += dtau * hz[i];
+  }
+}
+
+double CGMRES::norm(const double* v, int n) {
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += v[i] * v[i];
+  return std::sqrt(s);
+}
+
+double CGMRES::residual_norm(double t, std::span<const double> x0) {
+  const double dtau = stage_dt(t);
+  prepare_slot(0, x0.data(), dtau);
+  residual(u_.data(), 0, dtau, f0_.data());
+  return norm(f0_.data(), n_);
+}
+
+void CGMRES::inputs(std::span<double> out) const {
+  for (int k = 0; k < steps_; ++k) {
+    std::copy(u_.data() + static_cast<std::ptrdiff_t>(k) * nw_,
+              u_.data() + static_cast<std::ptrdiff_t>(k) * nw_ + nu_,
+              out.data() + static_cast<std::ptrdiff_t>(k) * nu_);
+  }
+}
+
+InitializeReport CGMRES::initialize(double t, std::span<const double> x0) {
+  t0_ = t;
+  t0_set_ = true;
+  std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
+  pending_newton_ = 0;
+  return newton(t, x0, settings_.newton_max_iterations);
+}
+
+InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations) {
+  const auto start = Clock::now();
+  if (static_cast<int>(x0.size()) != nx_) {
+    throw std::invalid_argument("[mpcb::solver::CGMRES::newton] x0 has " +
+                                std::to_string(x0.size()) + " entries, the problem " +
+                                std::to_string(nx_));
+  }
+  InitializeReport rep;
+  const double h = settings_.difference_step;
+  const double dtau = stage_dt(t);
+  prepare_slot(0, x0.data(), dtau);
+  residual(u_.data(), 0, dtau, f0_.data());
+  double fnorm = norm(f0_.data(), n_);
+  // Without equalities F = ∇J / Δτ: the cost J is the merit function, and a regularisation
+  // (F_U + μ I) d = −F makes d a descent direction where F_U is indefinite (Levenberg–
+  // Marquardt). With equalities (a saddle point) the merit is ‖F‖ and μ = 0.
+  const bool cost_merit = nh_ == 0;
+  double mu = 0.0;
+  double merit = cost_merit ? cost(u_.data(), 0, dtau) : fnorm;
+  auto apply = [&](const double* v, double* av) {
+    for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * v[i];
+    residual(u_trial_.data(), 0, dtau, av);
+    for (int i = 0; i < n_; ++i) av[i] = (av[i] - f0_[i]) / h + mu * v[i];
+  };
+  for (int it = 0; it < iterations && std::isfinite(fnorm) && fnorm > settings_.newton_tolerance;
+       ++it) {
+    for (int i = 0; i < n_; ++i) r0_[i] = -f0_[i];
+    std::fill(d_.begin(), d_.begin() + n_, 0.0);
+    const GmresResult g = gmres_.solve(n_, settings_.newton_kmax, apply, r0_.data(), d_.data(),
+                                       1e-6, 0.1 * settings_.newton_tolerance);
+    rep.gmres_iterations += g.iterations;
+    ++rep.newton_iterations;
+    double slope = 0.0;  // dJ/dα at α = 0, divided by Δτ
+    for (int i = 0; i < n_; ++i) slope += d_[i] * f0_[i];
+    if (cost_merit && !(slope < 0.0)) {  // not a descent direction: regularise more
+      mu = mu == 0.0 ? 1e-2 : 10.0 * mu;
+      if (mu > 1e8) break;
+      continue;
+    }
+    // Backtracking (Armijo on the merit), at most 8 halvings.
+    double alpha = 1.0;
+    bool accepted = false;
+    double trial_merit = merit;
+    for (int ls = 0; ls < 9; ++ls, alpha *= 0.5) {
+      for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + alpha * d_[i];
+      if (cost_merit) {
+        trial_merit = cost(u_trial_.data(), 0, dtau);
+        // (the slack admits steps that change J only by rounding, near the optimum)
+        accepted = std::isfinite(trial_merit) &&
+                   trial_merit <= merit + 1e-4 * alpha * dtau * slope + 1e-14 * std::abs(merit);
+      } else {
+        residual(u_trial_.data(), 0, dtau, f1_.data());
+        trial_merit = norm(f1_.data(), n_);
+        accepted = std::isfinite(trial_merit) && trial_merit <= (1.0 - 1e-4 * alpha) * merit;
+      }
+      if (accepted) break;
+    }
+    if (!accepted) {
+      if (!cost_merit) break;  // no decrease of ‖F‖ along the Newton direction: stop
+      mu = mu == 0.0 ? 1e-2 : 10.0 * mu;
+      if (mu > 1e8) break;
+      continue;
+    }
+    if (alpha == 1.0) mu = mu < 1e-6 ? 0.0 : 0.1 * mu;
+    for (int i = 0; i < n_; ++i) u_[i] += alpha * d_[i];
+    merit = trial_merit;
+    residual(u_.data(), 0, dtau, f0_.data());
+    fnorm = norm(f0_.data(), n_);
+    if (!cost_merit) merit = fnorm;
+  }
+  rep.residual = fnorm;
+  rep.converged = fnorm <= settings_.newton_tolerance;
+  rep.status = std::isfinite(fnorm) ? Status::kOk : Status::kFailed;
+  rep.time_us = micros_since(start);
+  return rep;
+}
+
+double CGMRES::cost(const double* U, int slot, double dtau) {
+  const ocp::Problem& p = *problem_;
+  double* Z = z_[slot].data();
+  double* f = fbuf_.data();
+  double J = 0.0;
+  for (int k = 0; k < steps_; ++k) {
+    double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
+    std::copy(U + static_cast<std::ptrdiff_t>(k) * nw_, U + static_cast<std::ptrdiff_t>(k) * nw_ + nu_,
+              z + nx_);
+    p.dynamics(z, f, ocp::Blocks::kControlled);
+    double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
+    for (int i : controlled_) next[i] = z[i] + dtau * f[i];
+    double l = p.stage_cost(z);
+    if (p.ng() > 0) {
+      p.inequalities(z, gbuf_.data());
+      for (int i = 0; i < p.ng(); ++i) l += barrier_.value(gbuf_[static_cast<std::size_t>(i)]);
+    }
+    J += l * dtau;
+  }
+  return J + p.terminal_cost(Z + static_cast<std::ptrdiff_t>(steps_) * nz_);
+}
+
+void CGMRES::fallback() {
+  // Previous solution shifted by one stage; the last stage repeated.
+  const auto nw = static_cast<std::ptrdiff_t>(nw_);
+  std::copy(u_prev_.begin() + nw, u_prev_.begin() + n_, u_.begin());
+  std::copy(u_prev_.begin() + n_ - nw, u_prev_.begin() + n_, u_.begin() + n_ - nw);
+  bool finite = true;
+  for (int i = 0; i < n_; ++i) finite = finite && std::isfinite(u_[i]);
+  if (!finite) std::fill(u_.begin(), u_.begin() + n_, 0.0);
+  std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
+}
+
+UpdateReport CGMRES::update(double t, std::span<const double> x0) {
+  const auto start = Clock::now();
+  if (static_cast<int>(x0.size()) != nx_) {
+    throw std::invalid_argument("[mpcb::solver::CGMRES::update] x0 has " +
+                                std::to_string(x0.size()) + " entries, the problem " +
+                                std::to_string(nx_));
+  }
+  if (!t0_set_) {
+    t0_ = t;
+    t0_set_ = true;
+  }
+  UpdateReport rep;
+  std::copy(u_.begin(), u_.begin() + n_, u_prev_.begin());
+  if (pending_newton_ > 0) {
+    const InitializeReport nr = newton(t, x0, pending_newton_);
+    pending_newton_ = 0;
+    rep.newton_iterations = nr.newton_iterations;
+    rep.gmres_iterations += nr.gmres_iterations;
+  }
+
+  const double h = settings_.difference_step;
+  const double dtau = stage_dt(t), dtau1 = stage_dt(t + h);
+  const ocp::Problem& p = *problem_;
+  // ẋ = f(x, u_0), x₁ = x + h ẋ.
+  double* z = tmp_.data();
+  std::copy(x0.begin(), x0.end(), z);
+  std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
+  p.dynamics(z, fbuf_.data());
+  for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * fbuf_[i];
+  prepare_slot(0, x0.data(), dtau);
+  prepare_slot(1, x1_.data(), dtau1);
+
+  residual(u_.data(), 0, dtau, f0_.data());
+  rep.residual = norm(f0_.data(), n_);
+  if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
+    fallback();
+    rep.status = Status::kFailed;
+    rep.time_us = micros_since(start);
+    return rep;
+  }
+  residual(u_.data(), 1, dtau1, f1_.data());
+  for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * udot_[i];
+  residual(u_trial_.data(), 1, dtau1, f2_.data());
+  const double c = 1.0 - settings_.zeta * h;
+  for (int i = 0; i < n_; ++i) r0_[i] = (c * f0_[i] - f2_[i]) / h;
+
+  auto apply = [&](const double* v, double* av) {
+    for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * v[i];
+    residual(u_trial_.data(), 1, dtau1, av);
+    for (int i = 0; i < n_; ++i) av[i] = (av[i] - f1_[i]) / h;
+  };
+  std::fill(d_.begin(), d_.begin() + n_, 0.0);
+  const GmresResult g = gmres_.solve(n_, settings_.kmax, apply, r0_.data(), d_.data());
+  rep.gmres_iterations += g.iterations;
+
+  const double dt = settings_.sampling_period;
+  bool finite = true;
+  for (int i = 0; i < n_; ++i) {
+    udot_[i] += d_[i];
+    u_[i] += dt * udot_[i];
+    finite = finite && std::isfinite(u_[i]);
+  }
+  if (!finite) {
+    fallback();
+    rep.status = Status::kFailed;
+  }
+  rep.time_us = micros_since(start);
+  return rep;
+}
+
+}  // namespace mpcb::solver

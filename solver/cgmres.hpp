@@ -1,0 +1,169 @@
+#pragma once
+/// Single-shooting C/GMRES (Ohtsuka 2004) for a composed problem ocp::Problem, without code
+/// generation: the problem is whatever primitive set was composed at run time.
+///
+/// Discretised problem (Euler, N stages of Δτ, z_k = [x_k; u_k]):
+///
+///   min_U  J = Σ_{k<N} (ℓ(z_k) + Σ_i ψ(g_i(z_k))) Δτ + φ(x_N)
+///   s.t.   x_{k+1} = x_k + f(z_k) Δτ,  x_0 = x(t),  h(z_k) = 0,
+///
+/// with ψ the relaxed barrier (relaxed_barrier.hpp). Unknowns, one contiguous vector, stage by
+/// stage: U = (w_0 … w_{N−1}), w_k = [u_k; ν_k] (ν_k the multipliers of h at stage k).
+/// Discrete Hamiltonian H_k = ℓ + Σψ(g) + λ_{k+1}ᵀ f + ν_kᵀ h. The optimality residual
+///
+///   F(U, x, t) = (F_0 … F_{N−1}),  F_k = [∂H_k/∂u_k; h(z_k)],
+///
+/// is computed by a forward sweep (x_k, the linearisation of f and ∇(ℓ + Σψ + νᵀh) at each
+/// stage, kept) and a backward sweep λ_N = φ_x(x_N), λ_k = λ_{k+1} + H_x Δτ. F_k's first part is
+/// ∂J/∂u_k / Δτ, so F = 0 is exactly the stationarity of the discretised problem that the IPOPT
+/// reference solves.
+///
+/// Continuation: instead of solving F = 0 at each time, U̇ is chosen so that dF/dt = −ζ F:
+///   F_U U̇ = −ζ F − F_x ẋ − F_t,
+/// with every product by forward differences of step h (x₁ = x + h ẋ, t₁ = t + h):
+///   F_U v ≈ (F(U + h v, x₁, t₁) − F(U, x₁, t₁)) / h,
+///   r₀ = ((1 − ζh) F(U, x, t) − F(U + h U̇_prev, x₁, t₁)) / h   (= b − F_U U̇_prev),
+/// GMRES (k_max iterations) solves F_U d = r₀, U̇ ← U̇_prev + d, U ← U + Δt U̇. One update costs
+/// k_max + 3 evaluations of F.
+///
+/// Uncontrolled blocks (their dynamics read no input, e.g. constant-velocity agents) do not
+/// depend on U: they are propagated once per initial state (twice per update, for x and x₁) and
+/// carry no costate. Equality constraints must read an input (∂h/∂u of full row rank), as
+/// single shooting requires; the constructor and switch_problem() check it.
+///
+/// No allocation happens in initialize(), update() or switch_problem() once a problem of the
+/// same sizes (or larger) has been seen: workspaces only grow.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "ocp/problem.hpp"
+#include "solver/gmres.hpp"
+#include "solver/relaxed_barrier.hpp"
+#include "solver/settings.hpp"
+
+namespace mpcb::solver {
+
+enum class Status {
+  kOk,
+  /// ‖F‖ not finite or above Settings::failure_residual, or U became non-finite. Fallback: the
+  /// previous solution shifted by one stage (u_k ← u_{k+1}, last stage repeated), U̇ = 0.
+  kFailed,
+};
+const char* to_string(Status s);
+
+struct UpdateReport {
+  /// ‖F(U, x, t)‖ (2-norm over all stages) of the solution held when the update started, at the
+  /// state and time given: the optimality residual the controller tracks. Computed anyway by the
+  /// update, so it costs nothing.
+  double residual = 0.0;
+  int gmres_iterations = 0;
+  /// Newton-GMRES iterations run first (after a problem switch), 0 otherwise.
+  int newton_iterations = 0;
+  double time_us = 0.0;
+  Status status = Status::kOk;
+};
+
+struct InitializeReport {
+  double residual = 0.0;  ///< ‖F‖ at the end
+  int newton_iterations = 0;
+  int gmres_iterations = 0;  ///< total over the Newton iterations
+  double time_us = 0.0;
+  bool converged = false;  ///< residual ≤ Settings::newton_tolerance
+  Status status = Status::kOk;
+};
+
+class CGMRES {
+ public:
+  /// Keeps a reference to `problem` (it must outlive the solver or the next switch_problem()).
+  /// Throws std::invalid_argument on bad settings or an equality row that reads no input.
+  CGMRES(const ocp::Problem& problem, const Settings& settings);
+
+  /// Newton-GMRES on F(U, x0, t) = 0 from the current U (zero at first) until
+  /// ‖F‖ ≤ newton_tolerance or newton_max_iterations. Globalised: without equalities the merit is
+  /// the cost J (Armijo backtracking) and steps solve (F_U + μI) d = −F with μ raised whenever d
+  /// is no descent direction or the line search fails (Levenberg–Marquardt), μ → 0 near the
+  /// optimum; with equalities the merit is ‖F‖. Resets U̇ = 0 and sets t₀ of the growing
+  /// horizon to t.
+  InitializeReport initialize(double t, std::span<const double> x0);
+  /// Up to `iterations` Newton-GMRES iterations (no reset of U̇, no change of t₀).
+  InitializeReport newton(double t, std::span<const double> x0, int iterations);
+
+  /// One continuation step at time t and measured state x0 (size nx of the current problem).
+  UpdateReport update(double t, std::span<const double> x0);
+
+  /// Goes on with another composed problem (a primitive added or removed, a dynamics swapped)
+  /// with the same input space: U is kept, multipliers of equality rows follow their member
+  /// primitive (matched by name and row count; new ones start at 0), U̇ is mapped the same way,
+  /// and the next update() first runs Settings::switch_newton_iterations Newton-GMRES iterations.
+  void switch_problem(const ocp::Problem& problem);
+
+  /// ‖F(U, x0, t)‖ of the current solution (one evaluation).
+  double residual_norm(double t, std::span<const double> x0);
+
+  /// u_0: the input to apply.
+  std::span<const double> input() const { return {u_.data(), static_cast<std::size_t>(nu_)}; }
+  /// The unknowns U = (w_0 … w_{N−1}), w_k = [u_k; ν_k].
+  std::span<const double> solution() const { return {u_.data(), static_cast<std::size_t>(n_)}; }
+  /// Writable, to set an initial guess before initialize().
+  std::span<double> solution() { return {u_.data(), static_cast<std::size_t>(n_)}; }
+  /// u_k of stage k.
+  std::span<const double> input(int k) const {
+    return {u_.data() + static_cast<std::ptrdiff_t>(k) * nw_, static_cast<std::size_t>(nu_)};
+  }
+  /// Copies the inputs (N × nu, stage by stage) into `out`.
+  void inputs(std::span<double> out) const;
+  /// The stage vectors z_k = [x_k; u_k] (N + 1 rows of nz, the input part of row N unused) of the
+  /// last evaluation at the measured state: the predicted trajectory of every block.
+  std::span<const double> trajectory() const {
+    return {z_[0].data(), static_cast<std::size_t>((steps_ + 1) * nz_)};
+  }
+
+  int num_unknowns() const { return n_; }
+  int steps() const { return steps_; }
+  /// Δτ(t) of the (possibly growing) horizon.
+  double stage_dt(double t) const;
+  const Settings& settings() const { return settings_; }
+  const ocp::Problem& problem() const { return *problem_; }
+  const RelaxedBarrier& barrier() const { return barrier_; }
+
+ private:
+  /// Sizes and index lists of the current problem; grows workspaces.
+  void adopt(const ocp::Problem& problem);
+  /// Row 0 of slot s ← x0; uncontrolled states of rows 1…N by Euler steps of Δτ.
+  void prepare_slot(int slot, const double* x0, double dtau);
+  /// F(U, slot): forward and backward sweep. U has n_ entries, F gets n_.
+  void residual(const double* U, int slot, double dtau, double* F);
+  /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
+  double cost(const double* U, int slot, double dtau);
+  void fallback();
+  static double norm(const double* v, int n);
+
+  const ocp::Problem* problem_ = nullptr;
+  Settings settings_;
+  RelaxedBarrier barrier_;
+  Gmres gmres_;
+
+  int steps_ = 0, nx_ = 0, nu_ = 0, nz_ = 0, nh_ = 0, nw_ = 0, n_ = 0, packed_ = 0;
+  double t0_ = 0.0;
+  bool t0_set_ = false;
+  int pending_newton_ = 0;
+
+  std::vector<int> controlled_, uncontrolled_;  ///< state indices
+  std::vector<double> u_, udot_, u_prev_, u_trial_, old_u_, old_udot_;
+  std::vector<double> f0_, f1_, f2_, r0_, d_;
+  std::vector<double> z_[2];  ///< stage vectors per initial state (slot 0: x, slot 1: x₁)
+  std::vector<double> lin_;   ///< packed dynamics linearisation, N × packed_
+  std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
+  std::vector<double> fbuf_, lambda_, tmp_, x1_, gbuf_;
+
+  /// Equality rows of each member, to map multipliers across switches.
+  struct MemberRows {
+    std::size_t name_hash = 0;
+    int offset = 0, count = 0;
+  };
+  std::vector<MemberRows> members_, members_next_;
+};
+
+}  // namespace mpcb::solver

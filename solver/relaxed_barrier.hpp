@@ -1,0 +1,61 @@
+#pragma once
+/// The relaxed logarithmic barrier for an inequality g ≤ 0 (Hauser & Saccon 2006; Feller &
+/// Ebenbauer 2017). With s = −g (the slack):
+///
+///   ψ(g) = −r ln s                                   for s ≥ δ,
+///   ψ(g) = r/2 [((s − 2δ)/δ)² − 1] − r ln δ          for s < δ.
+///
+/// The quadratic branch matches value, slope and curvature at s = δ (ψ is C²), so ψ is finite and
+/// smooth when the constraint is violated (s ≤ 0): a newly added primitive whose constraint does
+/// not hold never makes the problem undefined. As r → 0 and δ → 0 it tends to the hard constraint.
+
+#include <cmath>
+
+namespace mpcb::solver {
+
+class RelaxedBarrier {
+ public:
+  RelaxedBarrier(double weight, double relaxation)
+      : r_(weight), delta_(relaxation), log_delta_(std::log(relaxation)) {}
+
+  double weight() const { return r_; }
+  double relaxation() const { return delta_; }
+
+  /// ψ(g).
+  double value(double g) const {
+    const double s = -g;
+    if (s >= delta_) return -r_ * std::log(s);
+    const double q = (s - 2.0 * delta_) / delta_;
+    return 0.5 * r_ * (q * q - 1.0) - r_ * log_delta_;
+  }
+  /// dψ/dg (positive: the barrier grows as g approaches 0).
+  double slope(double g) const {
+    const double s = -g;
+    if (s >= delta_) return r_ / s;
+    return -r_ * (s - 2.0 * delta_) / (delta_ * delta_);
+  }
+  /// d²ψ/dg².
+  double curvature(double g) const {
+    const double s = -g;
+    if (s >= delta_) return r_ / (s * s);
+    return r_ / (delta_ * delta_);
+  }
+
+  /// The Penalty interface of ocp::Problem::penalized_inequalities.
+  void operator()(double g, int /*row*/, double& psi, double& dpsi) const {
+    const double s = -g;
+    if (s >= delta_) {
+      psi = -r_ * std::log(s);
+      dpsi = r_ / s;
+    } else {
+      const double q = (s - 2.0 * delta_) / delta_;
+      psi = 0.5 * r_ * (q * q - 1.0) - r_ * log_delta_;
+      dpsi = -r_ * q / delta_;
+    }
+  }
+
+ private:
+  double r_, delta_, log_delta_;
+};
+
+}  // namespace mpcb::solver

@@ -1,0 +1,38 @@
+#include "solver/settings.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mpcb::solver {
+
+namespace {
+[[noreturn]] void fail(const std::string& what) {
+  throw std::invalid_argument("[mpcb::solver::Settings] " + what);
+}
+void positive(double v, const char* name) {
+  if (!(v > 0.0) || !std::isfinite(v)) fail(std::string(name) + " must be positive and finite");
+}
+}  // namespace
+
+void Settings::validate() const {
+  if (steps < 1) fail("steps (N) must be at least 1");
+  positive(dt, "dt");
+  if (!(horizon_growth >= 0.0) || !std::isfinite(horizon_growth)) {
+    fail("horizon_growth must be finite and non-negative");
+  }
+  positive(zeta, "zeta");
+  positive(sampling_period, "sampling_period");
+  if (kmax < 1) fail("kmax must be at least 1");
+  positive(difference_step, "difference_step");
+  if (difference_step >= 1e-2) fail("difference_step must be small (below 1e-2)");
+  positive(barrier_weight, "barrier_weight");
+  positive(barrier_relaxation, "barrier_relaxation");
+  positive(newton_tolerance, "newton_tolerance");
+  if (newton_max_iterations < 0) fail("newton_max_iterations must be non-negative");
+  if (newton_kmax < 1) fail("newton_kmax must be at least 1");
+  if (switch_newton_iterations < 0) fail("switch_newton_iterations must be non-negative");
+  positive(failure_residual, "failure_residual");
+}
+
+}  // namespace mpcb::solver
