@@ -1,3 +1,123 @@
-// `mpcb bench`: placeholder, filled below.
+// `mpcb bench`: one C/GMRES update (problem build excluded) at N = 300 against the state
+// dimension and k_max, in closed loop on the problem's own dynamics, with the IPOPT solve time of
+// the same problem beside it.
 #include <CLI/CLI.hpp>
-void add_bench_command(CLI::App&) {}
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "solver/bench_problem.hpp"
+#include "solver/cgmres.hpp"
+#include "solver/ipopt_reference.hpp"
+
+namespace {
+
+struct BenchOptions {
+  std::vector<int> dims{8, 16, 32, 48, 64};
+  std::vector<int> kmax{5, 10};
+  int updates = 1000;
+  int steps = 300;
+  bool ipopt = true;
+};
+
+struct Stats {
+  double mean = 0, p99 = 0, max = 0;
+};
+Stats stats(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(0.99 * static_cast<double>(v.size())))];
+  s.max = v.back();
+  return s;
+}
+
+/// The plant: the problem's own dynamics, 10 Euler sub-steps per sampling period.
+void plant_step(const mpcb::ocp::Problem& p, std::vector<double>& x, std::span<const double> u,
+                double period, std::vector<double>& z, std::vector<double>& f) {
+  const int sub = 10;
+  for (int s = 0; s < sub; ++s) {
+    std::copy(x.begin(), x.end(), z.begin());
+    std::copy(u.begin(), u.end(), z.begin() + p.nx());
+    p.dynamics(z.data(), f.data());
+    for (int i = 0; i < p.nx(); ++i) x[static_cast<std::size_t>(i)] += period / sub * f[static_cast<std::size_t>(i)];
+  }
+}
+
+int run_bench(const BenchOptions& opt) {
+  using namespace mpcb::solver;
+  const ProblemFactory factory = default_problem_factory();
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %11s %8s\n", "nx", "K", "kmax", "mean_us",
+              "p99_us", "max_us", "mean|F|", "max|F|", "fails", "ipopt_us", "ratio");
+  for (int nx : opt.dims) {
+    const int agents = std::max(0, (nx - 8) / 4);
+    const ScenarioProblem sp = factory(agents);
+    const mpcb::ocp::Problem problem(sp.primitive, sp.inputs, {opt.steps, 0.01}, sp.rules);
+    double ipopt_us = std::nan("");
+    if (opt.ipopt) {
+      ReferenceSettings rs;
+      rs.steps = opt.steps;
+      rs.tolerance = 1e-8;
+      ipopt_us = solve_reference(problem, rs, sp.x0).solve_time_us;
+    }
+    for (int kmax : opt.kmax) {
+      Settings s;
+      s.steps = opt.steps;
+      s.kmax = kmax;
+      CGMRES solver(problem, s);
+      solver.initialize(0.0, sp.x0);
+      std::vector<double> x = sp.x0, z(static_cast<std::size_t>(problem.nz())),
+                          f(static_cast<std::size_t>(problem.nx()));
+      std::vector<double> times, residuals;
+      times.reserve(static_cast<std::size_t>(opt.updates));
+      residuals.reserve(static_cast<std::size_t>(opt.updates));
+      int fails = 0;
+      for (int i = 0; i < opt.updates; ++i) {
+        const UpdateReport r = solver.update(i * s.sampling_period, x);
+        times.push_back(r.time_us);
+        residuals.push_back(r.residual);
+        fails += r.status == Status::kFailed ? 1 : 0;
+        plant_step(problem, x, solver.input(), s.sampling_period, z, f);
+      }
+      const Stats t = stats(times), res = stats(residuals);
+      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %11.0f %8.1f\n", problem.nx(),
+                  agents, kmax, t.mean, t.p99, t.max, res.mean, res.max, fails, ipopt_us,
+                  ipopt_us / t.mean);
+      std::fflush(stdout);
+      rows.push_back({{"nx", problem.nx()},
+                      {"kmax", kmax},
+                      {"mean_us", t.mean},
+                      {"p99_us", t.p99},
+                      {"max_us", t.max},
+                      {"residual", res.mean},
+                      {"residual_max", res.max},
+                      {"failures", fails},
+                      {"ipopt_us", ipopt_us},
+                      {"ipopt_ratio", ipopt_us / t.mean}});
+    }
+  }
+  std::cout << nlohmann::json{{"bench", rows}}.dump() << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "time one C/GMRES update (build excluded) against state dimension and k_max");
+  cmd->add_option("--dims", opt->dims, "state dimensions (8 + 4 per agent)");
+  cmd->add_option("--kmax", opt->kmax, "GMRES iterations per update");
+  cmd->add_option("--updates", opt->updates, "closed-loop updates per case (10 ms each)");
+  cmd->add_option("--steps", opt->steps, "horizon stages N");
+  cmd->add_flag("!--no-ipopt", opt->ipopt, "skip the IPOPT reference solve");
+  cmd->callback([opt] { run_bench(*opt); });
+}

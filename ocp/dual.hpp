@@ -35,7 +35,7 @@ struct Dual {
   /// The i-th independent variable with value `value`.
   static Dual variable(double value, int i) {
     Dual x(value);
-    x.d[static_cast<std::size_t>(i)] = 1.0;
+    for (int j = 0; j < N; ++j) x.d[static_cast<std::size_t>(j)] = j == i ? 1.0 : 0.0;
     return x;
   }
 

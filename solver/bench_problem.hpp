@@ -1,9 +1,8 @@
 #pragma once
-/// The problem factory of the benchmarks and the closed-loop tests: `(num_agents) -> problem of
-/// driving shape` with its initial state. Until the driving primitives (KBM, LK, CS, PV) exist
-/// the default factory composes the ocp test primitives of the same shape: an 8-state vehicle,
-/// lane tracking, speed, and one 4-state constant-velocity agent with a distance constraint per
-/// agent, so nx = 8 + 4K. Swapping in the driving set is one change: another ProblemFactory.
+/// The problem factory of the benchmarks: `(num_agents) -> problem of driving shape` with its
+/// initial state, nx = 8 + 4K. Until the driving primitives (KBM, LK, CS, PV) exist the default
+/// factory composes bench-specific primitives of the same shape (driving_shape_problem).
+/// Swapping in the driving set is one change: another ProblemFactory in default_problem_factory.
 
 #include <functional>
 #include <vector>
@@ -21,9 +20,16 @@ struct ScenarioProblem {
 
 using ProblemFactory = std::function<ScenarioProblem(int num_agents)>;
 
-/// vehicle ⊕ tracker ⊕ speed ⊕ agent(0) ⊕ … ⊕ agent(K−1) from ocp/test/test_primitives.hpp.
-/// Ego at 10 m/s, 0.5 m off its lane centre; agents around it: in the left lane (y = 4),
-/// the right lane (y = −3) and ahead in the ego lane, at 9–11 m/s.
+/// kbm_shape ⊕ lane ⊕ speed ⊕ pv(0) ⊕ … ⊕ pv(K−1): an 8-state kinematic bicycle
+/// [x, y, th, v, delta, a, w, s], lane keeping with a steering limit, cruise speed with a speed
+/// limit, and per agent a constant-velocity block with two covering circles per vehicle (4
+/// relaxed-barrier rows). Ego at 10 m/s, 0.5 m off the lane centre; agents in the left lane
+/// (y = 3.5), the right lane (y = −3.5) and ahead in the ego lane, at 9–12 m/s.
+ScenarioProblem driving_shape_problem(int num_agents);
+
+/// vehicle ⊕ tracker ⊕ speed ⊕ agent(0…K−1) from ocp/test/test_primitives.hpp. Same shape, but
+/// weighted for derivative tests, not for control: its optimum steers at ~2 rad/s and
+/// single-shooting C/GMRES with k_max = 10 does not track it (kept for evaluation timings).
 ScenarioProblem test_driving_problem(int num_agents);
 
 /// The factory the bench uses (test_driving_problem until the driving primitives exist).

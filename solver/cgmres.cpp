@@ -176,7 +176,7 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
     double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
     std::fill(g, g + nz_, 0.0);
     p.stage_cost_gradient(z, g);
-    if (p.ng() > 0) p.penalized_inequalities(z, barrier_, g);
+    if (p.ng() > 0) p.penalized_inequalities(z, barrier_.slope_only(), g);
     if (nh_ > 0) {
       p.equality_vjp(z, w + nu_, g);
       p.equalities(z, F + static_cast<std::ptrdiff_t>(k) * nw_ + nu_);

@@ -41,6 +41,17 @@ class RelaxedBarrier {
     return r_ / (delta_ * delta_);
   }
 
+  /// The Penalty interface of ocp::Problem::penalized_inequalities, slope only (ψ reported as 0):
+  /// the gradient sweeps of C/GMRES need no logarithm.
+  struct SlopeOnly {
+    const RelaxedBarrier* barrier;
+    void operator()(double g, int /*row*/, double& psi, double& dpsi) const {
+      psi = 0.0;
+      dpsi = barrier->slope(g);
+    }
+  };
+  SlopeOnly slope_only() const { return SlopeOnly{this}; }
+
   /// The Penalty interface of ocp::Problem::penalized_inequalities.
   void operator()(double g, int /*row*/, double& psi, double& dpsi) const {
     const double s = -g;
