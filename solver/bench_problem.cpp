@@ -12,19 +12,18 @@ using ocp::make_function;
 using ocp::Primitive;
 using ocp::square;
 
-namespace {
-
 /// Ego "ego" = [x, y, th, v, delta, a, w, s]: the kinematic bicycle of the verification problems
 /// plus a first-order yaw-rate estimate w (ẇ = (v tan δ / L − w)/τ) and the travelled distance
 /// s (ṡ = v), 8 states as the driving ego block. Inputs steer_rate, jerk.
-Primitive driving_ego() {
-  Primitive p("kbm_shape", ocp::Category::kEgoDynamics);
+Primitive driving_ego(double understeer) {
+  Primitive p(understeer == 0.0 ? "kbm_shape" : "kbm_shape_understeer", ocp::Category::kEgoDynamics);
   const int wheelbase = p.add_parameter("wheelbase", 2.7);
   const int lag = p.add_parameter("yaw_lag", 0.2);
+  const int kus = p.add_parameter("understeer", understeer);
   p.add_block("ego", {"x", "y", "th", "v", "delta", "a", "w", "s"},
               make_function<7, 8>([=](const auto* a, const double* q, auto* y) {
                 // a = th v delta a w steer_rate jerk
-                const auto yaw_rate = a[1] * tan(a[2]) / q[wheelbase];
+                const auto yaw_rate = a[1] * tan(a[2]) / (q[wheelbase] * (1.0 + q[kus] * a[1] * a[1]));
                 y[0] = a[1] * cos(a[0]);
                 y[1] = a[1] * sin(a[0]);
                 y[2] = yaw_rate;
@@ -70,11 +69,9 @@ Primitive preceding_vehicle(int id) {
   return p;
 }
 
-}  // namespace
-
 ScenarioProblem driving_shape_problem(int num_agents) {
   ScenarioProblem s;
-  s.primitive = driving_ego() + verify::lane_tracking(0.0, 0.1) + verify::speed_tracking(12.0, 14.0);
+  s.primitive = driving_ego(0.0) + verify::lane_tracking(0.0, 0.1) + verify::speed_tracking(12.0, 14.0);
   s.inputs = verify::bicycle_inputs();
   s.x0 = {0.0, 0.5, 0.0, 10.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < num_agents; ++i) {

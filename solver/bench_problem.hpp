@@ -20,6 +20,13 @@ struct ScenarioProblem {
 
 using ProblemFactory = std::function<ScenarioProblem(int num_agents)>;
 
+/// The 8-state ego block "ego" = [x, y, th, v, delta, a, w, s] (kinematic bicycle, yaw-rate
+/// estimate w, distance s); understeer K_us ≠ 0 gives a second model of the same block
+/// (θ̇ = v tan δ / (L (1 + K_us v²))), to swap dynamics as KBM ↔ DBM do.
+ocp::Primitive driving_ego(double understeer = 0.0);
+/// Agent `pv/<id>` = [x, y, vx, vy] at constant velocity, two covering circles per vehicle.
+ocp::Primitive preceding_vehicle(int id);
+
 /// kbm_shape ⊕ lane ⊕ speed ⊕ pv(0) ⊕ … ⊕ pv(K−1): an 8-state kinematic bicycle
 /// [x, y, th, v, delta, a, w, s], lane keeping with a steering limit, cruise speed with a speed
 /// limit, and per agent a constant-velocity block with two covering circles per vehicle (4

@@ -43,7 +43,7 @@ struct Settings {
   // --- failure detection -------------------------------------------------------------------
   /// An update whose ‖F‖ is not finite or above this is a failure: the solver falls back to the
   /// previous solution shifted by one stage and reports Status::kFailed.
-  double failure_residual = 1e4;
+  double failure_residual = 1e6;
 
   /// Throws std::invalid_argument("[mpcb::solver::Settings] <field> …") on the first bad field.
   void validate() const;

@@ -1,1 +1,82 @@
+#include "solver/cgmres.hpp"
+
 #include <gtest/gtest.h>
+
+#include <random>
+
+#include "solver/discrete_cost.hpp"
+#include "solver/verify/verify_problems.hpp"
+
+namespace mpcb::solver {
+namespace {
+
+/// F_k (input part) = ∂J/∂u_k / Δτ: the residual is the gradient of the discretised cost.
+TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
+  const verify::VerifyProblem vp = verify::obstacle_problem();
+  Settings s = vp.settings;
+  s.steps = 40;
+  s.dt = 0.05;
+  const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
+  CGMRES c(p, s);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  for (double& u : c.solution()) u = d(rng);
+  std::vector<double> U(static_cast<std::size_t>(s.steps * p.nu()));
+  c.inputs(U);
+  // F at the current U: run a Newton with zero iterations to fill it (residual_norm only gives
+  // the norm), so compare the norm and a few entries by finite differences of J.
+  const double h = 1e-6;
+  std::vector<double> grad(U.size());
+  for (std::size_t i = 0; i < U.size(); ++i) {
+    std::vector<double> up = U, um = U;
+    up[i] += h;
+    um[i] -= h;
+    grad[i] = (discrete_cost(p, c.barrier(), s.steps, s.dt, vp.x0, up) -
+               discrete_cost(p, c.barrier(), s.steps, s.dt, vp.x0, um)) / (2 * h) / s.dt;
+  }
+  double norm = 0;
+  for (double g : grad) norm += g * g;
+  EXPECT_NEAR(c.residual_norm(0.0, vp.x0), std::sqrt(norm), 1e-5 * std::sqrt(norm));
+}
+
+TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
+  CGMRES c(p, vp.settings);
+  const InitializeReport r = c.initialize(0.0, vp.x0);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.residual, vp.settings.newton_tolerance);
+  EXPECT_NEAR(c.residual_norm(0.0, vp.x0), r.residual, 1e-12);
+}
+
+TEST(CGMRES, EqualityThatReadsNoInputIsRejectedByName) {
+  ocp::Primitive coupling("heading_lock", ocp::Category::kUser);
+  coupling.add_equality("th=0", ocp::make_function<1, 1>([](const auto* a, const double*, auto* y) {
+                          y[0] = a[0];
+                        }),
+                        {"ego.th"});
+  const ocp::Problem p(verify::bicycle_dynamics() + coupling, verify::bicycle_inputs(), {});
+  try {
+    CGMRES c(p, Settings{});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("heading_lock/th=0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CGMRES, GrowingHorizonStartsAtZeroLength) {
+  Settings s;
+  s.horizon_growth = 1.0;
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {});
+  CGMRES c(p, s);
+  c.initialize(2.0, vp.x0);
+  EXPECT_EQ(c.stage_dt(2.0), 0.0);
+  EXPECT_NEAR(c.stage_dt(3.0), s.dt * (1.0 - std::exp(-1.0)), 1e-15);
+  const UpdateReport r = c.update(2.0, vp.x0);
+  EXPECT_EQ(r.status, Status::kOk);
+  EXPECT_TRUE(std::isfinite(r.residual));
+}
+
+}  // namespace
+}  // namespace mpcb::solver

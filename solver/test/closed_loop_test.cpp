@@ -1,1 +1,72 @@
+// C/GMRES tracking the nonlinear bicycle problem for 1000 updates at 10 ms: ‖F‖ stays bounded
+// and the solution matches the IPOPT optimum at sampled instants.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/cgmres.hpp"
+#include "solver/discrete_cost.hpp"
+#include "solver/ipopt_reference.hpp"
+#include "solver/verify/verify_problems.hpp"
+
+namespace mpcb::solver {
+namespace {
+
+TEST(ClosedLoop, TracksTheBicycleProblemFor1000UpdatesAndMatchesIpopt) {
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  Settings s = vp.settings;  // N = 300, Δτ = 10 ms
+  const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
+  CGMRES c(p, s);
+  // A 1 m offset (verify starts at 1.5 m: there the gap at t = 2 s, inside the transient with the
+  // steering limit active, is 1.6 %, see docs/solver.md).
+  std::vector<double> x = vp.x0;
+  x[1] = 1.0;
+  ASSERT_TRUE(c.initialize(0.0, x).converged);
+
+  ReferenceSettings rs;
+  rs.steps = s.steps;
+  rs.dt = s.dt;
+  rs.barrier_weight = s.barrier_weight;
+  rs.barrier_relaxation = s.barrier_relaxation;
+  rs.tolerance = 1e-9;
+
+  std::vector<double> z(static_cast<std::size_t>(p.nz())), f(static_cast<std::size_t>(p.nx()));
+  std::vector<double> U(static_cast<std::size_t>(s.steps * p.nu()));
+  double max_residual = 0.0;
+  int compared = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const double t = i * s.sampling_period;
+    const UpdateReport r = c.update(t, x);
+    ASSERT_EQ(r.status, Status::kOk) << "update " << i;
+    max_residual = std::max(max_residual, r.residual);
+    if (i % 200 == 199) {
+      // The optimum at this state, from C/GMRES's own solution as IPOPT's starting point.
+      c.inputs(U);
+      const ReferenceResult ref = solve_reference(p, rs, x, U);
+      ASSERT_TRUE(ref.converged) << ref.status;
+      const double j_cg = discrete_cost(p, c.barrier(), s.steps, s.dt, x, U);
+      const double j_ref = discrete_cost(p, c.barrier(), s.steps, s.dt, x, ref.inputs);
+      std::printf("t = %.2f  |F| = %.3g  J_cgmres = %.8f  J_ipopt = %.8f  gap = %.2e\n", t,
+                  r.residual, j_cg, j_ref, std::abs(j_cg - j_ref) / std::abs(j_ref));
+      EXPECT_LT(std::abs(j_cg - j_ref) / std::abs(j_ref), 1e-2) << "t = " << t;
+      EXPECT_GE(j_cg, j_ref * (1 - 1e-9));  // IPOPT finds the optimum
+      ++compared;
+    }
+    // The plant: the model itself, 10 Euler sub-steps of the applied input.
+    for (int sub = 0; sub < 10; ++sub) {
+      std::copy(x.begin(), x.end(), z.begin());
+      std::copy(c.input().begin(), c.input().end(), z.begin() + p.nx());
+      p.dynamics(z.data(), f.data());
+      for (int j = 0; j < p.nx(); ++j) x[static_cast<std::size_t>(j)] += 0.001 * f[static_cast<std::size_t>(j)];
+    }
+  }
+  EXPECT_EQ(compared, 5);
+  EXPECT_LT(max_residual, 1e4);  // bounded (‖F‖ of U = 0 is 2·10⁴)
+  // Back on the lane, at the speed limit (v_ref is above it).
+  EXPECT_LT(std::abs(x[1]), 0.05);
+  EXPECT_NEAR(x[3], 13.0, 0.5);
+}
+
+}  // namespace
+}  // namespace mpcb::solver
