@@ -1,5 +1,5 @@
-add_executable(mpcb mpcb.cpp compose_command.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_builder CLI11::CLI11)
+add_executable(mpcb mpcb.cpp compose_command.cpp verify_command.cpp bench_command.cpp)
+target_link_libraries(mpcb PRIVATE mpcb_builder mpcb_solver CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's
 # speed cost of Table I) and g = [g_LK, g_CS, g_PED].
@@ -15,3 +15,7 @@ set_tests_properties(mpcb.compose_rejects_unknown PROPERTIES PASS_REGULAR_EXPRES
 add_test(NAME mpcb.compose_rejects_acc_without_lead COMMAND mpcb compose KBM LK ACC)
 set_tests_properties(mpcb.compose_rejects_acc_without_lead PROPERTIES PASS_REGULAR_EXPRESSION
   "mpcb: .*'ACC'.*reads block 'pv/0', which no primitive")
+
+# C/GMRES against the reference optima; exits non-zero when the largest relative cost gap is ≥ 1e-4.
+add_test(NAME mpcb.verify COMMAND mpcb verify)
+set_tests_properties(mpcb.verify PROPERTIES PASS_REGULAR_EXPRESSION "\"max_rel_cost_gap\":")

@@ -9,4 +9,6 @@ void set_exit_code(int code);
 int exit_code();
 
 void add_compose_command(CLI::App& app);
+void add_verify_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 }  // namespace mpcb::apps

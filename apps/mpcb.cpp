@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mpcb: compose nonlinear MPC problems from primitives and solve them in real time"};
   app.require_subcommand(1);
   mpcb::apps::add_compose_command(app);
+  mpcb::apps::add_verify_command(app);
+  mpcb::apps::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
