@@ -18,4 +18,3 @@ set_tests_properties(mpcb.compose_rejects_acc_without_lead PROPERTIES PASS_REGUL
 
 # C/GMRES against the reference optima; exits non-zero when the largest relative cost gap is ≥ 1e-4.
 add_test(NAME mpcb.verify COMMAND mpcb verify)
-set_tests_properties(mpcb.verify PROPERTIES PASS_REGULAR_EXPRESSION "\"max_rel_cost_gap\":")
