@@ -1,2 +1,2 @@
-add_executable(mpcb mpcb.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_ocp CLI11::CLI11)
+add_executable(mpcb mpcb.cpp report_command.cpp)
+target_link_libraries(mpcb PRIVATE mpcb_ocp mpcb_report CLI11::CLI11)

@@ -1,1 +1,41 @@
-# (filled as the part is built)
+# The report: results DIR → one self-contained HTML file (docs/report.md).
+add_library(mpcb_report report.cpp results.cpp)
+target_include_directories(mpcb_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpcb_report PUBLIC nlohmann_json::nlohmann_json)
+# The front end (template, viewer, node_modules after `npm ci`) is read at run time from here,
+# unless MPCB_REPORT_WEB_DIR (environment) or ReportOptions::web_dir says otherwise.
+target_compile_definitions(mpcb_report PRIVATE MPCB_REPORT_WEB_DIR="${CMAKE_CURRENT_SOURCE_DIR}/web")
+
+# Fixture results in the documented format, until real runs of the simulator land.
+add_library(mpcb_report_fixture test/fixture.cpp)
+target_include_directories(mpcb_report_fixture PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpcb_report_fixture PUBLIC nlohmann_json::nlohmann_json)
+add_executable(report_fixture test/fixture_main.cpp)
+target_link_libraries(report_fixture PRIVATE mpcb_report_fixture)
+
+add_executable(report_tests test/report_test.cpp)
+target_link_libraries(report_tests PRIVATE mpcb_report mpcb_report_fixture GTest::gtest_main)
+gtest_discover_tests(report_tests)
+
+# Browser test (Debian's Chromium driven by playwright-core): a fixture step writes the results
+# and the report, then node opens it. MPCB_REPORT_TEST_RESULTS points it at a real run instead.
+set(MPCB_REPORT_TEST_RESULTS "" CACHE PATH "Results DIR for the report's browser test (empty: fixture results)")
+find_program(MPCB_NODE node)
+if(NOT MPCB_NODE)
+  set(MPCB_NODE node)
+  message(WARNING "node not found: the report's browser test will fail (scripts/setup.sh installs nodejs)")
+endif()
+set(report_test_dir ${CMAKE_BINARY_DIR}/report_test)
+if(MPCB_REPORT_TEST_RESULTS)
+  set(report_results ${MPCB_REPORT_TEST_RESULTS})
+else()
+  set(report_results ${report_test_dir}/results)
+  add_test(NAME report_fixture_results COMMAND report_fixture ${report_results})
+  set_tests_properties(report_fixture_results PROPERTIES FIXTURES_SETUP report_results)
+endif()
+add_test(NAME report_html COMMAND mpcb report ${report_results} --out ${report_test_dir}/report.html)
+set_tests_properties(report_html PROPERTIES FIXTURES_SETUP report_html FIXTURES_REQUIRED report_results)
+add_test(NAME report_browser
+         COMMAND ${MPCB_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/test/browser_test.mjs ${report_results}
+                 ${report_test_dir}/report.html ${report_test_dir}/report_screenshot.png)
+set_tests_properties(report_browser PROPERTIES FIXTURES_REQUIRED "report_results;report_html" TIMEOUT 90)
