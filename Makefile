@@ -14,6 +14,7 @@ build: setup
 # The main job.
 run: build
 	$(BUILD)/bin/mpcb run --out results
+	$(BUILD)/bin/mpcb report results --out results/report.html
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -8,12 +8,15 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
+  nodejs chromium
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# npm is its own package with Debian's nodejs, part of the nodejs package from other sources.
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 
 if ((${#missing[@]} > 0)); then
   echo "setup: installing ${missing[*]}"
@@ -25,4 +28,17 @@ if ((${#missing[@]} > 0)); then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all packages present"
+fi
+
+# Front end of the report (report/web): plotly.js and playwright-core from the npm registry, as
+# pinned by package-lock.json. Skipped when node_modules was installed from this very lock file.
+web="$(cd "$(dirname "$0")/.." && pwd)/report/web"
+stamp="$web/node_modules/.mpcb-lock.sha256"
+want="$(sha256sum "$web/package-lock.json" | cut -d' ' -f1)"
+if [[ -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; then
+  echo "setup: report/web/node_modules up to date"
+else
+  echo "setup: npm ci --prefix report/web"
+  npm ci --prefix "$web" --no-audit --no-fund
+  echo "$want" >"$stamp"
 fi

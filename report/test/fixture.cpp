@@ -184,6 +184,18 @@ double follow_limit(double t, V2 ego, const std::vector<Agent>& agents, double b
   return v;
 }
 
+/// Constant-speed traffic that never runs into itself: in each lane (same initial y) a vehicle is
+/// no faster than the one ahead of it.
+void no_pileups(std::vector<Agent>& agents) {
+  std::vector<Agent*> v;
+  for (Agent& a : agents)
+    if (a.kind == "vehicle" && std::abs(std::sin(a.yaw)) < 1e-9) v.push_back(&a);
+  std::sort(v.begin(), v.end(), [](const Agent* a, const Agent* b) { return a->p0.x > b->p0.x; });
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::abs(v[j]->p0.y - v[i]->p0.y) < 0.5) v[i]->speed = std::min(v[i]->speed, v[j]->speed);
+}
+
 // ---------------------------------------------------------------- AL
 
 Scene make_al(long long seed, bool forced_failure) {
@@ -227,6 +239,7 @@ Scene make_al(long long seed, bool forced_failure) {
     back -= 4.5 + uniform(rng, 20, 40);
     vehicle(back, y0, uniform(rng, 15, 18));
   }
+  no_pileups(sc.agents);
   if (forced_failure) vehicle(ex + 35, y1, 12.0);  // will be right beside the ego when LC starts
   sc.t_max = 30;
 
@@ -322,6 +335,7 @@ Scene make_oa(long long seed) {
     a.id = id++;
     sc.agents.push_back(a);
   }
+  no_pileups(sc.agents);
   sc.t_max = 45;
 
   auto side = std::make_shared<std::map<int, double>>();  // obstacle id → chosen lateral offset

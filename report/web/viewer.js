@@ -11,7 +11,9 @@
 
   const data = JSON.parse(document.getElementById("mpcb-data").textContent);
   const summary = data.summary;
-  const scenarioNames = Object.keys(summary.scenarios);
+  const ORDER = ["AL", "OA", "TI", "SD"];  // the paper's order; other scenarios follow by name
+  const rank = (n) => (ORDER.includes(n) ? ORDER.indexOf(n) : ORDER.length);
+  const scenarioNames = Object.keys(summary.scenarios).sort((a, b) => rank(a) - rank(b) || a.localeCompare(b));
   const $ = (id) => document.getElementById(id);
 
   function el(tag, attrs, children) {
@@ -211,6 +213,7 @@
   }
 
   // ------------------------------------------------------------------ replay: state
+  data.drives.sort((a, b) => rank(a.scenario) - rank(b.scenario) || a.scenario.localeCompare(b.scenario));
   const drives = data.drives.map((d) => ({ ...d, cls: classify(d.log), bounds: bounds(d.log), lines: boundaries(d.log),
     agentInfo: new Map(d.log.agents.map((a) => [String(a.id), a])) }));
   const byId = new Map(drives.map((d) => [d.id, d]));
@@ -264,8 +267,8 @@
       path(line, false);
       ctx.stroke();
     }
-    ctx.setLineDash([1.5 * k, 2.5 * k]);
-    ctx.strokeStyle = "rgba(255,255,255,0.55)";
+    ctx.setLineDash([0.8 * k, 3.2 * k]);  // lane centre lines (the map's, not paint)
+    ctx.strokeStyle = "rgba(255,255,255,0.35)";
     ctx.lineWidth = 1;
     for (const lane of log.map.lanes || []) if (lane.centre && lane.centre.length > 1) { path(lane.centre, false); ctx.stroke(); }
     ctx.setLineDash([]);
@@ -432,16 +435,16 @@
         text: fr.map((f) => f.primitives), hovertemplate: "t %{x:.1f} s<br>n_x %{y}<br>%{text}<extra></extra>", yaxis: "y" },
       { x: t, y: fr.map((f) => f.ego.v), name: "speed v [m/s]", line: { color: "#1f6fd1" }, yaxis: "y2",
         hovertemplate: "%{y:.2f} m/s<extra>v</extra>" },
-      { x: t, y: deg, name: "steering δ [°]", line: { color: "#f07f0e" }, yaxis: "y2", hovertemplate: "%{y:.1f}°<extra>δ</extra>" },
+      { x: t, y: deg, name: "steering δ [°]", line: { color: "#f07f0e" }, yaxis: "y4", hovertemplate: "%{y:.1f}°<extra>δ</extra>" },
       { x: t, y: fr.map((f) => (f.residual === null ? null : Math.max(f.residual, 1e-12))), name: "residual ‖F‖",
         line: { color: "#8e3fbf" }, yaxis: "y3", hovertemplate: "%{y:.2e}<extra>‖F‖</extra>" },
     ], {
-      margin: { l: 60, r: 16, t: 8, b: 36 }, showlegend: true, legend: { orientation: "h", y: 1.1 },
-      grid: { rows: 3, columns: 1, pattern: "independent", roworder: "top to bottom" },
+      margin: { l: 60, r: 50, t: 8, b: 36 }, showlegend: true, legend: { orientation: "h", y: 1.1 },
       xaxis: { anchor: "y3", title: { text: "t [s]" }, range: [t[0], t.at(-1)] },
-      yaxis: { domain: [0.68, 1], title: { text: "n_x" }, rangemode: "tozero" },
-      yaxis2: { domain: [0.36, 0.64], title: { text: "v, δ" } },
-      yaxis3: { domain: [0, 0.32], title: { text: "‖F‖" }, type: "log", exponentformat: "power" },
+      yaxis: { domain: [0.68, 1], title: { text: "n_x" }, rangemode: "tozero", anchor: "x" },
+      yaxis2: { domain: [0.36, 0.64], title: { text: "v [m/s]", font: { color: "#1f6fd1" } }, anchor: "x", rangemode: "tozero" },
+      yaxis4: { overlaying: "y2", side: "right", title: { text: "δ [°]", font: { color: "#f07f0e" } }, anchor: "x", zeroline: false },
+      yaxis3: { domain: [0, 0.32], title: { text: "‖F‖" }, type: "log", exponentformat: "power", anchor: "x" },
       shapes, hovermode: "x unified",
     }, { displaylogo: false, responsive: true });
     state.timelineT = fr[state.frame].t;
@@ -470,6 +473,7 @@
   }
 
   function setPlaying(on) {
+    if (!state.drive) return;
     const fr = state.drive.log.frames;
     if (on && state.frame >= fr.length - 1) seek(0);
     state.playing = on;
