@@ -546,7 +546,14 @@
     $("slider").oninput = () => seek(Number($("slider").value));
     $("speed").onchange = () => { state.speed = Number($("speed").value); };
     $("zoom").oninput = () => setZoom(Number($("zoom").value));
-    $("follow").onchange = () => { state.follow = $("follow").checked; state.pan = [0, 0]; draw(); };
+    $("follow").onchange = () => {  // off: the whole map, to drag around; on: back to the ego
+      state.follow = $("follow").checked;
+      state.pan = [0, 0];
+      const b = state.drive.bounds, aspect = canvas.clientWidth / Math.max(1, canvas.clientHeight);
+      const fit = 1.05 * Math.max(b.x1 - b.x0, (b.y1 - b.y0) * aspect);
+      const w = state.follow ? (state.drive.scenario === "TI" || state.drive.scenario === "SD" ? 55 : 90) : fit;
+      setZoom(Math.max(3.3, Math.min(10, Math.log2(w))));
+    };
     canvas.addEventListener("wheel", (e) => {
       e.preventDefault();
       setZoom(Math.max(3.3, Math.min(10, Math.log2(state.viewWidth) + (e.deltaY > 0 ? 0.15 : -0.15))));
