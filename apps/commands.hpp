@@ -11,4 +11,6 @@ int exit_code();
 void add_compose_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+/// `mpcb report DIR [--out FILE] [--drives SC_seed,...] [--max-failures N]` (docs/report.md).
+void add_report_command(CLI::App& app);
 }  // namespace mpcb::apps
