@@ -1,5 +1,6 @@
-add_executable(mpcb mpcb.cpp compose_command.cpp verify_command.cpp bench_command.cpp report_command.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_builder mpcb_solver mpcb_report CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(mpcb mpcb.cpp run_command.cpp merge_command.cpp summary_file.cpp compose_command.cpp
+                    verify_command.cpp bench_command.cpp report_command.cpp)
+target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver mpcb_report CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's
 # speed cost of Table I) and g = [g_LK, g_CS, g_PED].

@@ -13,4 +13,9 @@ void add_verify_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 /// `mpcb report DIR [--out FILE] [--drives SC_seed,...] [--max-failures N]` (docs/report.md).
 void add_report_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_merge_command(CLI::App& app);
+
+/// "first..last" of the drives of a shard.
+std::string shard_range_text(int drives, int shard, int shards);
 }  // namespace mpcb::apps

@@ -14,6 +14,8 @@ int exit_code() { return g_exit_code; }
 int main(int argc, char** argv) {
   CLI::App app{"mpcb: compose nonlinear MPC problems from primitives and solve them in real time"};
   app.require_subcommand(1);
+  mpcb::apps::add_run_command(app);
+  mpcb::apps::add_merge_command(app);
   mpcb::apps::add_compose_command(app);
   mpcb::apps::add_verify_command(app);
   mpcb::apps::add_bench_command(app);

@@ -20,9 +20,15 @@ add_library(mpcb_sim
   drive_runner.cpp
   timing_histogram.cpp
   scenario_summary.cpp
+  replay_export.cpp
+  batch_runner.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+
+# The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
+add_library(mpcb_sim_mpc mpc_controller.cpp)
+target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
   test/collision_test.cpp

@@ -1,0 +1,85 @@
+#include "apps/summary_file.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace mpcb::apps {
+
+std::string machine_description() {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
+  nlohmann::json scenarios = nlohmann::json::object();
+  for (const auto& [name, summary] : s.scenarios) {
+    nlohmann::json j = summary.to_json(true);
+    const auto it = s.saved_drives.find(name);
+    j["saved_drives"] = it == s.saved_drives.end() ? std::vector<std::string>{} : it->second;
+    scenarios[name] = j;
+  }
+  const nlohmann::json j = {{"format", "mpcb-summary/1"},
+                            {"machine", s.machine},
+                            {"build", "Release"},
+                            {"base_seed", s.base_seed},
+                            {"drives_per_scenario", s.drives_per_scenario},
+                            {"shards", s.shards},
+                            {"scenarios", scenarios}};
+  std::filesystem::create_directories(dir);
+  std::ofstream f(dir / "summary.json");
+  if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
+  f << j.dump(2) << "\n";
+}
+
+RunSummary read_summary(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / "summary.json";
+  std::ifstream f(path);
+  if (!f) throw std::invalid_argument(path.string() + ": cannot read");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(f);
+    if (j.value("format", "") != "mpcb-summary/1") {
+      throw std::invalid_argument("not an mpcb summary (format is not mpcb-summary/1)");
+    }
+    RunSummary s;
+    s.machine = j.at("machine").get<std::string>();
+    s.base_seed = j.at("base_seed").get<std::uint64_t>();
+    s.drives_per_scenario = j.at("drives_per_scenario").get<int>();
+    s.shards = j.at("shards").get<std::vector<std::string>>();
+    for (const auto& [name, sj] : j.at("scenarios").items()) {
+      s.scenarios[name] = sim::ScenarioSummary::from_json(sj);
+      s.saved_drives[name] = sj.at("saved_drives").get<std::vector<std::string>>();
+    }
+    return s;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path.string() + ": " + e.what());
+  }
+}
+
+std::string table(const RunSummary& s) {
+  std::ostringstream o;
+  o << std::fixed;
+  o << "scenario  drives  success  rate     primitives  MPC sets  build ms mean / max   solve ms mean / p99 / max\n";
+  for (const auto& [name, r] : s.scenarios) {
+    o << std::left << std::setw(10) << name << std::right << std::setw(6) << r.drives() << std::setw(9)
+      << r.successes() << std::setw(8) << std::setprecision(1) << 100.0 * r.success_rate() << " %"
+      << std::setw(12) << r.primitives_used().size() << std::setw(10) << r.mpc_sets().size()
+      << std::setprecision(3) << std::setw(12) << r.build_ms().mean() << " / " << std::setw(6)
+      << r.build_ms().max() << std::setw(12) << r.solve_ms().mean() << " / " << std::setw(6)
+      << r.solve_ms().quantile(0.99) << " / " << std::setw(6) << r.solve_ms().max() << "\n";
+  }
+  for (const auto& [name, r] : s.scenarios) {
+    for (const sim::DriveFailure& f : r.failures()) {
+      o << "  " << name << " seed " << f.seed << ": " << f.reason << "\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace mpcb::apps

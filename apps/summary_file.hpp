@@ -1,0 +1,30 @@
+#pragma once
+// summary.json of a run (docs/results-format.md): per-scenario summaries with the histograms that
+// let shards merge, plus what the run was.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/scenario_summary.hpp"
+
+namespace mpcb::apps {
+
+struct RunSummary {
+  std::string machine;
+  std::uint64_t base_seed = 0;
+  int drives_per_scenario = 0;
+  std::vector<std::string> shards;  ///< "i/n" of every shard merged in
+  std::map<std::string, sim::ScenarioSummary> scenarios;
+  std::map<std::string, std::vector<std::string>> saved_drives;
+};
+
+/// A line naming this machine: host name and core count.
+std::string machine_description();
+void write_summary(const RunSummary& summary, const std::filesystem::path& dir);
+/// Throws std::invalid_argument naming the file and what is wrong.
+RunSummary read_summary(const std::filesystem::path& dir);
+/// The Table II analogue and the timings, as text.
+std::string table(const RunSummary& summary);
+
+}  // namespace mpcb::apps
