@@ -41,6 +41,7 @@ add_executable(sim_tests
   test/success_test.cpp
   test/drive_runner_test.cpp
   test/scenario_summary_test.cpp
+  test/batch_runner_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
