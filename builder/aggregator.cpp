@@ -122,8 +122,7 @@ void Aggregator::select(const Observation& obs, const TaskCommand& task, Primiti
 
   auto kind_of = [&](const AgentObservation& a) {
     if (a.kind == AgentKind::kPedestrian) return SafetyKind::kPedestrian;
-    if (a.kind == AgentKind::kVehicle &&
-        std::abs(std::sin(a.heading)) > std::sin(settings_.crossing_heading)) {
+    if (a.kind == AgentKind::kVehicle && std::cos(a.heading) < std::cos(settings_.crossing_heading)) {
       return SafetyKind::kCrossing;
     }
     return SafetyKind::kParallel;

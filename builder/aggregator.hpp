@@ -3,8 +3,9 @@
 ///  - the task command picks the lateral (LK, LC, Avoid) and longitudinal (CS, ACC, Stop) primitive;
 ///  - the measured speed picks the ego model: KBM at ≤ 5.0 m/s, DBM above (with a hysteresis band
 ///    so that the model does not chatter around the threshold);
-///  - one safety primitive per considered agent (PED for pedestrians, CV for vehicles crossing the
-///    reference line, PV for the others and for obstacles that are not the one being avoided),
+///  - one safety primitive per considered agent (PED for pedestrians; PV for vehicles travelling
+///    along the reference line in the ego's direction and for obstacles that are not the one being
+///    avoided; CV for every other vehicle: crossing or oncoming, as at the intersection),
 ///    nearest first, within a distance, capped per kind. A vehicle the task refers to (ACC's lead)
 ///    is always considered.
 
@@ -21,8 +22,8 @@ struct AggregatorSettings {
   int max_parallel = 8;        ///< PV cap
   int max_crossing = 3;        ///< CV cap
   int max_pedestrians = 3;     ///< PED cap
-  /// A vehicle is crossing when its heading relative to the reference line is farther than this
-  /// from 0 and from π [rad].
+  /// A vehicle is a crossing vehicle when its heading relative to the reference line is farther
+  /// than this from 0 [rad] (crossing, turning across or oncoming).
   double crossing_heading = 0.6;
 
   /// Throws std::invalid_argument naming the setting when a value is out of range.

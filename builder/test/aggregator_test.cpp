@@ -116,6 +116,11 @@ TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
   // The set lists safety primitives in canonical order, whatever the distances.
   EXPECT_EQ(set.signature(), "DBM LK CS PV(0) PV(1) CV(0) PED(0) PED(1)");
   EXPECT_EQ(set.summary(), "{DBM, LK, CS, PV×2, CV, PED×2}");
+
+  // An oncoming vehicle is not parallel traffic: it crosses the ego's path (TI's southbound cars).
+  o.agents = {vehicle(1, 20.0, 3.5, M_PI), vehicle(2, 10.0, 0.0, 0.1)};
+  agg.select(o, TaskCommand{}, set);
+  EXPECT_EQ(set.signature(), "DBM LK CS PV(0) CV(0)");
 }
 
 TEST(Aggregator, TaskNamingAnUnobservedAgentIsAnError) {
