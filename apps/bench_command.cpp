@@ -1,10 +1,13 @@
 // `mpcb bench`: one C/GMRES update (problem build excluded) at N = 300 against the state
 // dimension and k_max, in closed loop on the problem's own dynamics, with the IPOPT solve time of
-// the same problem beside it.
+// the same problem beside it. The problem is KBM ⊕ LK ⊕ CS ⊕ PV×K from the driving primitives
+// (apps/driving_bench_problem.hpp); `--problem shape` selects the synthetic problem of
+// solver/bench_problem.hpp instead.
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/driving_bench_problem.hpp"
 #include "solver/bench_problem.hpp"
 #include "solver/cgmres.hpp"
 #include "solver/ipopt_reference.hpp"
@@ -26,6 +30,10 @@ struct BenchOptions {
   int updates = 1000;
   int steps = 300;
   bool ipopt = true;
+  std::string problem = "driving";
+  /// Repetitions of one residual evaluation F (forward + backward sweep) timed after the
+  /// closed loop; the minimum is reported as eval_us (0: skip).
+  int evals = 200;
 };
 
 struct Stats {
@@ -55,10 +63,11 @@ void plant_step(const mpcb::ocp::Problem& p, std::vector<double>& x, std::span<c
 
 int run_bench(const BenchOptions& opt) {
   using namespace mpcb::solver;
-  const ProblemFactory factory = default_problem_factory();
+  const ProblemFactory factory =
+      opt.problem == "shape" ? default_problem_factory() : mpcb::apps::driving_problem_factory();
   nlohmann::json rows = nlohmann::json::array();
-  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %11s %8s\n", "nx", "K", "kmax", "mean_us",
-              "p99_us", "max_us", "mean|F|", "max|F|", "fails", "ipopt_us", "ratio");
+  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %9s %11s %8s\n", "nx", "K", "kmax", "mean_us",
+              "p99_us", "max_us", "mean|F|", "max|F|", "fails", "eval_us", "ipopt_us", "ratio");
   for (int nx : opt.dims) {
     const int agents = std::max(0, (nx - 8) / 4);
     const ScenarioProblem sp = factory(agents);
@@ -89,10 +98,19 @@ int run_bench(const BenchOptions& opt) {
         fails += r.status == Status::kFailed ? 1 : 0;
         plant_step(problem, x, solver.input(), s.sampling_period, z, f);
       }
+      // One evaluation of F at the state reached: minimum over repetitions.
+      double eval_us = std::nan("");
+      for (int e = 0; e < opt.evals; ++e) {
+        const auto start = std::chrono::steady_clock::now();
+        const double norm = solver.residual_norm(opt.updates * s.sampling_period, x);
+        const double us =
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        if (!(us >= eval_us) && std::isfinite(norm)) eval_us = us;
+      }
       const Stats t = stats(times), res = stats(residuals);
-      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %11.0f %8.1f\n", problem.nx(),
-                  agents, kmax, t.mean, t.p99, t.max, res.mean, res.max, fails, ipopt_us,
-                  ipopt_us / t.mean);
+      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %9.1f %11.0f %8.1f\n",
+                  problem.nx(), agents, kmax, t.mean, t.p99, t.max, res.mean, res.max, fails,
+                  eval_us, ipopt_us, ipopt_us / t.mean);
       std::fflush(stdout);
       rows.push_back({{"nx", problem.nx()},
                       {"kmax", kmax},
@@ -102,6 +120,7 @@ int run_bench(const BenchOptions& opt) {
                       {"residual", res.mean},
                       {"residual_max", res.max},
                       {"failures", fails},
+                      {"eval_us", eval_us},
                       {"ipopt_us", ipopt_us},
                       {"ipopt_ratio", ipopt_us / t.mean}});
     }
@@ -123,6 +142,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--updates", opt->updates, "closed-loop updates per case (10 ms each)");
   cmd->add_option("--steps", opt->steps, "horizon stages N");
   cmd->add_flag("!--no-ipopt", opt->ipopt, "skip the IPOPT reference solve");
+  cmd->add_option("--problem", opt->problem,
+                  "driving: KBM + LK + CS + PV x K (primitives); shape: the synthetic problem")
+      ->check(CLI::IsMember({"driving", "shape"}));
+  cmd->add_option("--evals", opt->evals, "repetitions of one F evaluation (min reported)");
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }
 
