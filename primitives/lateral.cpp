@@ -1,4 +1,5 @@
 // Lateral task primitives: LK, Avoid, LC (Table I, "Lateral Task").
+#include <array>
 #include <cmath>
 
 #include "primitives/detail/math.hpp"
@@ -86,17 +87,25 @@ ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
   const int n = config.footprint.ego_circles;
   const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
   const double r_ego = circle_radius(veh.length, veh.width, n);
-  for (int i = 0; i < n; ++i) {
-    const double o = centre + circle_offset(veh.length, n, i);
-    p.add_inequality("obstacle[" + std::to_string(i) + "]",
-                     ocp::make_function<3, 1>([=](const auto* a, const double* q, auto* y) {
-                       const auto cx = a[0] + o * cos(a[2]);
-                       const auto cy = a[1] + o * sin(a[2]);
+  // One term "obstacle" with one row per ego circle: the heading's sine and cosine once.
+  with_circle_count(n, [&](auto ne) {
+    constexpr int kEgo = decltype(ne)::value;
+    std::array<double, kEgo> offsets{};
+    for (int i = 0; i < kEgo; ++i) {
+      offsets[static_cast<std::size_t>(i)] = centre + circle_offset(veh.length, n, i);
+    }
+    p.add_inequality("obstacle", ocp::make_function<3, kEgo>([=](const auto* a, const double* q, auto* y) {
+                       const auto ct = cos(a[2]);
+                       const auto st = sin(a[2]);
                        const double d_safe = r_ego + q[isize] / std::sqrt(2.0) + q[imargin];
-                       y[0] = d_safe - distance(cx - q[ixo], cy - q[iyo]);
+                       for (int i = 0; i < kEgo; ++i) {
+                         const auto cx = a[0] + offsets[static_cast<std::size_t>(i)] * ct;
+                         const auto cy = a[1] + offsets[static_cast<std::size_t>(i)] * st;
+                         y[i] = d_safe - distance(cx - q[ixo], cy - q[iyo]);
+                       }
                      }),
                      {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta)});
-  }
+  });
   return p;
 }
 

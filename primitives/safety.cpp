@@ -1,5 +1,7 @@
 // Safety primitives: PED, PV, CV (Table I, "Safety"). Each brings one agent's block
 // [x, y, vx, vy] with constant-velocity dynamics and keeps the ego clear of it.
+#include <array>
+
 #include "primitives/detail/math.hpp"
 #include "primitives/primitives.hpp"
 
@@ -27,17 +29,21 @@ std::string add_agent_block(ocp::Primitive& p, const char* kind, int id) {
   return block;
 }
 
-/// Ego circle centres relative to the centre of gravity, along the heading.
+/// Ego circle centres relative to the centre of gravity, along the heading (at most 4, the
+/// configuration's limit).
 struct EgoCircles {
-  std::vector<double> offsets;
-  double radius;
+  std::array<double, 4> offsets{};
+  int count = 0;
+  double radius = 0.0;
 };
 EgoCircles ego_circles(const Config& c) {
   const VehicleConfig& veh = c.vehicle;
   const int n = c.footprint.ego_circles;
   const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
-  EgoCircles e{{}, circle_radius(veh.length, veh.width, n)};
-  for (int i = 0; i < n; ++i) e.offsets.push_back(centre + circle_offset(veh.length, n, i));
+  EgoCircles e;
+  e.count = n;
+  e.radius = circle_radius(veh.length, veh.width, n);
+  for (int i = 0; i < n; ++i) e.offsets[static_cast<std::size_t>(i)] = centre + circle_offset(veh.length, n, i);
   return e;
 }
 
@@ -56,8 +62,9 @@ void add_speed_cost(ocp::Primitive& p, const SpeedCostConfig& s, const std::stri
 }
 
 /// d_safe − ‖c_i − c_j‖ ≤ 0 for every pair of an ego circle i and a circle j of the other
-/// vehicle (n_ego × n_other rows, i major). The other's circles lie along its heading (a
-/// parameter, observed) and follow its length and width (parameters):
+/// vehicle (n_ego × n_other rows, i major), as one term "distance": the ego heading's sine and
+/// cosine and the other's circle centres are computed once for all pairs. The other's circles lie
+/// along its heading (a parameter, observed) and follow its length and width (parameters):
 ///   d_safe = r_ego + r_other + margin.
 void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentConfig& v,
                          const std::string& block) {
@@ -66,27 +73,33 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
   const int iwidth = p.add_parameter("width", v.width);
   const int imargin = p.add_parameter("margin", v.margin);
   const EgoCircles ego = ego_circles(c);
-  const int m = c.footprint.vehicle_circles;
-  for (std::size_t i = 0; i < ego.offsets.size(); ++i) {
-    for (int j = 0; j < m; ++j) {
-      const double oi = ego.offsets[i];
-      const double r_ego = ego.radius;
+  const std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY),
+                                         ego::var(ego::kTheta), block + ".x", block + ".y"};
+  with_circle_count(ego.count, [&](auto ne) {
+    with_circle_count(c.footprint.vehicle_circles, [&](auto no) {
+      constexpr int kEgo = decltype(ne)::value, kOther = decltype(no)::value;
       p.add_inequality(
-          "distance[" + std::to_string(i) + "," + std::to_string(j) + "]",
-          ocp::make_function<5, 1>([=](const auto* a, const double* q, auto* y) {
+          "distance", ocp::make_function<5, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
             const double length = q[ilength], width = q[iwidth], heading = q[iheading];
-            const double oj = circle_offset(length, m, j);
-            const auto ex = a[0] + oi * cos(a[2]);
-            const auto ey = a[1] + oi * sin(a[2]);
-            const auto ox = a[3] + oj * std::cos(heading);
-            const auto oy = a[4] + oj * std::sin(heading);
-            const double d_safe = r_ego + circle_radius(length, width, m) + q[imargin];
-            y[0] = d_safe - distance(ex - ox, ey - oy);
+            const double ch = std::cos(heading), sh = std::sin(heading);
+            const double d_safe = ego.radius + circle_radius(length, width, kOther) + q[imargin];
+            const auto ct = cos(a[2]);
+            const auto st = sin(a[2]);
+            for (int i = 0; i < kEgo; ++i) {
+              const double oi = ego.offsets[static_cast<std::size_t>(i)];
+              const auto ex = a[0] + oi * ct;
+              const auto ey = a[1] + oi * st;
+              for (int j = 0; j < kOther; ++j) {
+                const double oj = circle_offset(length, kOther, j);
+                const auto ox = a[3] + oj * ch;
+                const auto oy = a[4] + oj * sh;
+                y[i * kOther + j] = d_safe - distance(ex - ox, ey - oy);
+              }
+            }
           }),
-          {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), block + ".x",
-           block + ".y"});
-    }
-  }
+          args);
+    });
+  });
 }
 
 }  // namespace
@@ -96,20 +109,25 @@ ocp::Primitive make_ped(const Config& config, int id) {
   const std::string block = add_agent_block(p, kPedBlock, id);
   const int iradius = p.add_parameter("radius", config.ped.radius);
   const int imargin = p.add_parameter("margin", config.ped.margin);
-  // d_safe^ped − ‖c_i − (x_ped, y_ped)‖ ≤ 0 per ego circle; d_safe^ped = r_ego + radius + margin.
+  // d_safe^ped − ‖c_i − (x_ped, y_ped)‖ ≤ 0 per ego circle (one term, one row per circle);
+  // d_safe^ped = r_ego + radius + margin.
   const EgoCircles ego = ego_circles(config);
-  for (std::size_t i = 0; i < ego.offsets.size(); ++i) {
-    const double oi = ego.offsets[i];
-    const double r_ego = ego.radius;
-    p.add_inequality("distance[" + std::to_string(i) + "]",
-                     ocp::make_function<5, 1>([=](const auto* a, const double* q, auto* y) {
-                       const auto ex = a[0] + oi * cos(a[2]);
-                       const auto ey = a[1] + oi * sin(a[2]);
-                       y[0] = r_ego + q[iradius] + q[imargin] - distance(ex - a[3], ey - a[4]);
+  with_circle_count(ego.count, [&](auto ne) {
+    constexpr int kEgo = decltype(ne)::value;
+    p.add_inequality("distance",
+                     ocp::make_function<5, kEgo>([=](const auto* a, const double* q, auto* y) {
+                       const auto ct = cos(a[2]);
+                       const auto st = sin(a[2]);
+                       for (int i = 0; i < kEgo; ++i) {
+                         const double oi = ego.offsets[static_cast<std::size_t>(i)];
+                         const auto ex = a[0] + oi * ct;
+                         const auto ey = a[1] + oi * st;
+                         y[i] = ego.radius + q[iradius] + q[imargin] - distance(ex - a[3], ey - a[4]);
+                       }
                      }),
                      {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), block + ".x",
                       block + ".y"});
-  }
+  });
   add_speed_cost(p, config.ped.speed, block);
   return p;
 }

@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <type_traits>
 
 #include "ocp/dual.hpp"
 
@@ -31,8 +33,13 @@ T logistic(const T& z) {
 }
 
 /// softplus(z) = log(1 + e^z), evaluated without overflow on either side.
+/// For z > 40, e^{−z} < 4.3e-18 is below half an ulp of 1, so log(1 + e^{−z}) is exactly 0 in
+/// double and its derivative e^{−z}/(1 + e^{−z}) vanishes against 1: softplus(z) = z, value and
+/// derivatives bit for bit, without the exp and log (the Frenet metric floor is there in every
+/// stage of every drive on a straight or gently curved road).
 template <class T>
 T softplus(const T& z) {
+  if (value(z) > 40.0) return z;
   if (value(z) > 0.0) return z + log(1.0 + exp(-z));
   return log(1.0 + exp(z));
 }
@@ -105,6 +112,19 @@ inline double circle_offset(double length, int n, int i) {
 }
 inline double circle_radius(double length, double width, int n) {
   return std::sqrt(square(0.5 * length / n) + square(0.5 * width));
+}
+
+/// Calls f(std::integral_constant<int, n>) for n in 1..4 (the circle counts of the
+/// configuration), so that terms of n rows get a compile-time output count.
+template <class F>
+inline void with_circle_count(int n, F&& f) {
+  switch (n) {
+    case 1: f(std::integral_constant<int, 1>{}); break;
+    case 2: f(std::integral_constant<int, 2>{}); break;
+    case 3: f(std::integral_constant<int, 3>{}); break;
+    case 4: f(std::integral_constant<int, 4>{}); break;
+    default: throw std::invalid_argument("[mpcb::primitives] circle count must be 1..4");
+  }
 }
 
 }  // namespace mpcb::primitives::detail

@@ -85,7 +85,7 @@ TEST(WorkedExample, KbmLkCsPedGivesXegoTimesXpedAndStacksInOrder) {
   const auto labels = prob.inequality_labels();
   EXPECT_EQ(labels[0], "LK/bounds[0]");
   EXPECT_EQ(labels[4], "CS/accel_bounds[0]");
-  EXPECT_EQ(labels[6], "PED(1)/distance[0][0]");
+  EXPECT_EQ(labels[6], "PED(1)/distance[0]");
 }
 
 TEST(Composition, TheLargestDrivingSetCloses) {
