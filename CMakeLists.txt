@@ -14,10 +14,21 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(MPCB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPCB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The build runs where it runs (the drives, the benches): use every instruction this CPU has
+# (AVX2/AVX-512 make the Dual<K> derivative lanes one or two vector operations). OFF for binaries
+# that must run on other machines. No -ffast-math: NaN checks and IEEE results must hold.
+option(MPCB_NATIVE "Compile with -march=native" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # No errno from math functions: lets sqrt and friends compile to single instructions.
 add_compile_options(-fno-math-errno)
+if(MPCB_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native MPCB_HAVE_MARCH_NATIVE)
+  if(MPCB_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(MPCB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -26,8 +26,10 @@ using std::tanh;
 
 template <int N>
 struct Dual {
-  double v = 0.0;
+  // d first: the derivative lanes start on the struct's alignment, so the wide loads and stores
+  // of d never straddle the scalar v (a partial store followed by a wide load stalls).
   std::array<double, N> d{};
+  double v = 0.0;
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: constants promote implicitly, as for double

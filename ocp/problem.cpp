@@ -132,6 +132,7 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
     }
   }
   for (std::size_t b = 0; b < blocks_.size(); ++b) dynamics_[b].controlled = blocks_[b].controlled;
+  resolve_seeds(controlled_var);
 
   auto row_owner = [](const std::vector<Resolved>& terms, int rows) {
     std::vector<int> owner(static_cast<std::size_t>(rows));
@@ -145,6 +146,23 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
   dynamics_term_of_row_ = row_owner(dynamics_, nx_);
   inequality_term_of_row_ = row_owner(inequalities_, ng_);
   equality_term_of_row_ = row_owner(equalities_, nh_);
+}
+
+void Problem::resolve_seeds(const std::vector<char>& controlled_var) {
+  seed_position_.clear();
+  seed_index_.clear();
+  for (auto* terms : {&stage_costs_, &inequalities_, &equalities_}) {
+    for (Resolved& r : *terms) {
+      r.seed_begin = static_cast<int>(seed_position_.size());
+      const int* idx = args_of(r);
+      for (int i = 0; i < r.num_args; ++i) {
+        if (controlled_var[static_cast<std::size_t>(idx[i])] == 0) continue;
+        seed_position_.push_back(i);
+        seed_index_.push_back(idx[i]);
+      }
+      r.num_seeds = static_cast<int>(seed_position_.size()) - r.seed_begin;
+    }
+  }
 }
 
 std::vector<Problem::Resolved> Problem::resolve(const std::vector<Term>& terms,

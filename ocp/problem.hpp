@@ -11,6 +11,9 @@
 /// All functions of a stage take z (size nz = nx + nu). Functions ending in _vjp *add* the
 /// vector-Jacobian product to their output; _gradient functions *add* as well.
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,6 +44,11 @@ struct CompositionRules {
 /// a controlled block; the trajectory of an uncontrolled block (an agent with constant velocity)
 /// does not depend on U, so a solver propagates it once per update and needs no costate for it.
 enum class Blocks { kAll, kControlled, kUncontrolled };
+
+/// Which derivative directions a batched stage evaluation computes: all of z, or only the inputs
+/// and the states of controlled blocks (what a solver with costates for controlled blocks only
+/// needs; an agent's position then costs no derivative lanes in a distance constraint).
+enum class Directions { kAll, kControlled };
 
 struct BlockLayout {
   std::string name;
@@ -135,6 +143,18 @@ class Problem {
   template <class Penalty>
   double penalized_inequalities(const double* z, const Penalty& penalty, double* grad) const;
 
+  /// The stage gradients of n stages, one term at a time over all of them (one virtual call per
+  /// term and chunk of stages, Function::jacobian_batch): for k < n, with z_k = Z + k·z_stride
+  /// and G_k = G + k·g_stride,
+  ///   G_k += ∇ℓ(z_k) + Σ_i ψ'(g_i(z_k)) ∇g_i(z_k),
+  /// and returns Σ_k (ℓ(z_k) + Σ_i ψ(g_i(z_k))). Per stage this is stage_cost_gradient()
+  /// followed by penalized_inequalities(), with the same additions in the same order (bit for
+  /// bit). With Directions::kControlled only the entries of G for inputs and controlled states
+  /// are computed; the others are left untouched.
+  template <class Penalty>
+  double stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
+                         int g_stride, Directions directions = Directions::kAll) const;
+
   void equalities(const double* z, double* h) const;
   void equality_vjp(const double* z, const double* nu, double* grad) const;
   void equality_jacobian(const double* z, double* jac) const;  ///< nh × nz
@@ -157,7 +177,19 @@ class Problem {
     int out_offset = 0;    // first row in f (state index), g or h
     int member = 0;
     bool controlled = true;  // for dynamics: the block is controlled
+    int seed_begin = 0;      // into seed_position_ / seed_index_: the arguments that are inputs or
+    int num_seeds = 0;       // controlled states (Directions::kControlled)
   };
+
+  /// Calls jacobian_batch for term r over n stages in chunks, then
+  /// visit(k, y_k, jac_k (M × S), S, z indices of the S directions) per stage; S = 0 (no
+  /// direction to differentiate) visits values only, with jac_k = nullptr.
+  template <class Visit>
+  void batch_term(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
+                  Visit&& visit) const;
+  /// Fills seed_begin/num_seeds of stage-cost and inequality terms (after the controlled blocks
+  /// are known).
+  void resolve_seeds(const std::vector<char>& controlled_var);
 
   std::vector<Resolved> resolve(const std::vector<Term>& terms, const std::string& member_name,
                                 int member, int param_offset, int& row_offset, bool states_only);
@@ -174,6 +206,7 @@ class Problem {
   std::vector<std::string> parameter_names_;
   std::vector<double> parameters_;
   std::vector<int> arg_index_;
+  std::vector<int> seed_position_, seed_index_;
   std::vector<Resolved> dynamics_, stage_costs_, terminal_costs_, inequalities_, equalities_;
   std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
 };
@@ -195,6 +228,74 @@ double Problem::penalized_inequalities(const double* z, const Penalty& penalty,
       const double* row = jac + i * r.num_args;
       for (int c = 0; c < r.num_args; ++c) grad[idx[c]] += slope * row[c];
     }
+  }
+  return total;
+}
+
+namespace detail {
+/// 0, 1, …, 31: the seed positions of a full Jacobian.
+inline constexpr std::array<int, 32> kIota = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10,
+                                              11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+                                              22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
+}  // namespace detail
+
+template <class Visit>
+void Problem::batch_term(const Resolved& r, int n, const double* Z, int z_stride,
+                         Directions directions, Visit&& visit) const {
+  static_assert(kMaxTermArgs <= static_cast<int>(detail::kIota.size()));
+  // Scratch on the stack: up to kChunk stages of arguments and outputs, kJacobian doubles of
+  // Jacobians (fewer stages per chunk for wide terms).
+  constexpr int kChunk = 32, kJacobian = 4096;
+  double a[kChunk * kMaxTermArgs], y[kChunk * kMaxTermOutputs], jac[kJacobian];
+  const int K = r.num_args, M = r.num_outputs;
+  const bool all = directions == Directions::kAll;
+  const int S = all ? K : r.num_seeds;
+  const int* positions = all ? detail::kIota.data() : seed_position_.data() + r.seed_begin;
+  const int* zidx = all ? args_of(r) : seed_index_.data() + r.seed_begin;
+  const int* idx = args_of(r);
+  const double* p = parameters_.data() + r.param_offset;
+  const int chunk = std::max(1, std::min(kChunk, kJacobian / std::max(1, M * S)));
+  for (int k0 = 0; k0 < n; k0 += chunk) {
+    const int m = std::min(chunk, n - k0);
+    for (int k = 0; k < m; ++k) {
+      const double* z = Z + static_cast<std::ptrdiff_t>(k0 + k) * z_stride;
+      for (int i = 0; i < K; ++i) a[k * K + i] = z[idx[i]];
+    }
+    if (S == 0) {
+      for (int k = 0; k < m; ++k) r.function->value(a + k * K, p, y + k * M);
+      for (int k = 0; k < m; ++k) visit(k0 + k, y + k * M, static_cast<const double*>(nullptr), 0, zidx);
+      continue;
+    }
+    r.function->jacobian_batch(m, a, p, S, positions, y, jac);
+    for (int k = 0; k < m; ++k) visit(k0 + k, y + k * M, jac + k * M * S, S, zidx);
+  }
+}
+
+template <class Penalty>
+double Problem::stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty,
+                                double* G, int g_stride, Directions directions) const {
+  double total = 0.0;
+  for (const Resolved& r : stage_costs_) {
+    batch_term(r, n, Z, z_stride, directions,
+               [&](int k, const double* y, const double* jac, int S, const int* zidx) {
+                 total += y[0];
+                 double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                 for (int c = 0; c < S; ++c) g[zidx[c]] += jac[c];
+               });
+  }
+  for (const Resolved& r : inequalities_) {
+    batch_term(r, n, Z, z_stride, directions,
+               [&](int k, const double* y, const double* jac, int S, const int* zidx) {
+                 double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                 for (int i = 0; i < r.num_outputs; ++i) {
+                   double psi = 0.0, slope = 0.0;
+                   penalty(y[i], r.out_offset + i, psi, slope);
+                   total += psi;
+                   if (slope == 0.0 || S == 0) continue;
+                   const double* row = jac + i * S;
+                   for (int c = 0; c < S; ++c) g[zidx[c]] += slope * row[c];
+                 }
+               });
   }
   return total;
 }

@@ -164,7 +164,7 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
   const ocp::Problem& p = *problem_;
   double* Z = z_[slot].data();
   double* f = fbuf_.data();
-  // Forward sweep: states, linearisation of f, stage gradients, equality values.
+  // Forward sweep: states and the linearisation of f, stage by stage.
   for (int k = 0; k < steps_; ++k) {
     double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
     const double* w = U + static_cast<std::ptrdiff_t>(k) * nw_;
@@ -173,12 +173,17 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
     p.dynamics_linearize(z, f, lin, ocp::Blocks::kControlled);
     double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
     for (int i : controlled_) next[i] = z[i] + dtau * f[i];
-    double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
-    std::fill(g, g + nz_, 0.0);
-    p.stage_cost_gradient(z, g);
-    if (p.ng() > 0) p.penalized_inequalities(z, barrier_.slope_only(), g);
-    if (nh_ > 0) {
-      p.equality_vjp(z, w + nu_, g);
+  }
+  // Stage gradients ∇(ℓ + Σψ) of all stages, each term over the whole horizon at once, in the
+  // directions of inputs and controlled states only (no costate for the others); then νᵀh.
+  std::fill(grad_.begin(), grad_.begin() + static_cast<std::ptrdiff_t>(steps_) * nz_, 0.0);
+  p.stage_gradients(steps_, Z, nz_, barrier_.slope_only(), grad_.data(), nz_,
+                    ocp::Directions::kControlled);
+  if (nh_ > 0) {
+    for (int k = 0; k < steps_; ++k) {
+      const double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
+      const double* w = U + static_cast<std::ptrdiff_t>(k) * nw_;
+      p.equality_vjp(z, w + nu_, grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_);
       p.equalities(z, F + static_cast<std::ptrdiff_t>(k) * nw_ + nu_);
     }
   }

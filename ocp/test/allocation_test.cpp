@@ -45,6 +45,7 @@ TEST(Allocation, EvaluationAllocatesNothing) {
       jf(static_cast<std::size_t>(prob.nx() * prob.nz()));
   const QuadraticPenalty pen;
 
+  std::vector<double> Z(static_cast<std::size_t>(300 * prob.nz()), 0.3), G(Z.size());
   const long before = g_allocations.load();
   for (int k = 0; k < 300; ++k) {
     prob.dynamics(z.data(), f.data());
@@ -64,6 +65,9 @@ TEST(Allocation, EvaluationAllocatesNothing) {
     prob.equality_vjp(z.data(), nu.data(), grad.data());
     prob.set_parameter(0, 2.7);
   }
+  // The batched stage gradients, over a horizon of stages.
+  (void)prob.stage_gradients(300, Z.data(), prob.nz(), pen, G.data(), prob.nz());
+  (void)prob.stage_gradients(300, Z.data(), prob.nz(), pen, G.data(), prob.nz(), Directions::kControlled);
   EXPECT_EQ(g_allocations.load() - before, 0);
 
   // The counter works: closing a problem does allocate.

@@ -1,0 +1,163 @@
+// The batched stage evaluation (Function::jacobian_batch, Problem::stage_gradients) against the
+// per-stage calls it replaces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ocp/test/test_primitives.hpp"
+
+namespace mpcb::ocp {
+namespace {
+
+using Vec = std::vector<double>;
+
+/// Values, Jacobian columns and gradients are the same operations in the same order as per stage
+/// (the AD lanes of a Dual are independent), so they agree bit for bit.
+void expect_equal(double batch, double stage, const std::string& what) {
+  EXPECT_EQ(batch, stage) << what;
+}
+/// Sums over stages and terms are added in another order: relative 1e-14.
+void expect_close(double batch, double stage, const std::string& what) {
+  EXPECT_LE(std::abs(batch - stage), 1e-14 * std::max(1.0, std::abs(stage)))
+      << what << ": batch " << batch << " vs per stage " << stage;
+}
+
+struct SmoothPenalty {
+  void operator()(double g, int row, double& psi, double& slope) const {
+    const double w = 1.0 + 0.1 * row;
+    psi = w * std::log1p(std::exp(g));
+    slope = w / (1.0 + std::exp(-g));
+  }
+};
+
+/// Terms with no controlled argument (S = 0) and a term too wide for reduced directions
+/// (K = 14 > 12: the default jacobian_batch path picks columns of the full Jacobian).
+Primitive observer() {
+  Primitive p("observer", Category::kUser);
+  p.add_stage_cost("agent_only", make_function<2, 1>([](const auto* a, const double*, auto* y) {
+                     y[0] = 0.1 * square(a[0]) + sin(a[1]);
+                   }),
+                   {"agent/0.x", "agent/0.vx"});
+  p.add_inequality("agent_bound", make_function<1, 1>([](const auto* a, const double*, auto* y) {
+                     y[0] = a[0] - 100.0;
+                   }),
+                   {"agent/0.y"});
+  std::vector<std::string> wide = {"car.px", "car.py", "car.th", "car.v", "car.a", "car.delta",
+                                   "car.w", "car.s", "u.steer_rate", "u.jerk"};
+  for (const char* v : {"x", "y", "vx", "vy"}) wide.push_back(std::string("agent/1.") + v);
+  p.add_inequality("wide", make_function<14, 2>([](const auto* a, const double*, auto* y) {
+                     auto s = a[0] * 0.0;
+                     for (int i = 0; i < 14; ++i) s = s + (0.01 * (i + 1)) * a[i] * a[(i + 3) % 14];
+                     y[0] = tanh(s) - 2.0;
+                     y[1] = 0.01 * cos(a[2] - a[11]) * a[13] - 1.0;
+                   }),
+                   wide);
+  return p;
+}
+
+Problem make_problem() {
+  Primitive p = testing::vehicle() + testing::tracker() + testing::speed() + testing::agent(0) +
+                testing::agent(1) + observer();
+  return Problem(p, testing::two_inputs(), {});
+}
+
+/// N random stages, the agents' states part of z as a solver's trajectory has them.
+Vec random_stages(const Problem& prob, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec Z(static_cast<std::size_t>(n * prob.nz()));
+  for (double& v : Z) v = u(rng);
+  for (int k = 0; k < n; ++k) {
+    Z[static_cast<std::size_t>(k * prob.nz() + prob.index_of("car.v"))] = 8.0 + u(rng);
+    Z[static_cast<std::size_t>(k * prob.nz() + prob.index_of("agent/0.x"))] = 5.0 + u(rng);
+  }
+  return Z;
+}
+
+TEST(Batch, JacobianBatchEqualsJacobianInTheChosenDirections) {
+  const Problem prob = make_problem();
+  const Primitive& prim = prob.primitive();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const auto& member : prim.members()) {
+    std::vector<const Term*> terms;
+    for (const Term& t : member->stage_costs) terms.push_back(&t);
+    for (const Term& t : member->inequalities) terms.push_back(&t);
+    for (const StateBlock& b : member->blocks) terms.push_back(&b.dynamics);
+    for (const Term* t : terms) {
+      const Function& f = *t->function;
+      const int K = f.num_args(), M = f.num_outputs(), n = 5;
+      Vec a(static_cast<std::size_t>(n * K));
+      for (double& v : a) v = u(rng);
+      Vec params(prob.parameters().begin(), prob.parameters().end());
+      // every subset of directions for small K, a few for large
+      const int subsets = K <= 6 ? (1 << K) - 1 : 16;
+      for (int mask_i = 1; mask_i <= subsets; ++mask_i) {
+        const unsigned mask = K <= 6 ? static_cast<unsigned>(mask_i)
+                                     : (mask_i == 1 ? (1u << K) - 1 : static_cast<unsigned>(rng()) & ((1u << K) - 1));
+        std::vector<int> seeds;
+        for (int i = 0; i < K; ++i) {
+          if (mask & (1u << i)) seeds.push_back(i);
+        }
+        if (seeds.empty()) continue;
+        const int S = static_cast<int>(seeds.size());
+        Vec y(static_cast<std::size_t>(n * M)), jac(static_cast<std::size_t>(n * M * S));
+        // parameters of the first member suffice: the test terms read at most their own
+        f.jacobian_batch(n, a.data(), params.data(), S, seeds.data(), y.data(), jac.data());
+        for (int k = 0; k < n; ++k) {
+          Vec y1(static_cast<std::size_t>(M)), j1(static_cast<std::size_t>(M * K));
+          f.jacobian(a.data() + k * K, params.data(), y1.data(), j1.data());
+          for (int r = 0; r < M; ++r) {
+            const std::string what = member->name + "/" + t->label + " row " + std::to_string(r);
+            expect_equal(y[static_cast<std::size_t>(k * M + r)], y1[static_cast<std::size_t>(r)], what);
+            for (int s = 0; s < S; ++s) {
+              expect_equal(jac[static_cast<std::size_t>(k * M * S + r * S + s)],
+                           j1[static_cast<std::size_t>(r * K + seeds[static_cast<std::size_t>(s)])],
+                           what + " d/da" + std::to_string(seeds[static_cast<std::size_t>(s)]));
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Batch, StageGradientsEqualThePerStageCalls) {
+  const Problem prob = make_problem();
+  const int nz = prob.nz(), n = 77;  // not a multiple of the chunk
+  const Vec Z = random_stages(prob, n, 3);
+  const SmoothPenalty pen;
+  Vec G_all(Z.size(), 0.5), G_ctrl(Z.size(), 0.5), G_ref(Z.size(), 0.5);
+  const double total_all = prob.stage_gradients(n, Z.data(), nz, pen, G_all.data(), nz);
+  const double total_ctrl =
+      prob.stage_gradients(n, Z.data(), nz, pen, G_ctrl.data(), nz, Directions::kControlled);
+  double total_ref = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double* z = Z.data() + k * nz;
+    double* g = G_ref.data() + k * nz;
+    total_ref += prob.stage_cost(z);
+    prob.stage_cost_gradient(z, g);
+    total_ref += prob.penalized_inequalities(z, pen, g);
+  }
+  expect_close(total_all, total_ref, "total");
+  expect_close(total_ctrl, total_ref, "total (controlled)");
+  std::vector<char> controlled(static_cast<std::size_t>(nz), 1);
+  for (const BlockLayout& b : prob.blocks()) {
+    for (int v = 0; v < b.size(); ++v) controlled[static_cast<std::size_t>(b.offset + v)] = b.controlled;
+  }
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < nz; ++i) {
+      const auto j = static_cast<std::size_t>(k * nz + i);
+      expect_equal(G_all[j], G_ref[j], "stage " + std::to_string(k) + " entry " + std::to_string(i));
+      if (controlled[static_cast<std::size_t>(i)]) {
+        expect_equal(G_ctrl[j], G_ref[j], "controlled, stage " + std::to_string(k) + " entry " + std::to_string(i));
+      } else {
+        EXPECT_EQ(G_ctrl[j], 0.5) << "an uncontrolled entry was written: stage " << k << " entry " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mpcb::ocp
