@@ -211,6 +211,19 @@ class Problem {
   std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
 };
 
+namespace detail {
+/// Σ_i w[i] col[i·stride]: one column of a row-major Jacobian times the row weights, summed in a
+/// register (the scatter then writes each gradient entry once, instead of a chain of
+/// read-modify-writes through memory per row). Rows of zero weight add nothing.
+inline double column_dot(int rows, const double* w, const double* col, int stride) {
+  double sum = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    if (w[i] != 0.0) sum += w[i] * col[i * stride];
+  }
+  return sum;
+}
+}  // namespace detail
+
 template <class Penalty>
 double Problem::penalized_inequalities(const double* z, const Penalty& penalty,
                                        double* grad) const {
@@ -220,13 +233,14 @@ double Problem::penalized_inequalities(const double* z, const Penalty& penalty,
     gather(r, z, a);
     r.function->jacobian(a, parameters_.data() + r.param_offset, y, jac);
     const int* idx = args_of(r);
+    double slopes[kMaxTermOutputs];
     for (int i = 0; i < r.num_outputs; ++i) {
-      double psi = 0.0, slope = 0.0;
-      penalty(y[i], r.out_offset + i, psi, slope);
+      double psi = 0.0;
+      penalty(y[i], r.out_offset + i, psi, slopes[i]);
       total += psi;
-      if (slope == 0.0) continue;
-      const double* row = jac + i * r.num_args;
-      for (int c = 0; c < r.num_args; ++c) grad[idx[c]] += slope * row[c];
+    }
+    for (int c = 0; c < r.num_args; ++c) {
+      grad[idx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, r.num_args);
     }
   }
   return total;
@@ -286,15 +300,15 @@ double Problem::stage_gradients(int n, const double* Z, int z_stride, const Pena
   for (const Resolved& r : inequalities_) {
     batch_term(r, n, Z, z_stride, directions,
                [&](int k, const double* y, const double* jac, int S, const int* zidx) {
-                 double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                 double slopes[kMaxTermOutputs];
                  for (int i = 0; i < r.num_outputs; ++i) {
-                   double psi = 0.0, slope = 0.0;
-                   penalty(y[i], r.out_offset + i, psi, slope);
+                   double psi = 0.0;
+                   penalty(y[i], r.out_offset + i, psi, slopes[i]);
                    total += psi;
-                   if (slope == 0.0 || S == 0) continue;
-                   const double* row = jac + i * S;
-                   for (int c = 0; c < S; ++c) g[zidx[c]] += slope * row[c];
                  }
+                 if (S == 0) return;
+                 double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                 for (int c = 0; c < S; ++c) g[zidx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, S);
                });
   }
   return total;
