@@ -200,5 +200,10 @@ template <class T>
 T square(const T& x) {
   return x * x;
 }
+/// x² of a Dual: one product per derivative lane ((2x)·dx) instead of the general product's two.
+template <int N>
+Dual<N> square(const Dual<N>& x) {
+  return detail::chain(x, x.v * x.v, 2.0 * x.v);
+}
 
 }  // namespace mpcb::ocp

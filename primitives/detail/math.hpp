@@ -54,7 +54,7 @@ T smooth_floor(const T& v, double floor, double width) {
 /// sqrt(dx² + dy² + ε²).
 template <class T>
 T distance(const T& dx, const T& dy) {
-  return sqrt(dx * dx + dy * dy + kDistanceEpsilon * kDistanceEpsilon);
+  return sqrt(square(dx) + square(dy) + kDistanceEpsilon * kDistanceEpsilon);
 }
 
 // --- curvature ------------------------------------------------------------------------------
