@@ -1,8 +1,8 @@
 #pragma once
-/// The problem factory of the benchmarks: `(num_agents) -> problem of driving shape` with its
-/// initial state, nx = 8 + 4K. Until the driving primitives (KBM, LK, CS, PV) exist the default
-/// factory composes bench-specific primitives of the same shape (driving_shape_problem).
-/// Swapping in the driving set is one change: another ProblemFactory in default_problem_factory.
+/// Problem factories `(num_agents) -> problem of driving shape` with its initial state,
+/// nx = 8 + 4K, made of solver-local primitives (mpcb_solver does not depend on the driving
+/// primitives). `mpcb bench` uses the driving set KBM ⊕ LK ⊕ CS ⊕ PV×K of apps/
+/// driving_bench_problem.hpp; `mpcb bench --problem shape` uses default_problem_factory() below.
 
 #include <functional>
 #include <vector>
@@ -39,7 +39,7 @@ ScenarioProblem driving_shape_problem(int num_agents);
 /// single-shooting C/GMRES with k_max = 10 does not track it (kept for evaluation timings).
 ScenarioProblem test_driving_problem(int num_agents);
 
-/// The factory the bench uses (test_driving_problem until the driving primitives exist).
+/// driving_shape_problem: the synthetic problem of `mpcb bench --problem shape`.
 ProblemFactory default_problem_factory();
 
 }  // namespace mpcb::solver
