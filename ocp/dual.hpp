@@ -26,8 +26,10 @@ using std::tanh;
 
 template <int N>
 struct Dual {
-  double v = 0.0;
+  // d first: the derivative lanes start on the struct's alignment, so the wide loads and stores
+  // of d never straddle the scalar v (a partial store followed by a wide load stalls).
   std::array<double, N> d{};
+  double v = 0.0;
 
   Dual() = default;
   Dual(double value) : v(value) {}  // NOLINT: constants promote implicitly, as for double
@@ -197,6 +199,11 @@ Dual<N> tanh(const Dual<N>& x) {
 template <class T>
 T square(const T& x) {
   return x * x;
+}
+/// x² of a Dual: one product per derivative lane ((2x)·dx) instead of the general product's two.
+template <int N>
+Dual<N> square(const Dual<N>& x) {
+  return detail::chain(x, x.v * x.v, 2.0 * x.v);
 }
 
 }  // namespace mpcb::ocp
