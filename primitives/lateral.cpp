@@ -109,7 +109,7 @@ ocp::Primitive make_lc(const Config& config, double y_ref, std::optional<std::st
     // d_safe^lc − ‖x − x_pv‖ ≤ 0, along the path (Table I); ‖·‖ smoothed at 0.
     p.add_inequality("target_distance",
                      ocp::make_function<2, 1>([=](const auto* a, const double* q, auto* y) {
-                       y[0] = q[isafe] - sqrt(square(a[0] - a[1]) + square(kDistanceEpsilon));
+                       y[0] = (q[isafe] - sqrt(square(a[0] - a[1]) + square(kDistanceEpsilon))) / q[isafe];
                      }),
                      {ego::var(ego::kX), *target_block + ".x"});
   }

@@ -167,7 +167,8 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
     ASSERT_EQ(g.size(), 5u);
     EXPECT_NEAR(g[1], y - cfg.limits.y_max, kTol);
     const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
-    EXPECT_NEAR(g[4], 12.0 - dist, dist_tol(dist));
+    // Row scaled by d_safe (docs/primitives.md): a violation is a fraction of the distance.
+    EXPECT_NEAR(g[4], (12.0 - dist) / 12.0, dist_tol(dist) / 12.0);
   }
   // Without a target vehicle there is no distance row.
   Stage alone(make_kbm(cfg) + make_lc(cfg, 3.5));
