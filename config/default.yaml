@@ -89,11 +89,12 @@ primitives:
     d_safe: 5.0         # d_safe^acc: smallest gap, bumper to bumper [m]
     lead_length: 4.5    # default length of the lead vehicle [m]
   stop:                 # stop before a line: Q_stop on (x_front − (x_stop − target_gap), v, a, ȧ)
-    q_x: 0.1
+    q_x: 0.5            # sqrt(q_x / q_v) ≈ 0.7 /s: within the 3 s horizon the stop converges
     q_v: 1.0
     q_a: 0.5
     q_jerk: 0.1
-    target_gap: 0.5     # the front bumper aims this far before the line [m]
+    target_gap: 0.15    # the front bumper aims this far before the line [m] (the barrier of
+                        #   d_safe holds it back a little more: it rests ≈ 0.13 m before)
     d_safe: 0.1         # d_safe^stop: the front bumper stays this far before the line [m]
   ped:                  # pedestrian: ego circles vs one pedestrian circle
     radius: 0.3         # default pedestrian radius [m]

@@ -93,8 +93,8 @@ struct AccConfig {
 };
 
 struct StopConfig {
-  double q_x = 0.1, q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
-  double target_gap = 0.5;  ///< the front bumper aims at x_stop − target_gap [m]
+  double q_x = 0.5, q_v = 1.0, q_a = 0.5, q_jerk = 0.1;
+  double target_gap = 0.15;  ///< the front bumper aims at x_stop − target_gap [m]
   double d_safe = 0.1;      ///< the front bumper stays d_safe before x_stop [m]
   bool operator==(const StopConfig&) const = default;
 };

@@ -81,7 +81,8 @@ TEST(MpcBuilder, StopPrimitiveStopsAtTheLine) {
     ASSERT_EQ(b.step(o, t).status, solver::Status::kOk) << "cycle " << k;
     advance(b, o, 0.01);
   }
-  const double front = o.ego.s + 2.1;
+  // Front bumper: the CG is the footprint centre, 2.25 m behind it (commit b1b14a6).
+  const double front = o.ego.s + MpcBuilderSettings{}.primitives.vehicle.cg_to_front();
   EXPECT_LT(std::abs(o.ego.v), 0.05);
   EXPECT_LE(front, t.s_stop);
   EXPECT_NEAR(front, t.s_stop, 0.3);
