@@ -22,6 +22,13 @@ int find_parameter(const ocp::Problem& p, const std::string& name) {
   }
 }
 
+/// The references and kinds of two task commands differ (what the continuation cannot follow).
+bool task_changed(const TaskCommand& a, const TaskCommand& b) {
+  return a.lateral != b.lateral || a.longitudinal != b.longitudinal || a.d_ref != b.d_ref ||
+         a.v_ref != b.v_ref || a.gap != b.gap || a.s_stop != b.s_stop || a.avoid_id != b.avoid_id ||
+         a.lead_id != b.lead_id;
+}
+
 void set_if(ocp::Problem& p, int index, double value) {
   if (index >= 0) p.set_parameter(index, value);
 }
@@ -40,6 +47,10 @@ MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
       aggregator_(settings_.aggregator),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {
   solver_settings(settings_).validate();
+  if (settings_.task_change_newton_iterations < 0) {
+    throw std::invalid_argument(
+        "[mpcb::builder::MpcBuilderSettings] task_change_newton_iterations must be non-negative");
+  }
   register_driving_primitives(pool_, settings_.primitives);
 }
 
@@ -150,7 +161,12 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& ta
     solver_->initialize(obs.time, x0_);
   } else if (result_.switched) {
     solver_->switch_problem(problem);
+  } else if (have_task_ && task_changed(task, last_task_) &&
+             settings_.task_change_newton_iterations > 0) {
+    solver_->newton(obs.time, x0_, settings_.task_change_newton_iterations);
   }
+  last_task_ = task;
+  have_task_ = true;
   problem_ = &problem;
   const solver::UpdateReport report = solver_->update(obs.time, x0_);
   result_.solve_ms = ms_since(t1);
@@ -172,6 +188,7 @@ int MpcBuilder::stage_size() const { return problem_ ? problem_->nz() : 0; }
 void MpcBuilder::reset() {
   solver_.reset();
   problem_ = nullptr;
+  have_task_ = false;
   aggregator_.reset();
 }
 

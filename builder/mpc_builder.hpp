@@ -31,6 +31,11 @@ struct MpcBuilderSettings {
   primitives::Config primitives;  ///< weights, limits, horizon (config/default.yaml)
   AggregatorSettings aggregator;
   solver::Settings solver;        ///< steps and dt are taken from primitives.horizon
+  /// Newton-GMRES iterations run before the continuation update when the task command changes
+  /// a reference (d_ref, v_ref, gap, s_stop) or its kind while the problem stays the same: a
+  /// step in a parameter is a step in F that the continuation dF/dt = −ζF would only track out
+  /// over several ζ⁻¹ (0: none). Problem switches use solver.switch_newton_iterations.
+  int task_change_newton_iterations = 2;
 };
 
 /// The predicted trajectory of one block: its state at stages 0 … N.
@@ -98,6 +103,8 @@ class MpcBuilder {
   ocp::Problem* problem_ = nullptr;
   PrimitiveSet set_;
   std::vector<double> x0_;
+  TaskCommand last_task_;
+  bool have_task_ = false;
   StepResult result_;
 };
 
