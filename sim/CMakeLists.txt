@@ -20,9 +20,15 @@ add_library(mpcb_sim
   drive_runner.cpp
   timing_histogram.cpp
   scenario_summary.cpp
+  replay_export.cpp
+  batch_runner.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+
+# The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
+add_library(mpcb_sim_mpc mpc_controller.cpp)
+target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
   test/collision_test.cpp
@@ -35,6 +41,7 @@ add_executable(sim_tests
   test/success_test.cpp
   test/drive_runner_test.cpp
   test/scenario_summary_test.cpp
+  test/batch_runner_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
