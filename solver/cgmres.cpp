@@ -53,6 +53,14 @@ CGMRES::CGMRES(const ocp::Problem& problem, const Settings& settings)
       barrier_((settings.validate(), settings.barrier_weight), settings.barrier_relaxation) {
   steps_ = settings_.steps;
   adopt(problem);
+  if (!settings_.input_bounds.empty()) {
+    if (static_cast<int>(settings_.input_bounds.size()) != nu_) {
+      throw std::invalid_argument("[mpcb::solver::CGMRES] Settings::input_bounds has " +
+                                  std::to_string(settings_.input_bounds.size()) +
+                                  " entries, the problem " + std::to_string(nu_) + " inputs");
+    }
+    for (double b : settings_.input_bounds) input_scale_.push_back(std::isfinite(b) ? 1.0 / b : 0.0);
+  }
   u_.assign(static_cast<std::size_t>(n_), 0.0);
   udot_.assign(static_cast<std::size_t>(n_), 0.0);
   members_.swap(members_next_);
@@ -176,6 +184,7 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
     double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
     std::fill(g, g + nz_, 0.0);
     p.stage_cost_gradient(z, g);
+    add_input_bound_slopes(z + nx_, g + nx_);
     if (p.ng() > 0) p.penalized_inequalities(z, barrier_.slope_only(), g);
     if (nh_ > 0) {
       p.equality_vjp(z, w + nu_, g);
@@ -195,6 +204,24 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
     std::copy(hz + nx_, hz + nz_, F + static_cast<std::ptrdiff_t>(k) * nw_);
     for (int i : controlled_) lambda[i] += dtau * hz[i];
   }
+}
+
+void CGMRES::add_input_bound_slopes(const double* u, double* grad_u) const {
+  for (std::size_t i = 0; i < input_scale_.size(); ++i) {
+    const double c = input_scale_[i];
+    if (c == 0.0) continue;
+    grad_u[i] += c * (barrier_.slope(c * u[i] - 1.0) - barrier_.slope(-c * u[i] - 1.0));
+  }
+}
+
+double CGMRES::input_bound_values(const double* u) const {
+  double v = 0.0;
+  for (std::size_t i = 0; i < input_scale_.size(); ++i) {
+    const double c = input_scale_[i];
+    if (c == 0.0) continue;
+    v += barrier_.value(c * u[i] - 1.0) + barrier_.value(-c * u[i] - 1.0);
+  }
+  return v;
 }
 
 double CGMRES::norm(const double* v, int n) {
@@ -315,7 +342,7 @@ double CGMRES::cost(const double* U, int slot, double dtau) {
     p.dynamics(z, f, ocp::Blocks::kControlled);
     double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
     for (int i : controlled_) next[i] = z[i] + dtau * f[i];
-    double l = p.stage_cost(z);
+    double l = p.stage_cost(z) + input_bound_values(z + nx_);
     if (p.ng() > 0) {
       p.inequalities(z, gbuf_.data());
       for (int i = 0; i < p.ng(); ++i) l += barrier_.value(gbuf_[static_cast<std::size_t>(i)]);
@@ -370,6 +397,18 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
 
   residual(u_.data(), 0, dtau, f0_.data());
   rep.residual = norm(f0_.data(), n_);
+  // Recovery: the continuation only tracks a small residual; a large one (the optimum jumped,
+  // the plant left the prediction) is first cut down by a few Newton-GMRES iterations.
+  if (settings_.recovery_residual > 0.0 && std::isfinite(rep.residual) &&
+      rep.residual > settings_.recovery_residual) {
+    const InitializeReport nr = newton(t, x0, settings_.recovery_newton_iterations);
+    rep.newton_iterations += nr.newton_iterations;
+    rep.gmres_iterations += nr.gmres_iterations;
+    prepare_slot(0, x0.data(), dtau);
+    prepare_slot(1, x1_.data(), dtau1);
+    residual(u_.data(), 0, dtau, f0_.data());
+    rep.residual = norm(f0_.data(), n_);
+  }
   if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
     fallback();
     rep.status = Status::kFailed;

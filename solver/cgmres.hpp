@@ -138,6 +138,9 @@ class CGMRES {
   /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
   double cost(const double* U, int slot, double dtau);
   void fallback();
+  /// The relaxed barrier of Settings::input_bounds: slopes added to ∇_u, and values.
+  void add_input_bound_slopes(const double* u, double* grad_u) const;
+  double input_bound_values(const double* u) const;
   static double norm(const double* v, int n);
 
   const ocp::Problem* problem_ = nullptr;
@@ -151,6 +154,7 @@ class CGMRES {
   int pending_newton_ = 0;
 
   std::vector<int> controlled_, uncontrolled_;  ///< state indices
+  std::vector<double> input_scale_;  ///< 1 / input_bounds[i] (0: unbounded); empty: none
   std::vector<double> u_, udot_, u_prev_, u_trial_, old_u_, old_udot_;
   std::vector<double> f0_, f1_, f2_, r0_, d_;
   std::vector<double> z_[2];  ///< stage vectors per initial state (slot 0: x, slot 1: x₁)

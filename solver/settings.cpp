@@ -28,11 +28,16 @@ void Settings::validate() const {
   if (difference_step >= 1e-2) fail("difference_step must be small (below 1e-2)");
   positive(barrier_weight, "barrier_weight");
   positive(barrier_relaxation, "barrier_relaxation");
+  for (double b : input_bounds) {
+    if (!(b > 0.0)) fail("input_bounds must be positive (infinity: unbounded)");
+  }
   positive(newton_tolerance, "newton_tolerance");
   if (newton_max_iterations < 0) fail("newton_max_iterations must be non-negative");
   if (newton_kmax < 1) fail("newton_kmax must be at least 1");
   if (switch_newton_iterations < 0) fail("switch_newton_iterations must be non-negative");
   positive(failure_residual, "failure_residual");
+  if (!(recovery_residual >= 0.0)) fail("recovery_residual must be non-negative (0: off)");
+  if (recovery_newton_iterations < 0) fail("recovery_newton_iterations must be non-negative");
 }
 
 }  // namespace mpcb::solver

@@ -3,6 +3,8 @@
 /// defaults; validate() is called when a solver is built and throws std::invalid_argument
 /// "[mpcb::solver::Settings] …" naming the field.
 
+#include <vector>
+
 namespace mpcb::solver {
 
 struct Settings {
@@ -30,6 +32,12 @@ struct Settings {
   double barrier_weight = 1e-2;
   /// δ: below −g = δ the barrier continues as a quadratic (finite, C², defined for g ≥ 0).
   double barrier_relaxation = 1e-2;
+  /// Input bounds |u_i| ≤ input_bounds[i] (the actuators' rate limits the plant saturates),
+  /// posed as the rows ±u_i / input_bounds[i] − 1 ≤ 0 under the same relaxed barrier at every
+  /// stage. Empty: no bounds; otherwise one entry per input, each > 0 (infinity: unbounded).
+  /// They belong to the solver, not to a primitive (Table I's problems have g on states only):
+  /// a plan whose inputs the plant clips is a prediction the continuation cannot track.
+  std::vector<double> input_bounds;
 
   // --- Newton-GMRES (initialisation and problem switches) ----------------------------------
   /// Stop when ‖F‖ ≤ newton_tolerance (2-norm over all stages).
@@ -39,6 +47,14 @@ struct Settings {
   int newton_kmax = 50;
   /// Newton-GMRES iterations run by the first update() after switch_problem() (0: none).
   int switch_newton_iterations = 2;
+
+  // --- recovery ----------------------------------------------------------------------------
+  /// An update that starts with ‖F‖ above this first runs recovery_newton_iterations
+  /// Newton-GMRES iterations, then the continuation step from there (0: never). The continuation
+  /// dF/dt = −ζF assumes F small; after a jump of the optimum (a constraint becoming active, the
+  /// plant clipping an input) it can diverge instead.
+  double recovery_residual = 0.0;
+  int recovery_newton_iterations = 2;
 
   // --- failure detection -------------------------------------------------------------------
   /// An update whose ‖F‖ is not finite or above this is a failure: the solver falls back to the
