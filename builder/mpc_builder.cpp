@@ -37,6 +37,12 @@ solver::Settings solver_settings(const MpcBuilderSettings& s) {
   solver::Settings out = s.solver;
   out.steps = s.primitives.horizon.steps;
   out.dt = s.primitives.horizon.dt;
+  // The plant's rate limits, for the solver (config/default.yaml: limits.ddelta_max, jerk_max).
+  if (out.input_bounds.empty()) {
+    out.input_bounds.assign(primitives::input::kSize, 0.0);
+    out.input_bounds[primitives::input::kDdelta] = s.primitives.limits.ddelta_max;
+    out.input_bounds[primitives::input::kDa] = s.primitives.limits.jerk_max;
+  }
   return out;
 }
 

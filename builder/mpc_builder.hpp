@@ -27,10 +27,21 @@
 
 namespace mpcb::builder {
 
+/// The solver settings the builder starts from: solver::Settings' defaults with the recovery on
+/// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step; docs/tuning.md).
+inline solver::Settings default_builder_solver_settings() {
+  solver::Settings s;
+  s.recovery_residual = 10.0;
+  s.recovery_newton_iterations = 2;
+  return s;
+}
+
 struct MpcBuilderSettings {
   primitives::Config primitives;  ///< weights, limits, horizon (config/default.yaml)
   AggregatorSettings aggregator;
-  solver::Settings solver;        ///< steps and dt are taken from primitives.horizon
+  /// steps and dt are taken from primitives.horizon; empty input_bounds from primitives.limits
+  /// (|δ̇| ≤ ddelta_max, |ȧ| ≤ jerk_max, the plant's saturation).
+  solver::Settings solver = default_builder_solver_settings();
   /// Newton-GMRES iterations run before the continuation update when the task command changes
   /// a reference (d_ref, v_ref, gap, s_stop) or its kind while the problem stays the same: a
   /// step in a parameter is a step in F that the continuation dF/dt = −ζF would only track out
