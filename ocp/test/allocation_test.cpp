@@ -1,29 +1,8 @@
 // Evaluation of a closed problem must not touch the heap: count every operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "ocp/test/test_primitives.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 reports malloc/free pairs in replacement operators as mismatched; they are matched here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "ocp/test/allocation_counter.hpp"
 
 namespace mpcb::ocp {
 namespace {
@@ -46,7 +25,7 @@ TEST(Allocation, EvaluationAllocatesNothing) {
   const QuadraticPenalty pen;
 
   std::vector<double> Z(static_cast<std::size_t>(300 * prob.nz()), 0.3), G(Z.size());
-  const long before = g_allocations.load();
+  const long before = mpcb::testing::allocations();
   for (int k = 0; k < 300; ++k) {
     prob.dynamics(z.data(), f.data());
     prob.dynamics(z.data(), f.data(), Blocks::kControlled);
@@ -68,12 +47,12 @@ TEST(Allocation, EvaluationAllocatesNothing) {
   // The batched stage gradients, over a horizon of stages.
   (void)prob.stage_gradients(300, Z.data(), prob.nz(), pen, G.data(), prob.nz());
   (void)prob.stage_gradients(300, Z.data(), prob.nz(), pen, G.data(), prob.nz(), Directions::kControlled);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(mpcb::testing::allocations() - before, 0);
 
   // The counter works: closing a problem does allocate.
-  const long before_close = g_allocations.load();
+  const long before_close = mpcb::testing::allocations();
   Problem again(p, testing::two_inputs(), {});
-  EXPECT_GT(g_allocations.load() - before_close, 0);
+  EXPECT_GT(mpcb::testing::allocations() - before_close, 0);
 }
 
 }  // namespace

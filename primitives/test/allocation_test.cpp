@@ -2,29 +2,8 @@
 // writing the curvature and evaluating f, J, g with their derivatives. Counts every operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "primitives/primitives.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC 12 reports malloc/free pairs in replacement operators as mismatched; they are matched here.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "ocp/test/allocation_counter.hpp"
 
 namespace mpcb::primitives {
 namespace {
@@ -40,7 +19,7 @@ TEST(Allocation, CurvatureUpdateAndEvaluationAllocateNothing) {
       grad(z.size()), g(static_cast<std::size_t>(prob.ng())),
       jac(static_cast<std::size_t>(prob.ng() * prob.nz())), lambda(f.size(), 1.0);
 
-  const long before = g_allocations.load();
+  const long before = mpcb::testing::allocations();
   for (int k = 0; k < 10; ++k) {
     set_curvature(prob, slots, profile, 5.0 * k);
     prob.dynamics(z.data(), f.data());
@@ -50,7 +29,7 @@ TEST(Allocation, CurvatureUpdateAndEvaluationAllocateNothing) {
     prob.inequalities(z.data(), g.data());
     prob.inequality_jacobian(z.data(), jac.data());
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(mpcb::testing::allocations() - before, 0);
 }
 
 }  // namespace

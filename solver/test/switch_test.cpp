@@ -3,30 +3,12 @@
 // shape was seen.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 
 #include "solver/bench_problem.hpp"
 #include "solver/cgmres.hpp"
 #include "solver/verify/verify_problems.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "ocp/test/allocation_counter.hpp"
 
 namespace mpcb::solver {
 namespace {
@@ -86,17 +68,17 @@ TEST(Switch, AddRemoveAgentAndSwapDynamicsWithoutRestartOrAllocation) {
     for (const ocp::Problem* p : sequence) {
       // Inputs are carried over, the multiplier of jerk_law follows its member.
       std::vector<double> before(c.solution().begin(), c.solution().begin() + 3);
-      const long a0 = g_allocations.load();
+      const long a0 = mpcb::testing::allocations();
       c.switch_problem(*p);
-      if (round == 1) allocations += g_allocations.load() - a0;
+      if (round == 1) allocations += mpcb::testing::allocations() - a0;
       EXPECT_EQ(c.solution()[0], before[0]);
       EXPECT_EQ(c.solution()[1], before[1]);
       EXPECT_EQ(c.solution()[2], before[2]);  // ν of jerk_law at stage 0
       for (int i = 0; i < 100; ++i, t += 0.01) {
         const std::vector<double>& x = w.state(*p);
-        const long a1 = g_allocations.load();
+        const long a1 = mpcb::testing::allocations();
         const UpdateReport r = c.update(t, x);
-        if (round == 1) allocations += g_allocations.load() - a1;
+        if (round == 1) allocations += mpcb::testing::allocations() - a1;
         ASSERT_EQ(r.status, Status::kOk) << "t = " << t;
         if (round == 1 && i > 0) max_residual = std::max(max_residual, r.residual);
         w.step(*p, c.input());
@@ -107,9 +89,9 @@ TEST(Switch, AddRemoveAgentAndSwapDynamicsWithoutRestartOrAllocation) {
   EXPECT_LT(max_residual, 10.0);  // second round (the first holds the initial transient)
 
   // The counter works.
-  const long a2 = g_allocations.load();
+  const long a2 = mpcb::testing::allocations();
   CGMRES other(alone, s);
-  EXPECT_GT(g_allocations.load() - a2, 0);
+  EXPECT_GT(mpcb::testing::allocations() - a2, 0);
 }
 
 TEST(Switch, UpdateAllocatesNothing) {
@@ -117,10 +99,10 @@ TEST(Switch, UpdateAllocatesNothing) {
   const ocp::Problem p(sp.primitive, sp.inputs, {}, sp.rules);
   CGMRES c(p, Settings{});
   c.initialize(0.0, sp.x0);
-  const long a0 = g_allocations.load();
+  const long a0 = mpcb::testing::allocations();
   for (int i = 0; i < 20; ++i) c.update(0.01 * i, sp.x0);
   c.newton(0.2, sp.x0, 2);
-  EXPECT_EQ(g_allocations.load() - a0, 0);
+  EXPECT_EQ(mpcb::testing::allocations() - a0, 0);
 }
 
 }  // namespace
