@@ -17,9 +17,9 @@ add_executable(report_tests test/report_test.cpp)
 target_link_libraries(report_tests PRIVATE mpcb_report mpcb_report_fixture GTest::gtest_main)
 gtest_discover_tests(report_tests)
 
-# Browser test (Debian's Chromium driven by playwright-core): a fixture step writes the results
-# and the report, then node opens it. MPCB_REPORT_TEST_RESULTS points it at a real run instead.
-set(MPCB_REPORT_TEST_RESULTS "" CACHE PATH "Results DIR for the report's browser test (empty: fixture results)")
+# Browser test (Debian's Chromium driven by playwright-core): a small real run writes the results,
+# `mpcb report` the page, then node opens it. MPCB_REPORT_TEST_RESULTS points it at another run.
+set(MPCB_REPORT_TEST_RESULTS "" CACHE PATH "Results DIR for the report's browser test (empty: a small run)")
 find_program(MPCB_NODE node)
 if(NOT MPCB_NODE)
   set(MPCB_NODE node)
@@ -30,8 +30,11 @@ if(MPCB_REPORT_TEST_RESULTS)
   set(report_results ${MPCB_REPORT_TEST_RESULTS})
 else()
   set(report_results ${report_test_dir}/results)
-  add_test(NAME report_fixture_results COMMAND report_fixture ${report_results})
-  set_tests_properties(report_fixture_results PROPERTIES FIXTURES_SETUP report_results)
+  # A real small run: two drives of a short SD scenario with the MPC Builder in the loop.
+  add_test(NAME report_small_run
+           COMMAND mpcb run --scenario-file ${CMAKE_CURRENT_SOURCE_DIR}/test/small_run.yaml
+                   --drives 2 --seed 0 --jobs 2 --out ${report_results})
+  set_tests_properties(report_small_run PROPERTIES FIXTURES_SETUP report_results)
 endif()
 add_test(NAME report_html COMMAND mpcb report ${report_results} --out ${report_test_dir}/report.html)
 set_tests_properties(report_html PROPERTIES FIXTURES_SETUP report_html FIXTURES_REQUIRED report_results)
