@@ -25,3 +25,16 @@ set_tests_properties(mpcb.compose_rejects_acc_without_lead PROPERTIES PASS_REGUL
 
 # C/GMRES against the reference optima; exits non-zero when the largest relative cost gap is ≥ 1e-4.
 add_test(NAME mpcb.verify COMMAND mpcb verify)
+
+# One drive of each scenario with the MPC Builder in the loop; its outcome is checked. The seeds are
+# drives that succeed with today's build (docs/results.md): a regression in any part shows here.
+# Labelled closed_loop: at sanitizer speed these take many minutes, so `make test-sanitize` skips them.
+foreach(drive "AL;0" "OA;0" "TI;2" "SD;2")
+  list(GET drive 0 scenario)
+  list(GET drive 1 seed)
+  add_test(NAME mpcb.run_${scenario}_seed_${seed}
+           COMMAND mpcb run --scenario ${scenario} --drives 1 --seed ${seed} --jobs 1
+                   --out ${CMAKE_BINARY_DIR}/scenario_test/${scenario})
+  set_tests_properties(mpcb.run_${scenario}_seed_${seed} PROPERTIES LABELS closed_loop
+                       PASS_REGULAR_EXPRESSION "\n${scenario} +1 +1 +100.0 %")
+endforeach()
