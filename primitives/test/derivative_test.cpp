@@ -4,6 +4,7 @@
 #include <functional>
 #include <random>
 
+#include "ocp/test/derivative_check.hpp"
 #include "primitives/test/test_util.hpp"
 
 namespace mpcb::primitives {
@@ -11,35 +12,6 @@ namespace {
 
 using testing::Stage;
 using testing::Vec;
-
-Vec finite_jacobian(const std::function<void(const double*, double*)>& fn, const Vec& z, int m) {
-  const int n = static_cast<int>(z.size());
-  Vec jac(static_cast<std::size_t>(m * n)), plus(static_cast<std::size_t>(m)), minus(plus.size());
-  Vec zz = z;
-  for (int c = 0; c < n; ++c) {
-    const auto uc = static_cast<std::size_t>(c);
-    const double h = 1e-6 * std::max(1.0, std::abs(z[uc]));
-    zz[uc] = z[uc] + h;
-    fn(zz.data(), plus.data());
-    zz[uc] = z[uc] - h;
-    fn(zz.data(), minus.data());
-    zz[uc] = z[uc];
-    for (int r = 0; r < m; ++r) {
-      const auto ur = static_cast<std::size_t>(r);
-      jac[ur * static_cast<std::size_t>(n) + uc] = (plus[ur] - minus[ur]) / (2.0 * h);
-    }
-  }
-  return jac;
-}
-
-void expect_close(const Vec& exact, const Vec& fd, const std::string& what) {
-  ASSERT_EQ(exact.size(), fd.size()) << what;
-  for (std::size_t i = 0; i < exact.size(); ++i) {
-    const double scale = std::max({1.0, std::abs(exact[i]), std::abs(fd[i])});
-    EXPECT_LT(std::abs(exact[i] - fd[i]) / scale, 2e-6)
-        << what << " entry " << i << ": exact " << exact[i] << " vs fd " << fd[i];
-  }
-}
 
 struct Case {
   std::string name;
@@ -56,7 +28,6 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
   const builder::CurvatureProfile profile{{0.0, 15.0, 25.0, 32.0}, {0.0, 0.08, -0.05, 0.02}};
   set_curvature(s.problem, curvature_slots(s.problem), profile);
   const ocp::Problem& prob = s.problem;
-  const int nx = prob.nx(), nz = prob.nz(), ng = prob.ng();
   std::mt19937 rng(7);
   const auto in = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   for (int trial = 0; trial < 6; ++trial) {
@@ -68,30 +39,7 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
       s.at(b.name + ".x") = s.ego(ego::kX) + in(-8.0, 8.0);
       s.at(b.name + ".y") = in(-3.0, 3.0);
     }
-    const Vec& z = s.z;
-
-    Vec jf(static_cast<std::size_t>(nx * nz));
-    prob.dynamics_jacobian(z.data(), jf.data());
-    expect_close(jf, finite_jacobian([&](const double* zz, double* f) { prob.dynamics(zz, f); }, z, nx),
-                 "df/dz");
-
-    Vec gl(static_cast<std::size_t>(nz), 0.0);
-    prob.stage_cost_gradient(z.data(), gl.data());
-    expect_close(gl, finite_jacobian([&](const double* zz, double* c) { c[0] = prob.stage_cost(zz); }, z, 1),
-                 "dl/dz");
-
-    const Vec x(z.begin(), z.begin() + nx);
-    Vec gt(static_cast<std::size_t>(nx), 0.0);
-    prob.terminal_cost_gradient(x.data(), gt.data());
-    expect_close(gt, finite_jacobian([&](const double* xx, double* c) { c[0] = prob.terminal_cost(xx); }, x, 1),
-                 "dphi/dx");
-
-    if (ng > 0) {
-      Vec jg(static_cast<std::size_t>(ng * nz));
-      prob.inequality_jacobian(z.data(), jg.data());
-      expect_close(jg, finite_jacobian([&](const double* zz, double* g) { prob.inequalities(zz, g); }, z, ng),
-                   "dg/dz");
-    }
+    ocp::testing::expect_derivatives_match_finite_differences(prob, s.z, rng, 2e-6);
   }
 }
 
