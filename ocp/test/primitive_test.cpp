@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "ocp/test/error_of.hpp"
 #include "ocp/test/test_primitives.hpp"
 
 namespace mpcb::ocp {
@@ -10,17 +11,8 @@ using testing::coupling;
 using testing::speed;
 using testing::tracker;
 using testing::two_inputs;
+using testing::error_of;
 using testing::vehicle;
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "<no exception>";
-}
 
 TEST(Primitive, EmptyPrimitiveIsNeutral) {
   const Primitive e;

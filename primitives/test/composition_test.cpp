@@ -1,5 +1,6 @@
 // The paper's worked example ("Example of MPC Composition", turn right with a pedestrian), and
 // composition of the library's primitives in general; the curvature setter.
+#include "ocp/test/error_of.hpp"
 #include "primitives/test/test_util.hpp"
 
 namespace mpcb::primitives {
@@ -8,15 +9,7 @@ namespace {
 using testing::Stage;
 using testing::Vec;
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "<no exception>";
-}
+using ocp::testing::error_of;
 
 TEST(WorkedExample, KbmLkCsPedGivesXegoTimesXpedAndStacksInOrder) {
   const Config cfg;
