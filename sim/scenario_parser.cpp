@@ -211,7 +211,9 @@ void read_common(Section& top, Scenario& sc) {
   }
 }
 
-void read_al(Section& top, AlSettings& x) {
+/// The `road` and `ego` sections of the straight multi-lane scenarios (AL, OA).
+template <class Settings>
+void read_lanes_and_ego(Section& top, Settings& x) {
   {
     Section s = top.section("road");
     s.integer("lanes", x.lanes, 1, 20);
@@ -228,6 +230,10 @@ void read_al(Section& top, AlSettings& x) {
     if (x.ego_s >= x.road_length) s.fail("s", "must be less than road.length");
     s.finish();
   }
+}
+
+void read_al(Section& top, AlSettings& x) {
+  read_lanes_and_ego(top, x);
   {
     Section s = top.section("lead");
     s.range("gap", x.lead_gap, 0.0, kInf);
@@ -269,22 +275,7 @@ void read_al(Section& top, AlSettings& x) {
 }
 
 void read_oa(Section& top, OaSettings& x) {
-  {
-    Section s = top.section("road");
-    s.integer("lanes", x.lanes, 1, 20);
-    s.positive("lane_width", x.lane_width);
-    s.positive("length", x.road_length);
-    s.finish();
-  }
-  {
-    Section s = top.section("ego");
-    s.integer("lane", x.ego_lane, 0, 19);
-    s.non_negative("s", x.ego_s);
-    s.non_negative("speed", x.ego_speed);
-    if (x.ego_lane >= x.lanes) s.fail("lane", "the road has only " + std::to_string(x.lanes) + " lanes");
-    if (x.ego_s >= x.road_length) s.fail("s", "must be less than road.length");
-    s.finish();
-  }
+  read_lanes_and_ego(top, x);
   {
     Section s = top.section("obstacles");
     s.int_range("count", x.obstacle_count, 1, 1000);
