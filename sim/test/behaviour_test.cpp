@@ -4,6 +4,7 @@
 
 #include "sim/behaviour.hpp"
 #include "sim/observation_builder.hpp"
+#include "sim/test/test_world.hpp"
 
 namespace mpcb::sim {
 namespace {
@@ -11,13 +12,7 @@ namespace {
 using builder::LateralTask;
 using builder::LongitudinalTask;
 
-World world_of(const Scenario& sc, double x, double y, double yaw = 0.0, double v = 10.0) {
-  World w;
-  w.road = std::make_shared<const ScenarioRoad>(build_road(sc));
-  w.ego_params = sc.ego_vehicle;
-  w.ego = PlantState{x, y, yaw, v};
-  return w;
-}
+using testing::world_of;
 
 TEST(TaskScript, AlAccOnTheLeadThenLaneChange) {
   const Scenario sc = default_scenario(ScenarioKind::kAL);

@@ -3,17 +3,12 @@
 #include <numbers>
 
 #include "sim/success.hpp"
+#include "sim/test/test_world.hpp"
 
 namespace mpcb::sim {
 namespace {
 
-World world_of(const Scenario& sc, double x, double y, double yaw = 0.0, double v = 10.0) {
-  World w;
-  w.road = std::make_shared<const ScenarioRoad>(build_road(sc));
-  w.ego_params = sc.ego_vehicle;
-  w.ego = PlantState{x, y, yaw, v};
-  return w;
-}
+using testing::world_of;
 
 TEST(EndConditions, CollisionNamesTheAgentWhoeverMoved) {
   const Scenario sc = default_scenario(ScenarioKind::kAL);
