@@ -1,6 +1,7 @@
 // Table I, term by term: each primitive's stage cost, terminal cost and constraint rows equal the
 // formulas (written again here, independently of the library) at sample points, with parameters
 // set by name to values other than their defaults.
+#include <algorithm>
 #include <random>
 
 #include "primitives/test/test_util.hpp"
@@ -52,6 +53,32 @@ double theta_dot(Stage& s, double kappa) {
   return s.ego(ego::kR) - kappa * sdot;
 }
 
+/// The lateral offsets of the ego footprint's corners (o, ±w/2), o ∈ {cg_to_front, −cg_to_rear},
+/// rotated by θ: the lowest and highest exactly, and the rows' smooth version, which replaces
+/// max(o_f sinθ, −o_r sinθ) = c sinθ + ℓ|sinθ| by c sinθ + ℓ (sqrt(sin²θ + ε²) − ε), ε = 0.02.
+struct FootprintSpan {
+  double low_exact, high_exact;  ///< min / max over the four corners
+  double low, high;              ///< the smoothed outermost corners the rows bound
+};
+FootprintSpan footprint_span(const VehicleConfig& v, double y, double th) {
+  FootprintSpan f{1e300, -1e300, 0.0, 0.0};
+  for (const double o : {v.cg_to_front(), -v.cg_to_rear()}) {
+    for (const double side : {0.5 * v.width, -0.5 * v.width}) {
+      const double yc = y + o * std::sin(th) + side * std::cos(th);
+      f.low_exact = std::min(f.low_exact, yc);
+      f.high_exact = std::max(f.high_exact, yc);
+    }
+  }
+  const double eps = 0.02;
+  const double c = 0.5 * (v.cg_to_front() - v.cg_to_rear());
+  const double l = 0.5 * (v.cg_to_front() + v.cg_to_rear());
+  const double extent =
+      l * (std::sqrt(sq(std::sin(th)) + eps * eps) - eps) + 0.5 * v.width * std::cos(th);
+  f.low = y + c * std::sin(th) - extent;
+  f.high = y + c * std::sin(th) + extent;
+  return f;
+}
+
 /// Sets every named parameter of member `name` to a random value in [lo, hi].
 void randomize(Stage& s, Samples& r, const std::string& name, const std::vector<std::string>& params,
                double lo = 0.2, double hi = 3.0) {
@@ -86,10 +113,49 @@ TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
     EXPECT_NEAR(terminal_cost(s), s.param("LK.terminal_weight") * state, kTol);
     const Vec g = s.g("LK");
     ASSERT_EQ(g.size(), 4u);
-    EXPECT_NEAR(g[0], -1.2 - y, kTol);
-    EXPECT_NEAR(g[1], y - 2.3, kTol);
+    const FootprintSpan f = footprint_span(cfg.vehicle, y, th);
+    EXPECT_NEAR(g[0], -1.2 - f.low, kTol);
+    EXPECT_NEAR(g[1], f.high - 2.3, kTol);
     EXPECT_NEAR(g[2], -0.5 - d, kTol);
     EXPECT_NEAR(g[3], d - 0.45, kTol);
+  }
+}
+
+TEST(TableI, LateralBoundsKeepEveryFootprintCornerOnTheRoad) {
+  Config cfg;
+  cfg.vehicle.front_overhang = 1.3;  // CG off the footprint centre: c = (o_f − o_r)/2 ≠ 0
+  const VehicleConfig& v = cfg.vehicle;
+  for (const bool lc : {false, true}) {
+    Stage s(make_kbm(cfg) + (lc ? make_lc(cfg, 3.5) : make_lk(cfg, 0.0)), cfg);
+    const std::string n = lc ? "LC" : "LK";
+    s.set_param(n + ".y_min", -1.75);
+    s.set_param(n + ".y_max", 5.25);
+    // θ = 0: the centre half a width inside the road edges, as before the footprint rows.
+    s.ego(ego::kY) = 0.3;
+    s.ego(ego::kTheta) = 0.0;
+    Vec g = s.g(n);
+    EXPECT_DOUBLE_EQ(g[0], -1.75 - (0.3 - 0.5 * v.width));
+    EXPECT_DOUBLE_EQ(g[1], 0.3 + 0.5 * v.width - 5.25);
+    for (const double th : {0.4, -0.4, 0.05, -1.2, 1e-4}) {
+      s.ego(ego::kTheta) = th;
+      g = s.g(n);
+      const FootprintSpan f = footprint_span(v, 0.3, th);
+      EXPECT_NEAR(g[0], -1.75 - f.low, kTol) << th;
+      EXPECT_NEAR(g[1], f.high - 5.25, kTol) << th;
+      // Within ℓ ε of the exact outermost corners, never beyond them.
+      const double l = 0.5 * (v.cg_to_front() + v.cg_to_rear());
+      EXPECT_LE(f.low_exact, f.low);
+      EXPECT_GE(f.low_exact + l * 0.02, f.low);
+      EXPECT_GE(f.high_exact, f.high);
+      EXPECT_LE(f.high_exact - l * 0.02, f.high);
+    }
+    // At θ = 0.4 the front corner is 1.8 m beside the centre (o_f = 2.5 m), so a centre
+    // 0.5 m inside the upper edge violates the upper row by ≈ 1.25 m.
+    s.ego(ego::kY) = 4.75;
+    s.ego(ego::kTheta) = 0.4;
+    g = s.g(n);
+    EXPECT_GT(g[1], 1.1);
+    EXPECT_LT(g[0], 0.0);
   }
 }
 
@@ -165,7 +231,7 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
                 kTol);
     const Vec g = s.g("LC");
     ASSERT_EQ(g.size(), 5u);
-    EXPECT_NEAR(g[1], y - cfg.limits.y_max, kTol);
+    EXPECT_NEAR(g[1], footprint_span(cfg.vehicle, y, th).high - cfg.limits.y_max, kTol);
     const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
     // Row scaled by d_safe (docs/primitives.md): a violation is a fraction of the distance.
     EXPECT_NEAR(g[4], (12.0 - dist) / 12.0, dist_tol(dist) / 12.0);
