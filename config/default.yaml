@@ -32,8 +32,8 @@ limits:
   a_min: -8.0           # a_min [m/s²]: CS, ACC, Stop constraint a_min − a ≤ 0
   a_max: 3.0            # a_max [m/s²]: a − a_max ≤ 0
   jerk_max: 15.0        # |ȧ| ≤ jerk_max [m/s³]: plant saturation, for the solver (not in Table I)
-  y_min: -5.0           # y_min [m]: default bound of the ego centre's lateral offset; the builder
-  y_max: 5.0            # y_max [m]   sets the road's bounds (minus half the width) every cycle
+  y_min: -5.0           # y_min [m]: default road edge bounding the ego footprint's corners; the builder
+  y_max: 5.0            # y_max [m]   sets the road's edges (d_min, d_max) every cycle
 
 # Reference line curvature κ(s), piecewise constant, steps smoothed by logistic functions.
 reference_line:

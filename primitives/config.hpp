@@ -35,7 +35,7 @@ struct LimitsConfig {
   double ddelta_max = 1.0;
   double a_min = -8.0, a_max = 3.0;
   double jerk_max = 15.0;
-  double y_min = -5.0, y_max = 5.0;  ///< default lateral bounds of the ego centre; set per cycle
+  double y_min = -5.0, y_max = 5.0;  ///< default road edges of the footprint rows; set per cycle
   bool operator==(const LimitsConfig&) const = default;
 };
 

@@ -17,9 +17,10 @@ struct LateralWeights {
 
 /// Table I's part shared by LK, Avoid and LC:
 ///   J = {‖y − y_ref‖² + ‖θ‖² + ‖θ̇‖² + ‖δ‖² + ‖δ̇‖²}_Q   (the y term only with a reference)
-///   g = [y_min − y_low, y_high − y_max, δ_min − δ, δ − δ_max]
-/// y_low / y_high: the lateral offsets of the ego footprint's outermost corners (below), y_min /
-/// y_max the road edges.
+///   g = [y_min − y_low(front), y_min − y_low(rear), y_high(front) − y_max, y_high(rear) − y_max,
+///        δ_min − δ, δ − δ_max]
+/// y_low / y_high: the lateral offsets of the ego footprint's outer corners (below), y_min / y_max
+/// the road edges.
 /// θ̇ = r − κ(s) ṡ, the rate of the relative heading (ego_state.hpp). Terminal cost: the state
 /// part of J at x_N times terminal_weight = terminal_scale · Δτ.
 void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights& w,
@@ -57,24 +58,25 @@ void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights
                    }),
                    args);
   // Footprint bounds: every corner (o, ±w/2) of the ego rectangle, o ∈ {cg_to_front, −cg_to_rear},
-  // lies at lateral offset y + o sinθ ± (w/2) cosθ. The outermost corner on each side is
-  //   y + c sinθ ± (ℓ |sinθ| + (w/2) cosθ),  c = (o_f − o_r)/2, ℓ = (o_f + o_r)/2
-  // (the ± of w/2 picks the outer side while |θ| < π/2), with |s| smoothed as
-  // sqrt(s² + ε²) − ε: exactly 0 at θ = 0 (the rows are then y_min − y + w/2 and y + w/2 − y_max),
-  // below |s| by less than ε everywhere (ℓ ε = 4.5 cm for the default car).
+  // lies at lateral offset y + o sinθ ± (w/2) cosθ. While |θ| < π/2 the outer corner on each side
+  // is the one with ± = that side, so two rows per side (front and rear corner) bound all four:
+  //   y_min − (y + o sinθ − (w/2) cosθ) ≤ 0,  y + o sinθ + (w/2) cosθ − y_max ≤ 0.
+  // Smooth and exact (no max); at θ = 0 each is the old centre row with the bound shrunk by w/2.
   const VehicleConfig& veh = c.vehicle;
-  const double mid = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
-  const double half_length = 0.5 * (veh.cg_to_front() + veh.cg_to_rear());
+  const double o_front = veh.cg_to_front();
+  const double o_rear = -veh.cg_to_rear();
   const double half_width = 0.5 * veh.width;
-  p.add_inequality("bounds", ocp::make_function<3, 4>([=](const auto* a, const double* q, auto* y) {
+  p.add_inequality("bounds", ocp::make_function<3, 6>([=](const auto* a, const double* q, auto* y) {
                      const auto st = sin(a[1]);
-                     const auto ct = cos(a[1]);
-                     const auto centre = a[0] + mid * st;
-                     const auto extent = half_length * smooth_abs(st, kCornerEpsilon) + half_width * ct;
-                     y[0] = q[iymin] - (centre - extent);
-                     y[1] = (centre + extent) - q[iymax];
-                     y[2] = q[idmin] - a[2];
-                     y[3] = a[2] - q[idmax];
+                     const auto side = half_width * cos(a[1]);
+                     const auto front = a[0] + o_front * st;
+                     const auto rear = a[0] + o_rear * st;
+                     y[0] = q[iymin] - (front - side);
+                     y[1] = q[iymin] - (rear - side);
+                     y[2] = (front + side) - q[iymax];
+                     y[3] = (rear + side) - q[iymax];
+                     y[4] = q[idmin] - a[2];
+                     y[5] = a[2] - q[idmax];
                    }),
                    {ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kDelta)});
 }

@@ -51,15 +51,6 @@ T smooth_floor(const T& v, double floor, double width) {
   return floor + width * softplus((v - floor) / width);
 }
 
-/// Smoothing of |sinθ| in the lateral footprint bounds (primitives/lateral.cpp).
-inline constexpr double kCornerEpsilon = 2e-2;
-
-/// A smooth |v|: sqrt(v² + ε²) − ε. Exactly 0 at v = 0, in [|v| − ε, |v|] everywhere.
-template <class T>
-T smooth_abs(const T& v, double eps) {
-  return sqrt(square(v) + eps * eps) - eps;
-}
-
 /// sqrt(dx² + dy² + ε²).
 template <class T>
 T distance(const T& dx, const T& dy) {

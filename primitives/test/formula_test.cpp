@@ -2,6 +2,7 @@
 // formulas (written again here, independently of the library) at sample points, with parameters
 // set by name to values other than their defaults.
 #include <algorithm>
+#include <array>
 #include <random>
 
 #include "primitives/test/test_util.hpp"
@@ -54,29 +55,34 @@ double theta_dot(Stage& s, double kappa) {
 }
 
 /// The lateral offsets of the ego footprint's corners (o, ±w/2), o ∈ {cg_to_front, −cg_to_rear},
-/// rotated by θ: the lowest and highest exactly, and the rows' smooth version, which replaces
-/// max(o_f sinθ, −o_r sinθ) = c sinθ + ℓ|sinθ| by c sinθ + ℓ (sqrt(sin²θ + ε²) − ε), ε = 0.02.
+/// rotated by θ: the lowest and highest of the four, and the lower / upper corner of the front
+/// (index 0) and rear (1) edge, which the rows bound.
 struct FootprintSpan {
-  double low_exact, high_exact;  ///< min / max over the four corners
-  double low, high;              ///< the smoothed outermost corners the rows bound
+  double low_exact = 1e300, high_exact = -1e300;  ///< min / max over the four corners
+  std::array<double, 2> low{}, high{};
 };
 FootprintSpan footprint_span(const VehicleConfig& v, double y, double th) {
-  FootprintSpan f{1e300, -1e300, 0.0, 0.0};
-  for (const double o : {v.cg_to_front(), -v.cg_to_rear()}) {
+  FootprintSpan f;
+  const std::array<double, 2> o = {v.cg_to_front(), -v.cg_to_rear()};
+  for (std::size_t i = 0; i < 2; ++i) {
     for (const double side : {0.5 * v.width, -0.5 * v.width}) {
-      const double yc = y + o * std::sin(th) + side * std::cos(th);
+      const double yc = y + o[i] * std::sin(th) + side * std::cos(th);
       f.low_exact = std::min(f.low_exact, yc);
       f.high_exact = std::max(f.high_exact, yc);
     }
+    f.low[i] = y + o[i] * std::sin(th) - 0.5 * v.width * std::cos(th);
+    f.high[i] = y + o[i] * std::sin(th) + 0.5 * v.width * std::cos(th);
   }
-  const double eps = 0.02;
-  const double c = 0.5 * (v.cg_to_front() - v.cg_to_rear());
-  const double l = 0.5 * (v.cg_to_front() + v.cg_to_rear());
-  const double extent =
-      l * (std::sqrt(sq(std::sin(th)) + eps * eps) - eps) + 0.5 * v.width * std::cos(th);
-  f.low = y + c * std::sin(th) - extent;
-  f.high = y + c * std::sin(th) + extent;
   return f;
+}
+
+/// g[0..3] of a lateral primitive: y_min − low(front), y_min − low(rear), high(front) − y_max,
+/// high(rear) − y_max.
+void expect_footprint_rows(const Vec& g, const FootprintSpan& f, double y_min, double y_max) {
+  EXPECT_NEAR(g[0], y_min - f.low[0], kTol);
+  EXPECT_NEAR(g[1], y_min - f.low[1], kTol);
+  EXPECT_NEAR(g[2], f.high[0] - y_max, kTol);
+  EXPECT_NEAR(g[3], f.high[1] - y_max, kTol);
 }
 
 /// Sets every named parameter of member `name` to a random value in [lo, hi].
@@ -112,12 +118,10 @@ TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
     EXPECT_NEAR(s.cost("LK"), state + s.param("LK.q_delta_dot") * sq(s.u(input::kDdelta)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("LK.terminal_weight") * state, kTol);
     const Vec g = s.g("LK");
-    ASSERT_EQ(g.size(), 4u);
-    const FootprintSpan f = footprint_span(cfg.vehicle, y, th);
-    EXPECT_NEAR(g[0], -1.2 - f.low, kTol);
-    EXPECT_NEAR(g[1], f.high - 2.3, kTol);
-    EXPECT_NEAR(g[2], -0.5 - d, kTol);
-    EXPECT_NEAR(g[3], d - 0.45, kTol);
+    ASSERT_EQ(g.size(), 6u);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), -1.2, 2.3);
+    EXPECT_NEAR(g[4], -0.5 - d, kTol);
+    EXPECT_NEAR(g[5], d - 0.45, kTol);
   }
 }
 
@@ -134,28 +138,28 @@ TEST(TableI, LateralBoundsKeepEveryFootprintCornerOnTheRoad) {
     s.ego(ego::kY) = 0.3;
     s.ego(ego::kTheta) = 0.0;
     Vec g = s.g(n);
-    EXPECT_DOUBLE_EQ(g[0], -1.75 - (0.3 - 0.5 * v.width));
-    EXPECT_DOUBLE_EQ(g[1], 0.3 + 0.5 * v.width - 5.25);
+    ASSERT_EQ(g.size(), 6u);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_DOUBLE_EQ(g[i], -1.75 - (0.3 - 0.5 * v.width));
+      EXPECT_DOUBLE_EQ(g[2 + i], 0.3 + 0.5 * v.width - 5.25);
+    }
     for (const double th : {0.4, -0.4, 0.05, -1.2, 1e-4}) {
       s.ego(ego::kTheta) = th;
       g = s.g(n);
       const FootprintSpan f = footprint_span(v, 0.3, th);
-      EXPECT_NEAR(g[0], -1.75 - f.low, kTol) << th;
-      EXPECT_NEAR(g[1], f.high - 5.25, kTol) << th;
-      // Within ℓ ε of the exact outermost corners, never beyond them.
-      const double l = 0.5 * (v.cg_to_front() + v.cg_to_rear());
-      EXPECT_LE(f.low_exact, f.low);
-      EXPECT_GE(f.low_exact + l * 0.02, f.low);
-      EXPECT_GE(f.high_exact, f.high);
-      EXPECT_LE(f.high_exact - l * 0.02, f.high);
+      expect_footprint_rows(g, f, -1.75, 5.25);
+      // The rows bound all four corners: the largest row per side is the outermost corner's.
+      EXPECT_NEAR(std::max(g[0], g[1]), -1.75 - f.low_exact, kTol) << th;
+      EXPECT_NEAR(std::max(g[2], g[3]), f.high_exact - 5.25, kTol) << th;
     }
     // At θ = 0.4 the front corner is 1.8 m beside the centre (o_f = 2.5 m), so a centre
-    // 0.5 m inside the upper edge violates the upper row by ≈ 1.25 m.
+    // 0.5 m inside the upper edge violates the front upper row by ≈ 1.3 m.
     s.ego(ego::kY) = 4.75;
     s.ego(ego::kTheta) = 0.4;
     g = s.g(n);
-    EXPECT_GT(g[1], 1.1);
-    EXPECT_LT(g[0], 0.0);
+    EXPECT_GT(g[2], 1.2);
+    EXPECT_LT(g[3], 0.0);
+    EXPECT_LT(std::max(g[0], g[1]), 0.0);
   }
 }
 
@@ -197,14 +201,15 @@ TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
                     s.param("Avoid.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("Avoid");
-    ASSERT_EQ(g.size(), 4u + 3u);
-    EXPECT_NEAR(g[2], cfg.limits.delta_min - d, kTol);
+    ASSERT_EQ(g.size(), 6u + 3u);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), cfg.limits.y_min, cfg.limits.y_max);
+    EXPECT_NEAR(g[4], cfg.limits.delta_min - d, kTol);
     const double d_safe = circles.radius + 2.0 / std::sqrt(2.0) + 0.3;
     for (int i = 0; i < 3; ++i) {
       const double cx = x + circles.offsets[i] * std::cos(th);
       const double cy = y + circles.offsets[i] * std::sin(th);
       const double dist = std::hypot(cx - 30.0, cy + 0.4);
-      EXPECT_NEAR(g[4 + static_cast<std::size_t>(i)], d_safe - dist, dist_tol(dist))
+      EXPECT_NEAR(g[6 + static_cast<std::size_t>(i)], d_safe - dist, dist_tol(dist))
           << "circle " << i;
     }
   }
@@ -230,15 +235,15 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
                     s.param("LC.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("LC");
-    ASSERT_EQ(g.size(), 5u);
-    EXPECT_NEAR(g[1], footprint_span(cfg.vehicle, y, th).high - cfg.limits.y_max, kTol);
+    ASSERT_EQ(g.size(), 7u);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), cfg.limits.y_min, cfg.limits.y_max);
     const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
     // Row scaled by d_safe (docs/primitives.md): a violation is a fraction of the distance.
-    EXPECT_NEAR(g[4], (12.0 - dist) / 12.0, dist_tol(dist) / 12.0);
+    EXPECT_NEAR(g[6], (12.0 - dist) / 12.0, dist_tol(dist) / 12.0);
   }
   // Without a target vehicle there is no distance row.
   Stage alone(make_kbm(cfg) + make_lc(cfg, 3.5));
-  EXPECT_EQ(alone.g("LC").size(), 4u);
+  EXPECT_EQ(alone.g("LC").size(), 6u);
 }
 
 // --- longitudinal -------------------------------------------------------------------------
