@@ -86,10 +86,11 @@ MpcBuilder::Handles MpcBuilder::find_handles(const ocp::Problem& p, const Primit
 void MpcBuilder::set_parameters(ocp::Problem& p, const Handles& h, const Observation& obs,
                                 const TaskCommand& task) {
   primitives::set_curvature(p, h.curvature, obs.curvature, obs.ego.s - 50.0);
-  // y_min / y_max are the road edges: the lateral rows bound the ego footprint's corners
+  // y_min / y_max are the road edges less road_margin: the lateral rows bound the footprint's corners
   // (primitives/lateral.cpp), which at θ = 0 keeps the centre half a width inside them.
-  set_if(p, h.y_min, obs.d_min);
-  set_if(p, h.y_max, obs.d_max);
+  const double margin = settings_.primitives.limits.road_margin;
+  set_if(p, h.y_min, obs.d_min + margin);
+  set_if(p, h.y_max, obs.d_max - margin);
   set_if(p, h.y_ref, task.d_ref);
   set_if(p, h.v_ref, task.v_ref);
   set_if(p, h.d_acc, task.gap);

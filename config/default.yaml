@@ -34,6 +34,7 @@ limits:
   jerk_max: 15.0        # |ȧ| ≤ jerk_max [m/s³]: plant saturation, for the solver (not in Table I)
   y_min: -5.0           # y_min [m]: default road edge bounding the ego footprint's corners; the builder
   y_max: 5.0            # y_max [m]   sets the road's edges (d_min, d_max) every cycle
+  road_margin: 0.15     # ... moved this far inside the road [m]: the footprint keeps clear of the edge
 
 # Reference line curvature κ(s), piecewise constant, steps smoothed by logistic functions.
 reference_line:
@@ -57,21 +58,24 @@ primitives:
   dbm:                  # dynamic bicycle, linear tyres
     speed_floor: 1.0    # slip angles use max(v, speed_floor), smoothed [m/s] (> 0)
     speed_floor_width: 0.2  # softness of that floor [m/s] (> 0)
-  lk:                   # lane keep: Q_lk on (y − y_ref, θ, θ̇, δ, δ̇)
+  lk:                   # lane keep: Q_lk on (y − y_ref, ẏ, θ, θ̇, δ − δ_κ, δ̇)
     q_y: 1.0
+    q_y_dot: 0.7        # lateral speed ẏ: sqrt(q_y_dot / q_y) ≈ 0.8 s, the lateral time constant
     q_theta: 2.0
     q_theta_dot: 0.5
     q_delta: 1.0
     q_delta_dot: 1.0
-  avoid:                # avoid a static obstacle: Q_av on (θ, θ̇, δ, δ̇), no lateral reference
+  avoid:                # avoid a static obstacle: Q_av on (ẏ, θ, θ̇, δ − δ_κ, δ̇), no lateral reference
+    q_y_dot: 0.7
     q_theta: 2.0
     q_theta_dot: 0.5
     q_delta: 1.0
     q_delta_dot: 1.0
     obstacle_size: 1.5  # side of the square obstacle [m]; its circle has radius size/√2
     margin: 0.5         # d_safe^av = r_ego + r_obstacle + margin [m]
-  lc:                   # lane change: Q_lc on (y − y_ref, θ, θ̇, δ, δ̇)
+  lc:                   # lane change: Q_lc on (y − y_ref, ẏ, θ, θ̇, δ − δ_κ, δ̇)
     q_y: 1.0
+    q_y_dot: 1.5        # ≈ 1.2 s lateral time constant: a 3.5 m change takes about 4 s
     q_theta: 2.0
     q_theta_dot: 0.5
     q_delta: 1.0
@@ -98,7 +102,9 @@ primitives:
     d_safe: 0.1         # d_safe^stop: the front bumper stays this far before the line [m]
   ped:                  # pedestrian: ego circles vs one pedestrian circle
     radius: 0.3         # default pedestrian radius [m]
-    margin: 1.0         # d_safe^ped = r_ego + radius + margin [m]
+    margin: 0.5         # d_safe^ped = r_ego + radius + margin [m]; the circles over-cover the ego's
+                        #   sides by 0.27 m: 0.77 m between bodies side by side, and on SD's 6 m road
+                        #   the ego can pass a pedestrian walking 2.5 m from an edge
     speed_cost:         # Table I's {‖v‖²}_Q_ped, faded out with distance d (ego centre to agent):
       q: 0.5            #   q · v² · σ((range − d) / width)
       range: 15.0       #   [m] distance of half weight

@@ -188,7 +188,8 @@ Config read(const YAML::Node& root, const std::string& source) {
   }
   {
     const Section s = top.child("limits", {"delta_min", "delta_max", "ddelta_max", "a_min",
-                                           "a_max", "jerk_max", "y_min", "y_max"});
+                                           "a_max", "jerk_max", "y_min", "y_max",
+                                           "road_margin"});
     LimitsConfig& l = c.limits;
     l.delta_min = s.real("delta_min");
     l.delta_max = s.real("delta_max");
@@ -198,6 +199,7 @@ Config read(const YAML::Node& root, const std::string& source) {
     l.jerk_max = s.real("jerk_max", Rule::kPositive);
     l.y_min = s.real("y_min");
     l.y_max = s.real("y_max");
+    l.road_margin = s.real("road_margin", Rule::kNonNegative);
     if (!(l.delta_min < l.delta_max)) s.fail_at("delta_max", "must be greater than delta_min");
     if (!(l.a_min < l.a_max)) s.fail_at("a_max", "must be greater than a_min");
     if (!(l.y_min < l.y_max)) s.fail_at("y_max", "must be greater than y_min");
@@ -226,15 +228,17 @@ Config read(const YAML::Node& root, const std::string& source) {
     c.dbm.speed_floor = dbm.real("speed_floor", Rule::kPositive);
     c.dbm.speed_floor_width = dbm.real("speed_floor_width", Rule::kPositive);
 
-    const Section lk = p.child("lk", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
+    const Section lk = p.child("lk", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
     c.lk.q_y = lk.real("q_y", Rule::kNonNegative);
+    c.lk.q_y_dot = lk.real("q_y_dot", Rule::kNonNegative);
     c.lk.q_theta = lk.real("q_theta", Rule::kNonNegative);
     c.lk.q_theta_dot = lk.real("q_theta_dot", Rule::kNonNegative);
     c.lk.q_delta = lk.real("q_delta", Rule::kNonNegative);
     c.lk.q_delta_dot = lk.real("q_delta_dot", Rule::kNonNegative);
 
-    const Section av = p.child("avoid", {"q_theta", "q_theta_dot", "q_delta", "q_delta_dot",
+    const Section av = p.child("avoid", {"q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot",
                                          "obstacle_size", "margin"});
+    c.avoid.q_y_dot = av.real("q_y_dot", Rule::kNonNegative);
     c.avoid.q_theta = av.real("q_theta", Rule::kNonNegative);
     c.avoid.q_theta_dot = av.real("q_theta_dot", Rule::kNonNegative);
     c.avoid.q_delta = av.real("q_delta", Rule::kNonNegative);
@@ -243,8 +247,9 @@ Config read(const YAML::Node& root, const std::string& source) {
     c.avoid.margin = av.real("margin");
 
     const Section lc =
-        p.child("lc", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "d_safe"});
+        p.child("lc", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "d_safe"});
     c.lc.q_y = lc.real("q_y", Rule::kNonNegative);
+    c.lc.q_y_dot = lc.real("q_y_dot", Rule::kNonNegative);
     c.lc.q_theta = lc.real("q_theta", Rule::kNonNegative);
     c.lc.q_theta_dot = lc.real("q_theta_dot", Rule::kNonNegative);
     c.lc.q_delta = lc.real("q_delta", Rule::kNonNegative);

@@ -36,6 +36,9 @@ struct LimitsConfig {
   double a_min = -8.0, a_max = 3.0;
   double jerk_max = 15.0;
   double y_min = -5.0, y_max = 5.0;  ///< default road edges of the footprint rows; set per cycle
+  /// The builder sets y_min / y_max this far inside the observed road edges: the barrier is soft
+  /// (a plan may lean a few centimetres into a bound) and the plant is not the model [m].
+  double road_margin = 0.15;
   bool operator==(const LimitsConfig&) const = default;
 };
 
@@ -62,19 +65,19 @@ struct DbmConfig {
 };
 
 struct LaneKeepConfig {
-  double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  double q_y = 1.0, q_y_dot = 0.7, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   bool operator==(const LaneKeepConfig&) const = default;
 };
 
 struct AvoidConfig {
-  double q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  double q_y_dot = 0.7, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   double obstacle_size = 1.5;  ///< side of the square obstacle [m]
   double margin = 0.5;         ///< d_safe^av = r_ego + r_obstacle + margin [m]
   bool operator==(const AvoidConfig&) const = default;
 };
 
 struct LaneChangeConfig {
-  double q_y = 1.0, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  double q_y = 1.0, q_y_dot = 1.5, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   double d_safe = 10.0;  ///< d_safe^lc, longitudinal distance to the target-lane vehicle [m]
   bool operator==(const LaneChangeConfig&) const = default;
 };
@@ -109,7 +112,7 @@ struct SpeedCostConfig {
 
 struct PedConfig {
   double radius = 0.3;  ///< default pedestrian radius [m]
-  double margin = 1.0;  ///< d_safe^ped = r_ego + radius + margin [m]
+  double margin = 0.5;  ///< d_safe^ped = r_ego + radius + margin [m]
   SpeedCostConfig speed{};
   bool operator==(const PedConfig&) const = default;
 };

@@ -12,11 +12,16 @@ namespace {
 using namespace detail;  // NOLINT: the smooth math of the terms
 
 struct LateralWeights {
-  double q_y, q_theta, q_theta_dot, q_delta, q_delta_dot;
+  double q_y, q_y_dot, q_theta, q_theta_dot, q_delta, q_delta_dot;
 };
 
 /// Table I's part shared by LK, Avoid and LC:
-///   J = {‖y − y_ref‖² + ‖θ‖² + ‖θ̇‖² + ‖δ‖² + ‖δ̇‖²}_Q   (the y term only with a reference)
+///   J = {‖y − y_ref‖² + ‖ẏ‖² + ‖θ‖² + ‖θ̇‖² + ‖δ − δ_κ‖² + ‖δ̇‖²}_Q   (y term only with a reference)
+/// Two additions to Table I (docs/primitives.md): ẏ = v sinθ + vy cosθ, the lateral speed, so that
+/// the lateral response keeps its time constant sqrt(q_y_dot / q_y) at every speed (a weight on θ
+/// alone makes a lane change at 20 m/s (20²/q_theta)× faster than at 1 m/s); and δ_κ = atan(L κ(s)),
+/// the steering that follows the reference's curvature, so that the δ term does not pull the ego
+/// off a curved reference (TI's turn needs δ ≈ 0.48 rad all along).
 ///   g = [y_min − y_low(front), y_min − y_low(rear), y_high(front) − y_max, y_high(rear) − y_max,
 ///        δ_min − δ, δ − δ_max]
 /// y_low / y_high: the lateral offsets of the ego footprint's outer corners (below), y_min / y_max
@@ -31,17 +36,21 @@ void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights
   const int idmin = p.add_parameter("delta_min", c.limits.delta_min);
   const int idmax = p.add_parameter("delta_max", c.limits.delta_max);
   const int iqy = y_ref ? p.add_parameter("q_y", w.q_y) : -1;
+  const int iqyd = p.add_parameter("q_y_dot", w.q_y_dot);
   const int iqth = p.add_parameter("q_theta", w.q_theta);
   const int iqthd = p.add_parameter("q_theta_dot", w.q_theta_dot);
   const int iqd = p.add_parameter("q_delta", w.q_delta);
   const int iqdd = p.add_parameter("q_delta_dot", w.q_delta_dot);
   const int iterm = p.add_parameter("terminal_weight", c.cost.terminal_scale * c.horizon.dt);
   const int curv = add_curvature_parameters(p, c);
+  const double wheelbase = c.vehicle.wheelbase;
 
   // a = x, y, theta, v, vy, r, delta [, ddelta]
   const auto state_part = [=](const auto* a, const double* q) {
     const auto rates = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
-    auto j = q[iqth] * square(a[2]) + q[iqthd] * square(rates.theta_dot) + q[iqd] * square(a[6]);
+    const auto delta_kappa = atan(wheelbase * rates.kappa);
+    auto j = q[iqyd] * square(rates.y_dot) + q[iqth] * square(a[2]) +
+             q[iqthd] * square(rates.theta_dot) + q[iqd] * square(a[6] - delta_kappa);
     if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
     return j;
   };
@@ -86,14 +95,14 @@ void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights
 ocp::Primitive make_lk(const Config& config, double y_ref) {
   ocp::Primitive p(kLk, ocp::Category::kLateral);
   const LaneKeepConfig& w = config.lk;
-  add_lateral_common(p, config, {w.q_y, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
+  add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
   return p;
 }
 
 ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
   ocp::Primitive p(kAvoid, ocp::Category::kLateral);
   const AvoidConfig& w = config.avoid;
-  add_lateral_common(p, config, {0.0, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot},
+  add_lateral_common(p, config, {0.0, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot},
                      std::nullopt);
   const int ixo = p.add_parameter("x_o", x_o);
   const int iyo = p.add_parameter("y_o", y_o);
@@ -130,7 +139,7 @@ ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
 ocp::Primitive make_lc(const Config& config, double y_ref, std::optional<std::string> target_block) {
   ocp::Primitive p(kLc, ocp::Category::kLateral);
   const LaneChangeConfig& w = config.lc;
-  add_lateral_common(p, config, {w.q_y, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
+  add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
   if (target_block) {
     const int isafe = p.add_parameter("d_safe", w.d_safe);
     // d_safe^lc − ‖x − x_pv‖ ≤ 0, along the path (Table I); ‖·‖ smoothed at 0.

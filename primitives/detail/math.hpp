@@ -88,10 +88,10 @@ inline constexpr double kMetricFloor = 0.1;
 inline constexpr double kMetricFloorWidth = 0.02;
 
 /// Frenet rates of the ego: ṡ = (v cosθ − vy sinθ) / (1 − κ y), ẏ = v sinθ + vy cosθ,
-/// θ̇ = r − κ ṡ.
+/// θ̇ = r − κ ṡ; and κ(s) itself.
 template <class T>
 struct FrenetRates {
-  T s_dot, y_dot, theta_dot;
+  T s_dot, y_dot, theta_dot, kappa;
 };
 template <class T>
 FrenetRates<T> frenet_rates(const T& s, const T& y, const T& theta, const T& v, const T& vy,
@@ -100,7 +100,7 @@ FrenetRates<T> frenet_rates(const T& s, const T& y, const T& theta, const T& v, 
   const T c = cos(theta), sn = sin(theta);
   const T metric = smooth_floor(1.0 - kappa * y, kMetricFloor, kMetricFloorWidth);
   const T s_dot = (v * c - vy * sn) / metric;
-  return {s_dot, v * sn + vy * c, r - kappa * s_dot};
+  return {s_dot, v * sn + vy * c, r - kappa * s_dot, kappa};
 }
 
 // --- covering circles ---------------------------------------------------------------------------

@@ -54,6 +54,17 @@ double theta_dot(Stage& s, double kappa) {
   return s.ego(ego::kR) - kappa * sdot;
 }
 
+/// ẏ = v sinθ + vy cosθ, the lateral speed in the Frenet frame.
+double y_dot(Stage& s) {
+  const double th = s.ego(ego::kTheta);
+  return s.ego(ego::kV) * std::sin(th) + s.ego(ego::kVy) * std::cos(th);
+}
+
+/// The lateral primitives penalise δ − atan(L κ): the steering that follows the curvature is free.
+double delta_off_curvature(Stage& s, const Config& cfg, double kappa) {
+  return s.ego(ego::kDelta) - std::atan(cfg.vehicle.wheelbase * kappa);
+}
+
 /// The lateral offsets of the ego footprint's corners (o, ±w/2), o ∈ {cg_to_front, −cg_to_rear},
 /// rotated by θ: the lowest and highest of the four, and the lower / upper corner of the front
 /// (index 0) and rear (1) edge, which the rows bound.
@@ -103,7 +114,7 @@ TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
   Samples r(1);
   const double kappa = 0.05;
   set_constant_curvature(s, kappa);
-  randomize(s, r, "LK", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "terminal_weight"});
+  randomize(s, r, "LK", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "terminal_weight"});
   s.set_param("LK.y_ref", 0.7);
   s.set_param("LK.y_min", -1.2);
   s.set_param("LK.y_max", 2.3);
@@ -112,9 +123,10 @@ TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
   for (int k = 0; k < 5; ++k) {
     r.ego(s);
     const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), d = s.ego(ego::kDelta);
-    const double state = s.param("LK.q_y") * sq(y - 0.7) + s.param("LK.q_theta") * sq(th) +
+    const double state = s.param("LK.q_y") * sq(y - 0.7) + s.param("LK.q_y_dot") * sq(y_dot(s)) +
+                         s.param("LK.q_theta") * sq(th) +
                          s.param("LK.q_theta_dot") * sq(theta_dot(s, kappa)) +
-                         s.param("LK.q_delta") * sq(d);
+                         s.param("LK.q_delta") * sq(delta_off_curvature(s, cfg, kappa));
     EXPECT_NEAR(s.cost("LK"), state + s.param("LK.q_delta_dot") * sq(s.u(input::kDdelta)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("LK.terminal_weight") * state, kTol);
     const Vec g = s.g("LK");
@@ -184,7 +196,7 @@ TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
   Samples r(2);
   const double kappa = -0.02;
   set_constant_curvature(s, kappa);
-  randomize(s, r, "Avoid", {"q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
+  randomize(s, r, "Avoid", {"q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
   s.set_param("Avoid.x_o", 30.0);
   s.set_param("Avoid.y_o", -0.4);
   s.set_param("Avoid.obstacle_size", 2.0);
@@ -195,9 +207,9 @@ TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
     const double x = s.ego(ego::kX), y = s.ego(ego::kY), th = s.ego(ego::kTheta);
     const double d = s.ego(ego::kDelta);
     EXPECT_NEAR(s.cost("Avoid"),
-                s.param("Avoid.q_theta") * sq(th) +
+                s.param("Avoid.q_y_dot") * sq(y_dot(s)) + s.param("Avoid.q_theta") * sq(th) +
                     s.param("Avoid.q_theta_dot") * sq(theta_dot(s, kappa)) +
-                    s.param("Avoid.q_delta") * sq(d) +
+                    s.param("Avoid.q_delta") * sq(delta_off_curvature(s, cfg, kappa)) +
                     s.param("Avoid.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("Avoid");
@@ -221,17 +233,18 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
   Samples r(3);
   const double kappa = 0.01;
   set_constant_curvature(s, kappa);
-  randomize(s, r, "LC", {"q_y", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
+  randomize(s, r, "LC", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot"});
   s.set_param("LC.d_safe", 12.0);
   for (int k = 0; k < 5; ++k) {
     r.ego(s);
     s.at("pv/7.x") = s.ego(ego::kX) + r.in(-20.0, 20.0);
     s.at("pv/7.y") = 3.5;
-    const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), d = s.ego(ego::kDelta);
+    const double y = s.ego(ego::kY), th = s.ego(ego::kTheta);
     EXPECT_NEAR(s.cost("LC"),
-                s.param("LC.q_y") * sq(y - 3.5) + s.param("LC.q_theta") * sq(th) +
+                s.param("LC.q_y") * sq(y - 3.5) + s.param("LC.q_y_dot") * sq(y_dot(s)) +
+                    s.param("LC.q_theta") * sq(th) +
                     s.param("LC.q_theta_dot") * sq(theta_dot(s, kappa)) +
-                    s.param("LC.q_delta") * sq(d) +
+                    s.param("LC.q_delta") * sq(delta_off_curvature(s, cfg, kappa)) +
                     s.param("LC.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("LC");
