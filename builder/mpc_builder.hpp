@@ -28,11 +28,14 @@
 namespace mpcb::builder {
 
 /// The solver settings the builder starts from: solver::Settings' defaults with the recovery on
-/// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step; docs/tuning.md).
+/// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step) and the restart (still
+/// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations; docs/tuning.md).
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
   s.recovery_residual = 10.0;
   s.recovery_newton_iterations = 2;
+  s.restart_residual = 1e4;
+  s.restart_newton_iterations = 5;
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -359,6 +360,36 @@ double CGMRES::cost(const double* U, int slot, double dtau) {
   return J + p.terminal_cost(Z + static_cast<std::ptrdiff_t>(steps_) * nz_);
 }
 
+double CGMRES::merit(const double* U, double dtau) {
+  if (nh_ == 0) return cost(U, 0, dtau);
+  residual(U, 0, dtau, f1_.data());
+  return norm(f1_.data(), n_);
+}
+
+InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dtau) {
+  // Candidates, cheapest kept in u_: the current iterate, the previous solution shifted by one
+  // stage (last stage repeated), zero inputs and multipliers. A non-finite merit never wins.
+  prepare_slot(0, x0.data(), dtau);
+  double best = merit(u_.data(), dtau);
+  if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
+  auto consider = [&] {
+    const double m = merit(u_trial_.data(), dtau);
+    if (std::isfinite(m) && m < best) {
+      best = m;
+      std::copy(u_trial_.begin(), u_trial_.begin() + n_, u_.begin());
+    }
+  };
+  const auto nw = static_cast<std::ptrdiff_t>(nw_);
+  std::copy(u_prev_.begin() + nw, u_prev_.begin() + n_, u_trial_.begin());
+  std::copy(u_prev_.begin() + n_ - nw, u_prev_.begin() + n_, u_trial_.begin() + n_ - nw);
+  consider();
+  std::fill(u_trial_.begin(), u_trial_.begin() + n_, 0.0);
+  consider();
+  if (!std::isfinite(best)) std::fill(u_.begin(), u_.begin() + n_, 0.0);
+  std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
+  return newton(t, x0, settings_.restart_newton_iterations);
+}
+
 void CGMRES::fallback() {
   // Previous solution shifted by one stage; the last stage repeated.
   const auto nw = static_cast<std::ptrdiff_t>(nw_);
@@ -409,6 +440,17 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   if (settings_.recovery_residual > 0.0 && std::isfinite(rep.residual) &&
       rep.residual > settings_.recovery_residual) {
     const InitializeReport nr = newton(t, x0, settings_.recovery_newton_iterations);
+    rep.newton_iterations += nr.newton_iterations;
+    rep.gmres_iterations += nr.gmres_iterations;
+    prepare_slot(0, x0.data(), dtau);
+    prepare_slot(1, x1_.data(), dtau1);
+    residual(u_.data(), 0, dtau, f0_.data());
+    rep.residual = norm(f0_.data(), n_);
+  }
+  if (settings_.restart_residual > 0.0 &&
+      (!std::isfinite(rep.residual) || rep.residual > settings_.restart_residual)) {
+    const InitializeReport nr = restart(t, x0, dtau);
+    rep.restarted = true;
     rep.newton_iterations += nr.newton_iterations;
     rep.gmres_iterations += nr.gmres_iterations;
     prepare_slot(0, x0.data(), dtau);

@@ -59,8 +59,10 @@ struct UpdateReport {
   /// update, so it costs nothing.
   double residual = 0.0;
   int gmres_iterations = 0;
-  /// Newton-GMRES iterations run first (after a problem switch), 0 otherwise.
+  /// Newton-GMRES iterations run first (after a problem switch, a recovery or a restart).
   int newton_iterations = 0;
+  /// The update restarted from the cheapest of its candidate plans (Settings::restart_residual).
+  bool restarted = false;
   double time_us = 0.0;
   Status status = Status::kOk;
 };
@@ -137,6 +139,10 @@ class CGMRES {
   void residual(const double* U, int slot, double dtau, double* F);
   /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
   double cost(const double* U, int slot, double dtau);
+  /// The Newton line search's merit at x0 (slot 0 prepared): J without equalities, else ‖F‖.
+  double merit(const double* U, double dtau);
+  /// Settings::restart_residual: the cheapest candidate plan, U̇ = 0, then Newton-GMRES.
+  InitializeReport restart(double t, std::span<const double> x0, double dtau);
   void fallback();
   /// The relaxed barrier of Settings::input_bounds: slopes added to ∇_u, and values.
   void add_input_bound_slopes(const double* u, double* grad_u) const;

@@ -38,6 +38,8 @@ void Settings::validate() const {
   positive(failure_residual, "failure_residual");
   if (!(recovery_residual >= 0.0)) fail("recovery_residual must be non-negative (0: off)");
   if (recovery_newton_iterations < 0) fail("recovery_newton_iterations must be non-negative");
+  if (!(restart_residual >= 0.0)) fail("restart_residual must be non-negative (0: off)");
+  if (restart_newton_iterations < 0) fail("restart_newton_iterations must be non-negative");
 }
 
 }  // namespace mpcb::solver

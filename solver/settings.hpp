@@ -55,6 +55,14 @@ struct Settings {
   /// plant clipping an input) it can diverge instead.
   double recovery_residual = 0.0;
   int recovery_newton_iterations = 2;
+  /// An update whose ‖F‖ is still above this after the recovery restarts (0: never): the
+  /// iterate is replaced by the cheapest (by the cost J, barrier included) of itself, the previous
+  /// solution shifted by one stage and zero inputs, U̇ is cleared, and restart_newton_iterations
+  /// Newton-GMRES iterations (descent on J) run from there. A continuation that lost the optimum
+  /// (it vanished, or jumped to another side of an obstacle) starts again from a plan that is
+  /// at least no worse, instead of the shifted copy of a diverged one.
+  double restart_residual = 0.0;
+  int restart_newton_iterations = 5;
 
   // --- failure detection -------------------------------------------------------------------
   /// An update whose ‖F‖ is not finite or above this is a failure: the solver falls back to the

@@ -55,3 +55,48 @@ TEST(Failure, ExplodingResidualIsReported) {
 
 }  // namespace
 }  // namespace mpcb::solver
+
+namespace mpcb::solver {
+namespace {
+
+/// The bicycle verification problem, the state jumped 5 m off the lane (the continuation's ‖F‖
+/// ≈ 1e5 after the jump); three updates, with or without the restart. Returns the last residual.
+double residual_after_jump(double restart_residual, bool* restarted) {
+  verify::VerifyProblem vp = verify::bicycle_problem();
+  vp.settings.restart_residual = restart_residual;
+  ocp::Problem p{vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt}};
+  CGMRES c{p, vp.settings};
+  c.initialize(0.0, vp.x0);
+  std::vector<double> far = vp.x0;
+  far[1] += 5.0;
+  *restarted = c.update(0.0, far).restarted;
+  c.update(0.01, far);
+  return c.update(0.02, far).residual;
+}
+
+TEST(Restart, AJumpTheContinuationCannotFollowIsCutDownByTheRestart) {
+  bool restarted = true;
+  const double without = residual_after_jump(0.0, &restarted);
+  EXPECT_FALSE(restarted);
+  const double with = residual_after_jump(1e2, &restarted);
+  EXPECT_TRUE(restarted);
+  EXPECT_LT(with, 0.2 * without) << "without " << without << ", with " << with;
+}
+
+TEST(Restart, NeverPicksANonFiniteCandidate) {
+  verify::VerifyProblem vp = verify::bicycle_problem();
+  vp.settings.restart_residual = 1e2;
+  ocp::Problem p{vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt}};
+  CGMRES c{p, vp.settings};
+  c.initialize(0.0, vp.x0);
+  p.set_parameter(p.parameter_index("lane.y_ref"), std::numeric_limits<double>::quiet_NaN());
+  const UpdateReport r = c.update(0.0, vp.x0);  // every candidate's cost is NaN
+  EXPECT_TRUE(r.restarted);
+  EXPECT_EQ(r.status, Status::kFailed);
+  for (double u : c.solution()) ASSERT_TRUE(std::isfinite(u));
+  p.set_parameter(p.parameter_index("lane.y_ref"), 0.0);
+  EXPECT_EQ(c.update(0.01, vp.x0).status, Status::kOk);
+}
+
+}  // namespace
+}  // namespace mpcb::solver

@@ -37,6 +37,10 @@ TEST(Settings, EveryBadFieldIsNamed) {
       {[](Settings& s) { s.newton_kmax = 0; }, "newton_kmax"},
       {[](Settings& s) { s.switch_newton_iterations = -1; }, "switch_newton_iterations"},
       {[](Settings& s) { s.failure_residual = 0.0; }, "failure_residual"},
+      {[](Settings& s) { s.recovery_residual = -1.0; }, "recovery_residual"},
+      {[](Settings& s) { s.recovery_newton_iterations = -1; }, "recovery_newton_iterations"},
+      {[](Settings& s) { s.restart_residual = std::nan(""); }, "restart_residual"},
+      {[](Settings& s) { s.restart_newton_iterations = -1; }, "restart_newton_iterations"},
   };
   for (const auto& [mutate, field] : cases) {
     Settings s;
