@@ -39,6 +39,7 @@ void AggregatorSettings::validate() const {
   check(max_parallel >= 0, "max_parallel");
   check(max_crossing >= 0, "max_crossing");
   check(max_pedestrians >= 0, "max_pedestrians");
+  check(lc_merged_offset >= 0.0 && std::isfinite(lc_merged_offset), "lc_merged_offset");
   check(crossing_heading > 0.0 && crossing_heading < M_PI / 2, "crossing_heading");
 }
 
@@ -164,13 +165,26 @@ void Aggregator::select(const Observation& obs, const TaskCommand& task, Primiti
 
   // Lateral task.
   switch (task.lateral) {
-    case LateralTask::kLaneKeep: add("LK", -1, {}); break;
-    case LateralTask::kAvoid: add("Avoid", -1, {}); break;
+    case LateralTask::kLaneKeep:
+      merged_ = false;
+      add("LK", -1, {});
+      break;
+    case LateralTask::kAvoid:
+      merged_ = false;
+      add("Avoid", -1, {});
+      break;
     case LateralTask::kLaneChange: {
-      // LC keeps its distance to the nearest considered vehicle in the target lane, if any.
+      // LC keeps its distance to the nearest considered vehicle in the target lane, if any,
+      // until the ego has merged.
+      if (merged_ && merged_d_ref_ != task.d_ref) merged_ = false;
+      if (!merged_ && std::abs(obs.ego.d - task.d_ref) <= settings_.lc_merged_offset) {
+        merged_ = true;
+        merged_d_ref_ = task.d_ref;
+      }
       const SlotAssignment* target = nullptr;
       double best = 1e300;
       for (const SlotAssignment& s : out.slots) {
+        if (merged_) break;
         if (s.type != "PV") continue;
         const AgentObservation& a = obs.agents[static_cast<std::size_t>(s.observation_index)];
         const double dist = std::abs(a.s - obs.ego.s);

@@ -7,7 +7,10 @@
 ///    along the reference line in the ego's direction and for obstacles that are not the one being
 ///    avoided; CV for every other vehicle: crossing or oncoming, as at the intersection),
 ///    nearest first, within a distance, capped per kind. A vehicle the task refers to (ACC's lead)
-///    is always considered.
+///    is always considered;
+///  - LC keeps d_safe^lc to the nearest vehicle in the target lane until the ego has merged
+///    (|d − d_ref| ≤ lc_merged_offset, latched until the lateral task changes); afterwards LC
+///    tracks the lane without that row, and the vehicles ahead and behind are PVs like any other.
 
 #include "builder/observation.hpp"
 #include "builder/primitive_set.hpp"
@@ -25,6 +28,10 @@ struct AggregatorSettings {
   /// A vehicle is a crossing vehicle when its heading relative to the reference line is farther
   /// than this from 0 [rad] (crossing, turning across or oncoming).
   double crossing_heading = 0.6;
+  /// [m] the lane change has merged once the ego centre is this close to the target lane's
+  /// centre: LC's distance row to the target-lane vehicle is dropped from then on. Kept, the row
+  /// would squeeze the ego between the vehicles ahead and behind it in its new lane.
+  double lc_merged_offset = 1.0;
 
   /// Throws std::invalid_argument naming the setting when a value is out of range.
   void validate() const;
@@ -40,11 +47,16 @@ class Aggregator {
 
   const AggregatorSettings& settings() const { return settings_; }
   /// Forget the ego-model state (the hysteresis), as at the start of a new drive.
-  void reset() { kinematic_ = true; }
+  void reset() {
+    kinematic_ = true;
+    merged_ = false;
+  }
 
  private:
   AggregatorSettings settings_;
   bool kinematic_ = true;  // current ego model, for the hysteresis
+  bool merged_ = false;    // the current lane change has reached its target lane
+  double merged_d_ref_ = 0.0;
   std::vector<std::pair<double, int>> candidates_;  // (distance, agent index), reused
 };
 

@@ -81,6 +81,8 @@ primitives:
     q_delta: 1.0
     q_delta_dot: 1.0
     d_safe: 10.0        # d_safe^lc: |x − x_pv| to the target-lane vehicle, centre to centre [m]
+    gate_offset: 3.0    # ... required where |y − y_ref| < gate_offset (the ego entering the target lane;
+    gate_width: 0.25    #   its near edge crosses a 3.5 m lane's line at 2.65), blended over gate_width [m]
   cs:                   # constant speed: Q_cs on (v − v_ref, a, ȧ)
     q_v: 1.0
     q_a: 0.5

@@ -247,14 +247,17 @@ Config read(const YAML::Node& root, const std::string& source) {
     c.avoid.margin = av.real("margin");
 
     const Section lc =
-        p.child("lc", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "d_safe"});
+        p.child("lc", {"q_y", "q_y_dot", "q_theta", "q_theta_dot", "q_delta", "q_delta_dot", "d_safe",
+                       "gate_offset", "gate_width"});
     c.lc.q_y = lc.real("q_y", Rule::kNonNegative);
     c.lc.q_y_dot = lc.real("q_y_dot", Rule::kNonNegative);
     c.lc.q_theta = lc.real("q_theta", Rule::kNonNegative);
     c.lc.q_theta_dot = lc.real("q_theta_dot", Rule::kNonNegative);
     c.lc.q_delta = lc.real("q_delta", Rule::kNonNegative);
     c.lc.q_delta_dot = lc.real("q_delta_dot", Rule::kNonNegative);
-    c.lc.d_safe = lc.real("d_safe", Rule::kNonNegative);
+    c.lc.d_safe = lc.real("d_safe", Rule::kPositive);
+    c.lc.gate_offset = lc.real("gate_offset", Rule::kPositive);
+    c.lc.gate_width = lc.real("gate_width", Rule::kPositive);
 
     const Section cs = p.child("cs", {"q_v", "q_a", "q_jerk"});
     c.cs.q_v = cs.real("q_v", Rule::kNonNegative);

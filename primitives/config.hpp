@@ -79,6 +79,9 @@ struct AvoidConfig {
 struct LaneChangeConfig {
   double q_y = 1.0, q_y_dot = 1.5, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
   double d_safe = 10.0;  ///< d_safe^lc, longitudinal distance to the target-lane vehicle [m]
+  /// The d_safe row holds where |y − y_ref| < gate_offset, blended over gate_width [m]
+  /// (primitives/lateral.cpp): 3.0 with 3.5 m lanes, the ego's near edge crossing the line at 2.65.
+  double gate_offset = 3.0, gate_width = 0.25;
   bool operator==(const LaneChangeConfig&) const = default;
 };
 

@@ -28,8 +28,9 @@ struct LateralWeights {
 /// the road edges.
 /// θ̇ = r − κ(s) ṡ, the rate of the relative heading (ego_state.hpp). Terminal cost: the state
 /// part of J at x_N times terminal_weight = terminal_scale · Δτ.
-void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights& w,
-                        std::optional<double> y_ref) {
+/// Returns the index of y_ref (−1 without a reference).
+int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights& w,
+                       std::optional<double> y_ref) {
   const int iyref = y_ref ? p.add_parameter("y_ref", *y_ref) : -1;
   const int iymin = p.add_parameter("y_min", c.limits.y_min);
   const int iymax = p.add_parameter("y_max", c.limits.y_max);
@@ -88,6 +89,7 @@ void add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights
                      y[5] = a[2] - q[idmax];
                    }),
                    {ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kDelta)});
+  return iyref;
 }
 
 }  // namespace
@@ -139,15 +141,29 @@ ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
 ocp::Primitive make_lc(const Config& config, double y_ref, std::optional<std::string> target_block) {
   ocp::Primitive p(kLc, ocp::Category::kLateral);
   const LaneChangeConfig& w = config.lc;
-  add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
+  const int iyref =
+      add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
   if (target_block) {
     const int isafe = p.add_parameter("d_safe", w.d_safe);
-    // d_safe^lc − ‖x − x_pv‖ ≤ 0, along the path (Table I); ‖·‖ smoothed at 0.
+    const int igate = p.add_parameter("gate_offset", w.gate_offset);
+    const int igw = p.add_parameter("gate_width", w.gate_width);
+    constexpr double kAheadWidth = 1.0;  // [m] blend of "ahead" around x_pv = x
+    // Table I's d_safe^lc − ‖x − x_pv‖ ≤ 0 holds where the ego enters the target lane, not
+    // while it waits beside it: a vehicle closing in from behind must pass the ego before it can
+    // merge, and the plain row (every stage) would ask the ego to outrun it. The gate
+    //   γ(y) = σ((gate_offset − |y − y_ref|) / gate_width)   (≈ 1 in the target lane, ≈ 0 one
+    //   lane away) blends the row from −1 − ‖Δx‖/d_safe (inactive) to Table I's, scaled by d_safe:
+    //   g = (2γ − 1) − ‖x − x_pv‖ / d_safe ≤ 0;  ‖·‖ and |·| smoothed at 0.
     p.add_inequality("target_distance",
-                     ocp::make_function<2, 1>([=](const auto* a, const double* q, auto* y) {
-                       y[0] = (q[isafe] - sqrt(square(a[0] - a[1]) + square(kDistanceEpsilon))) / q[isafe];
+                     ocp::make_function<3, 1>([=](const auto* a, const double* q, auto* y) {
+                       const auto lateral = sqrt(square(a[1] - q[iyref]) + square(kDistanceEpsilon));
+                       const auto in_lane = logistic((q[igate] - lateral) / q[igw]);
+                       const auto ahead = logistic((a[2] - a[0]) / kAheadWidth);
+                       const auto gate = ahead + (1.0 - ahead) * in_lane;
+                       const auto gap = sqrt(square(a[0] - a[2]) + square(kDistanceEpsilon));
+                       y[0] = (2.0 * gate - 1.0) - gap / q[isafe];
                      }),
-                     {ego::var(ego::kX), *target_block + ".x"});
+                     {ego::var(ego::kX), ego::var(ego::kY), *target_block + ".x"});
   }
   return p;
 }

@@ -54,6 +54,16 @@ double theta_dot(Stage& s, double kappa) {
   return s.ego(ego::kR) - kappa * sdot;
 }
 
+/// LC's gated distance row (lateral.cpp): γ = a + (1 − a)·σ((3.0 − |y − y_ref|) / 0.25),
+/// a = σ((x_pv − x) / 1 m); g = (2γ − 1) − |x − x_pv| / d_safe, |·| smoothed by ε = 1 cm.
+double lc_row(double y, double x, double x_pv, double y_ref, double d_safe) {
+  const auto logistic = [](double z) { return 1.0 / (1.0 + std::exp(-z)); };
+  const double in_lane = logistic((3.0 - std::sqrt(sq(y - y_ref) + sq(0.01))) / 0.25);
+  const double ahead = logistic(x_pv - x);
+  const double gate = ahead + (1.0 - ahead) * in_lane;
+  return (2.0 * gate - 1.0) - std::sqrt(sq(x - x_pv) + sq(0.01)) / d_safe;
+}
+
 /// ẏ = v sinθ + vy cosθ, the lateral speed in the Frenet frame.
 double y_dot(Stage& s) {
   const double th = s.ego(ego::kTheta);
@@ -251,9 +261,24 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
     ASSERT_EQ(g.size(), 7u);
     expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), cfg.limits.y_min, cfg.limits.y_max);
     const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
-    // Row scaled by d_safe (docs/primitives.md): a violation is a fraction of the distance.
-    EXPECT_NEAR(g[6], (12.0 - dist) / 12.0, dist_tol(dist) / 12.0);
+    // Row scaled by d_safe and gated (docs/primitives.md): Table I's where the ego enters the
+    // target lane or the vehicle is ahead; inactive beside a vehicle that is behind.
+    EXPECT_NEAR(g[6], lc_row(y, s.ego(ego::kX), s.at("pv/7.x"), 3.5, 12.0), dist_tol(dist) / 12.0);
   }
+  s.at(ego::var(ego::kTheta)) = 0.0;
+  // In the target lane: Table I's (d_safe − |Δx|) / d_safe, ahead or behind.
+  s.at(ego::var(ego::kY)) = 3.5;
+  for (double dx : {4.0, -4.0}) {
+    s.at("pv/7.x") = s.ego(ego::kX) + dx;
+    EXPECT_NEAR(s.g("LC")[6], (12.0 - 4.0) / 12.0, 1e-3) << dx;
+  }
+  // One lane away: a vehicle behind does not hold the ego back (it passes, then the ego merges);
+  // a vehicle ahead keeps Table I's row.
+  s.at(ego::var(ego::kY)) = 0.0;
+  s.at("pv/7.x") = s.ego(ego::kX) - 4.0;
+  EXPECT_LT(s.g("LC")[6], -0.9);
+  s.at("pv/7.x") = s.ego(ego::kX) + 4.0;
+  EXPECT_GT(s.g("LC")[6], 0.5);
   // Without a target vehicle there is no distance row.
   Stage alone(make_kbm(cfg) + make_lc(cfg, 3.5));
   EXPECT_EQ(alone.g("LC").size(), 6u);
