@@ -16,12 +16,13 @@ struct LateralWeights {
 };
 
 /// Table I's part shared by LK, Avoid and LC:
-///   J = {‖y − y_ref‖² + ‖ẏ‖² + ‖θ‖² + ‖θ̇‖² + ‖δ − δ_κ‖² + ‖δ̇‖²}_Q   (y term only with a reference)
-/// Two additions to Table I (docs/primitives.md): ẏ = v sinθ + vy cosθ, the lateral speed, so that
+///   J = {‖y − y_ref‖² + ‖ẏ‖² + ‖θ − θ_κ‖² + ‖θ̇‖² + ‖δ − δ_κ‖² + ‖δ̇‖²}_Q   (y only with a reference)
+/// Additions to Table I (docs/primitives.md): ẏ = v sinθ + vy cosθ, the lateral speed, so that
 /// the lateral response keeps its time constant sqrt(q_y_dot / q_y) at every speed (a weight on θ
-/// alone makes a lane change at 20 m/s (20²/q_theta)× faster than at 1 m/s); and δ_κ = atan(L κ(s)),
-/// the steering that follows the reference's curvature, so that the δ term does not pull the ego
-/// off a curved reference (TI's turn needs δ ≈ 0.48 rad all along).
+/// alone makes a lane change at 20 m/s (20²/q_theta)× faster than at 1 m/s); and θ, δ measured
+/// from their values on a steady turn along the reference, δ_κ = atan(L κ(s)) and
+/// θ_κ = −atan(l_r κ(s)) (the CG's slip: its velocity, not its yaw, follows the path), so that
+/// neither term pulls the ego off a curved reference (TI's turn: δ_κ ≈ 0.48, θ_κ ≈ 0.28 rad).
 ///   g = [y_min − y_low(front), y_min − y_low(rear), y_high(front) − y_max, y_high(rear) − y_max,
 ///        δ_min − δ, δ − δ_max]
 /// y_low / y_high: the lateral offsets of the ego footprint's outer corners (below), y_min / y_max
@@ -45,12 +46,14 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
   const int iterm = p.add_parameter("terminal_weight", c.cost.terminal_scale * c.horizon.dt);
   const int curv = add_curvature_parameters(p, c);
   const double wheelbase = c.vehicle.wheelbase;
+  const double cg_to_rear_axle = c.vehicle.l_r;
 
   // a = x, y, theta, v, vy, r, delta [, ddelta]
   const auto state_part = [=](const auto* a, const double* q) {
     const auto rates = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
     const auto delta_kappa = atan(wheelbase * rates.kappa);
-    auto j = q[iqyd] * square(rates.y_dot) + q[iqth] * square(a[2]) +
+    const auto theta_kappa = -atan(cg_to_rear_axle * rates.kappa);
+    auto j = q[iqyd] * square(rates.y_dot) + q[iqth] * square(a[2] - theta_kappa) +
              q[iqthd] * square(rates.theta_dot) + q[iqd] * square(a[6] - delta_kappa);
     if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
     return j;
@@ -67,28 +70,38 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
                      y[0] = state_part(a, q) + q[iqdd] * square(a[7]);
                    }),
                    args);
-  // Footprint bounds: every corner (o, ±w/2) of the ego rectangle, o ∈ {cg_to_front, −cg_to_rear},
-  // lies at lateral offset y + o sinθ ± (w/2) cosθ. While |θ| < π/2 the outer corner on each side
-  // is the one with ± = that side, so two rows per side (front and rear corner) bound all four:
-  //   y_min − (y + o sinθ − (w/2) cosθ) ≤ 0,  y + o sinθ + (w/2) cosθ − y_max ≤ 0.
-  // Smooth and exact (no max); at θ = 0 each is the old centre row with the bound shrunk by w/2.
+  // Footprint bounds. The corner (o, c) of the ego rectangle (o ∈ {cg_to_front, −cg_to_rear}
+  // along the body, c = ±w/2 across it) lies at l = o cosθ − c sinθ along the path's tangent and
+  // e = y + o sinθ + c cosθ beside it; on a reference of curvature κ its Frenet offset is
+  //   d_c = e − κ l² / (2 (1 − κ e))   (the path bends under the corner; to second order in l, and
+  // slightly outward of the exact value: the safe side; TI's 5.25 m turn moves the front outer
+  // corner 0.27 m out). While |θ| < π/2 the outer corner on each side is the one with c of that
+  // side, so two rows per side (front and rear corner) bound all four:
+  //   y_min − d(o, −w/2) ≤ 0,  d(o, +w/2) − y_max ≤ 0.
+  // Smooth, no max; at θ = 0 and κ = 0 each is the centre row with the bound shrunk by w/2.
   const VehicleConfig& veh = c.vehicle;
   const double o_front = veh.cg_to_front();
   const double o_rear = -veh.cg_to_rear();
   const double half_width = 0.5 * veh.width;
-  p.add_inequality("bounds", ocp::make_function<3, 6>([=](const auto* a, const double* q, auto* y) {
-                     const auto st = sin(a[1]);
-                     const auto side = half_width * cos(a[1]);
-                     const auto front = a[0] + o_front * st;
-                     const auto rear = a[0] + o_rear * st;
-                     y[0] = q[iymin] - (front - side);
-                     y[1] = q[iymin] - (rear - side);
-                     y[2] = (front + side) - q[iymax];
-                     y[3] = (rear + side) - q[iymax];
-                     y[4] = q[idmin] - a[2];
-                     y[5] = a[2] - q[idmax];
+  p.add_inequality("bounds", ocp::make_function<4, 6>([=](const auto* a, const double* q, auto* y) {
+                     const auto kappa = curvature(a[0], q + curv);
+                     const auto st = sin(a[2]);
+                     const auto ct = cos(a[2]);
+                     const auto corner = [&](double o, double across) {
+                       const auto e = a[1] + o * st + across * ct;
+                       const auto l = o * ct - across * st;
+                       const auto metric = smooth_floor(1.0 - kappa * e, kMetricFloor, kMetricFloorWidth);
+                       return e - kappa * square(l) / (2.0 * metric);
+                     };
+                     y[0] = q[iymin] - corner(o_front, -half_width);
+                     y[1] = q[iymin] - corner(o_rear, -half_width);
+                     y[2] = corner(o_front, half_width) - q[iymax];
+                     y[3] = corner(o_rear, half_width) - q[iymax];
+                     y[4] = q[idmin] - a[3];
+                     y[5] = a[3] - q[idmax];
                    }),
-                   {ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kDelta)});
+                   {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
+                    ego::var(ego::kDelta)});
   return iyref;
 }
 

@@ -70,7 +70,11 @@ double y_dot(Stage& s) {
   return s.ego(ego::kV) * std::sin(th) + s.ego(ego::kVy) * std::cos(th);
 }
 
-/// The lateral primitives penalise δ − atan(L κ): the steering that follows the curvature is free.
+/// The lateral primitives penalise θ + atan(l_r κ) and δ − atan(L κ): the heading and steering of
+/// a steady turn along the curvature are free.
+double theta_off_curvature(Stage& s, const Config& cfg, double kappa) {
+  return s.ego(ego::kTheta) + std::atan(cfg.vehicle.l_r * kappa);
+}
 double delta_off_curvature(Stage& s, const Config& cfg, double kappa) {
   return s.ego(ego::kDelta) - std::atan(cfg.vehicle.wheelbase * kappa);
 }
@@ -82,17 +86,23 @@ struct FootprintSpan {
   double low_exact = 1e300, high_exact = -1e300;  ///< min / max over the four corners
   std::array<double, 2> low{}, high{};
 };
-FootprintSpan footprint_span(const VehicleConfig& v, double y, double th) {
+FootprintSpan footprint_span(const VehicleConfig& v, double y, double th, double kappa = 0.0) {
   FootprintSpan f;
   const std::array<double, 2> o = {v.cg_to_front(), -v.cg_to_rear()};
+  // The corner's Frenet offset, the path bending under it (lateral.cpp; 1 − κe stays above 0.1 here).
+  const auto offset = [&](double along, double across) {
+    const double e = y + along * std::sin(th) + across * std::cos(th);
+    const double l = along * std::cos(th) - across * std::sin(th);
+    return e - kappa * sq(l) / (2.0 * (1.0 - kappa * e));
+  };
   for (std::size_t i = 0; i < 2; ++i) {
     for (const double side : {0.5 * v.width, -0.5 * v.width}) {
-      const double yc = y + o[i] * std::sin(th) + side * std::cos(th);
+      const double yc = offset(o[i], side);
       f.low_exact = std::min(f.low_exact, yc);
       f.high_exact = std::max(f.high_exact, yc);
     }
-    f.low[i] = y + o[i] * std::sin(th) - 0.5 * v.width * std::cos(th);
-    f.high[i] = y + o[i] * std::sin(th) + 0.5 * v.width * std::cos(th);
+    f.low[i] = offset(o[i], -0.5 * v.width);
+    f.high[i] = offset(o[i], 0.5 * v.width);
   }
   return f;
 }
@@ -134,14 +144,14 @@ TEST(TableI, LaneKeepCostAndBoundsAreTableFormulas) {
     r.ego(s);
     const double y = s.ego(ego::kY), th = s.ego(ego::kTheta), d = s.ego(ego::kDelta);
     const double state = s.param("LK.q_y") * sq(y - 0.7) + s.param("LK.q_y_dot") * sq(y_dot(s)) +
-                         s.param("LK.q_theta") * sq(th) +
+                         s.param("LK.q_theta") * sq(theta_off_curvature(s, cfg, kappa)) +
                          s.param("LK.q_theta_dot") * sq(theta_dot(s, kappa)) +
                          s.param("LK.q_delta") * sq(delta_off_curvature(s, cfg, kappa));
     EXPECT_NEAR(s.cost("LK"), state + s.param("LK.q_delta_dot") * sq(s.u(input::kDdelta)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("LK.terminal_weight") * state, kTol);
     const Vec g = s.g("LK");
     ASSERT_EQ(g.size(), 6u);
-    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), -1.2, 2.3);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th, kappa), -1.2, 2.3);
     EXPECT_NEAR(g[4], -0.5 - d, kTol);
     EXPECT_NEAR(g[5], d - 0.45, kTol);
   }
@@ -217,14 +227,14 @@ TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
     const double x = s.ego(ego::kX), y = s.ego(ego::kY), th = s.ego(ego::kTheta);
     const double d = s.ego(ego::kDelta);
     EXPECT_NEAR(s.cost("Avoid"),
-                s.param("Avoid.q_y_dot") * sq(y_dot(s)) + s.param("Avoid.q_theta") * sq(th) +
+                s.param("Avoid.q_y_dot") * sq(y_dot(s)) + s.param("Avoid.q_theta") * sq(theta_off_curvature(s, cfg, kappa)) +
                     s.param("Avoid.q_theta_dot") * sq(theta_dot(s, kappa)) +
                     s.param("Avoid.q_delta") * sq(delta_off_curvature(s, cfg, kappa)) +
                     s.param("Avoid.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("Avoid");
     ASSERT_EQ(g.size(), 6u + 3u);
-    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), cfg.limits.y_min, cfg.limits.y_max);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th, kappa), cfg.limits.y_min, cfg.limits.y_max);
     EXPECT_NEAR(g[4], cfg.limits.delta_min - d, kTol);
     const double d_safe = circles.radius + 2.0 / std::sqrt(2.0) + 0.3;
     for (int i = 0; i < 3; ++i) {
@@ -252,14 +262,14 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
     const double y = s.ego(ego::kY), th = s.ego(ego::kTheta);
     EXPECT_NEAR(s.cost("LC"),
                 s.param("LC.q_y") * sq(y - 3.5) + s.param("LC.q_y_dot") * sq(y_dot(s)) +
-                    s.param("LC.q_theta") * sq(th) +
+                    s.param("LC.q_theta") * sq(theta_off_curvature(s, cfg, kappa)) +
                     s.param("LC.q_theta_dot") * sq(theta_dot(s, kappa)) +
                     s.param("LC.q_delta") * sq(delta_off_curvature(s, cfg, kappa)) +
                     s.param("LC.q_delta_dot") * sq(s.u(input::kDdelta)),
                 kTol);
     const Vec g = s.g("LC");
     ASSERT_EQ(g.size(), 7u);
-    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th), cfg.limits.y_min, cfg.limits.y_max);
+    expect_footprint_rows(g, footprint_span(cfg.vehicle, y, th, kappa), cfg.limits.y_min, cfg.limits.y_max);
     const double dist = std::abs(s.ego(ego::kX) - s.at("pv/7.x"));
     // Row scaled by d_safe and gated (docs/primitives.md): Table I's where the ego enters the
     // target lane or the vehicle is ahead; inactive beside a vehicle that is behind.
@@ -282,6 +292,30 @@ TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {
   // Without a target vehicle there is no distance row.
   Stage alone(make_kbm(cfg) + make_lc(cfg, 3.5));
   EXPECT_EQ(alone.g("LC").size(), 6u);
+}
+
+TEST(TableI, LateralBoundsOnATightTurnCoverTheCornersExactFrenetOffset) {
+  // TI's right turn: radius 5.25 m, the CG on the path with the steady-turn heading θ = 0.28.
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_lk(cfg, 0.0));
+  const double radius = 5.25, kappa = -1.0 / radius;
+  set_constant_curvature(s, kappa);
+  s.set_param("LK.y_min", -1.75);
+  s.set_param("LK.y_max", 1.75);
+  const VehicleConfig& v = cfg.vehicle;
+  for (const double th : {0.28, 0.1, 0.0}) {
+    s.ego(ego::kY) = 0.09;
+    s.ego(ego::kTheta) = th;
+    const Vec g = s.g("LK");
+    // Exact: the front outer corner in the path's local frame (tangent, left normal), the turn's
+    // centre at (0, −R); its Frenet offset is its distance from the centre minus R.
+    const double l = v.cg_to_front() * std::cos(th) - 0.5 * v.width * std::sin(th);
+    const double e = 0.09 + v.cg_to_front() * std::sin(th) + 0.5 * v.width * std::cos(th);
+    const double exact = std::hypot(l, e + radius) - radius;
+    const double row = g[2] + 1.75;  // the row's estimate of that offset
+    EXPECT_GE(row, exact - 1e-3) << th;     // never optimistic
+    EXPECT_LE(row, exact + 0.05) << th;     // and close
+  }
 }
 
 // --- longitudinal -------------------------------------------------------------------------
