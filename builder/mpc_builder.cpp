@@ -1,5 +1,6 @@
 #include "builder/mpc_builder.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "builder/driving_pool.hpp"
@@ -27,6 +28,15 @@ bool task_changed(const TaskCommand& a, const TaskCommand& b) {
   return a.lateral != b.lateral || a.longitudinal != b.longitudinal || a.d_ref != b.d_ref ||
          a.v_ref != b.v_ref || a.gap != b.gap || a.s_stop != b.s_stop || a.avoid_id != b.avoid_id ||
          a.lead_id != b.lead_id;
+}
+
+/// κ(s) of a piecewise-constant profile (the curvature before the first start is the first's).
+double curvature_at(const CurvatureProfile& c, double s) {
+  double kappa = c.kappa.empty() ? 0.0 : c.kappa.front();
+  for (std::size_t i = 0; i < c.s_start.size() && i < c.kappa.size(); ++i) {
+    if (c.s_start[i] <= s) kappa = c.kappa[i];
+  }
+  return kappa;
 }
 
 void set_if(ocp::Problem& p, int index, double value) {
@@ -130,10 +140,20 @@ void MpcBuilder::set_initial_state(const ocp::Problem& p, const Observation& obs
       for (const SlotAssignment& s : set_.slots) {
         if (s.block != b.name) continue;
         const AgentObservation& a = obs.agents[static_cast<std::size_t>(s.observation_index)];
-        x[primitives::agent::kX] = a.s;
-        x[primitives::agent::kY] = a.d;
-        x[primitives::agent::kVx] = a.vs;
-        x[primitives::agent::kVy] = a.vd;
+        if (s.type == "CV") {
+          // Heading and world speed: (1 − κ d) vs is the speed along the tangent.
+          namespace cv = primitives::crossing;
+          const double along = (1.0 - curvature_at(obs.curvature, a.s) * a.d) * a.vs;
+          x[cv::kX] = a.s;
+          x[cv::kY] = a.d;
+          x[cv::kHeading] = a.heading;
+          x[cv::kSpeed] = std::hypot(along, a.vd);
+        } else {
+          x[primitives::agent::kX] = a.s;
+          x[primitives::agent::kY] = a.d;
+          x[primitives::agent::kVx] = a.vs;
+          x[primitives::agent::kVy] = a.vd;
+        }
         pb.track_id = s.track_id;
       }
     }

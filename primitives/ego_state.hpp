@@ -68,4 +68,15 @@ inline constexpr std::array<const char*, kSize> kNames = {"x", "y", "vx", "vy"};
 inline std::string block(const char* kind, int id) { return std::string(kind) + "/" + std::to_string(id); }
 }  // namespace agent
 
+/// Crossing-vehicle blocks "cv/<id>": [x, y, heading, speed], a vehicle going straight at constant
+/// speed in the *world*, in the Frenet frame of a curved reference: ẋ = v cosφ / (1 − κ y),
+/// ẏ = v sinφ, φ̇ = −κ ẋ (the path turns under it), v̇ = 0. At the intersection the reference
+/// bends through the junction while the crossing traffic does not, and a constant Frenet velocity
+/// would predict it on a curve.
+namespace crossing {
+inline constexpr int kX = 0, kY = 1, kHeading = 2, kSpeed = 3;
+inline constexpr int kSize = 4;
+inline constexpr std::array<const char*, kSize> kNames = {"x", "y", "heading", "speed"};
+}  // namespace crossing
+
 }  // namespace mpcb::primitives

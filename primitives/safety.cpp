@@ -1,6 +1,8 @@
-// Safety primitives: PED, PV, CV (Table I, "Safety"). Each brings one agent's block
-// [x, y, vx, vy] with constant-velocity dynamics and keeps the ego clear of it.
+// Safety primitives: PED, PV, CV (Table I, "Safety"). Each brings one agent's block and keeps
+// the ego clear of it: PED and PV [x, y, vx, vy] at constant Frenet velocity, CV
+// [x, y, heading, speed] going straight in the world (ego_state.hpp).
 #include <array>
+#include <type_traits>
 
 #include "primitives/detail/math.hpp"
 #include "primitives/primitives.hpp"
@@ -26,6 +28,24 @@ std::string add_agent_block(ocp::Primitive& p, const char* kind, int id) {
                 y[3] = 0.0 * a[1];
               }),
               {block + ".vx", block + ".vy"});
+  return block;
+}
+
+/// Brings the crossing-vehicle block (ego_state.hpp, namespace crossing) with its curvature block.
+std::string add_crossing_block(ocp::Primitive& p, const Config& c, int id) {
+  const std::string block = agent::block(kCvBlock, id);
+  const int curv = add_curvature_parameters(p, c);
+  p.add_block(block, {crossing::kNames.begin(), crossing::kNames.end()},
+              ocp::make_function<4, 4>([=](const auto* a, const double* q, auto* y) {
+                const auto kappa = curvature(a[0], q + curv);
+                const auto metric = smooth_floor(1.0 - kappa * a[1], kMetricFloor, kMetricFloorWidth);
+                const auto s_dot = a[3] * cos(a[2]) / metric;
+                y[0] = s_dot;
+                y[1] = a[3] * sin(a[2]);
+                y[2] = -kappa * s_dot;
+                y[3] = 0.0 * a[3];
+              }),
+              {block + ".x", block + ".y", block + ".heading", block + ".speed"});
   return block;
 }
 
@@ -66,22 +86,28 @@ void add_speed_cost(ocp::Primitive& p, const SpeedCostConfig& s, const std::stri
 /// cosine and the other's circle centres are computed once for all pairs. The other's circles lie
 /// along its heading (a parameter, observed) and follow its length and width (parameters):
 ///   d_safe = r_ego + r_other + margin.
+/// With heading_state the other's heading is its block's state `heading` (CV); otherwise the
+/// parameter `heading`, observed (PV).
 void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentConfig& v,
-                         const std::string& block) {
-  const int iheading = p.add_parameter("heading", 0.0);
+                         const std::string& block, bool heading_state) {
+  const int iheading = heading_state ? -1 : p.add_parameter("heading", 0.0);
   const int ilength = p.add_parameter("length", v.length);
   const int iwidth = p.add_parameter("width", v.width);
   const int imargin = p.add_parameter("margin", v.margin);
   const EgoCircles ego = ego_circles(c);
+  // The other's heading is a[5]: its state, or (PV) the ego's x again, unused, for one arity.
   const std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY),
-                                         ego::var(ego::kTheta), block + ".x", block + ".y"};
+                                         ego::var(ego::kTheta), block + ".x", block + ".y",
+                                         heading_state ? block + ".heading" : ego::var(ego::kX)};
   with_circle_count(ego.count, [&](auto ne) {
     with_circle_count(c.footprint.vehicle_circles, [&](auto no) {
       constexpr int kEgo = decltype(ne)::value, kOther = decltype(no)::value;
       p.add_inequality(
-          "distance", ocp::make_function<5, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
-            const double length = q[ilength], width = q[iwidth], heading = q[iheading];
-            const double ch = std::cos(heading), sh = std::sin(heading);
+          "distance", ocp::make_function<6, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
+            const double length = q[ilength], width = q[iwidth];
+            using T = std::decay_t<decltype(a[0])>;
+            const T heading = iheading >= 0 ? T(q[iheading]) : a[5];
+            const T ch = cos(heading), sh = sin(heading);
             const double d_safe = ego.radius + circle_radius(length, width, kOther) + q[imargin];
             const auto ct = cos(a[2]);
             const auto st = sin(a[2]);
@@ -135,14 +161,14 @@ ocp::Primitive make_ped(const Config& config, int id) {
 ocp::Primitive make_pv(const Config& config, int id) {
   ocp::Primitive p(safety_name(kPv, id), ocp::Category::kSafety);
   const std::string block = add_agent_block(p, kPvBlock, id);
-  add_vehicle_circles(p, config, config.pv, block);
+  add_vehicle_circles(p, config, config.pv, block, false);
   return p;
 }
 
 ocp::Primitive make_cv(const Config& config, int id) {
   ocp::Primitive p(safety_name(kCv, id), ocp::Category::kSafety);
-  const std::string block = add_agent_block(p, kCvBlock, id);
-  add_vehicle_circles(p, config, config.cv, block);
+  const std::string block = add_crossing_block(p, config, id);
+  add_vehicle_circles(p, config, config.cv, block, true);
   add_speed_cost(p, config.cv.speed, block);
   return p;
 }

@@ -90,7 +90,7 @@ TEST(Composition, TheLargestDrivingSetCloses) {
   EXPECT_EQ(prob.nx(), 8 + 5 * 4);
   EXPECT_EQ(prob.ng(), 7 + 3 + 9 + 9 + 9 + 3 + 3);  // LC: 4 footprint, 2 δ, 1 target row
   const CurvatureSlots slots = curvature_slots(prob);
-  EXPECT_EQ(slots.count, 2);  // DBM and LC
+  EXPECT_EQ(slots.count, 3);  // DBM, LC and CV (its block moves along the curved path)
 }
 
 TEST(Composition, AccWithoutItsLeadVehicleNamesTheMissingBlock) {

@@ -479,17 +479,56 @@ TEST(TableI, ParallelVehicleCirclePairsAndNoCost) {
   }
 }
 
+TEST(TableI, CrossingVehicleGoesStraightInTheWorldWhileThePathTurns) {
+  // A right turn of radius 5.25 m (TI): the path p(s) = C + (1/κ)(sin κs, −cos κs), C = (0, 1/κ),
+  // heading κs; (s, d) lies at p(s) + d n(s). The CV block, integrated (RK4, 1 ms) for 1.5 s from
+  // (s, d, φ, v) = (2, 4, −2.0, 9), must stay on the world line through its start.
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_cv(cfg, 1));
+  const double kappa = -1.0 / 5.25;
+  set_constant_curvature(s, kappa);
+  const auto world = [&](double sv, double dv) {
+    const double r = 1.0 / kappa - dv;
+    return std::array<double, 2>{r * std::sin(kappa * sv), 1.0 / kappa - r * std::cos(kappa * sv)};
+  };
+  std::array<double, 4> x = {2.0, 4.0, -2.0, 9.0};
+  const std::array<double, 2> w0 = world(x[0], x[1]);
+  const double heading = kappa * x[0] + x[2];
+  const int off = s.problem.index_of("cv/1.x");
+  const auto rate = [&](const std::array<double, 4>& at) {
+    for (int i = 0; i < 4; ++i) s.z[static_cast<std::size_t>(off + i)] = at[static_cast<std::size_t>(i)];
+    const Vec f = s.f();
+    return std::array<double, 4>{f[static_cast<std::size_t>(off)], f[static_cast<std::size_t>(off + 1)],
+                                 f[static_cast<std::size_t>(off + 2)], f[static_cast<std::size_t>(off + 3)]};
+  };
+  const double h = 1e-3;
+  for (int k = 0; k < 1500; ++k) {
+    const auto add = [&](const std::array<double, 4>& a, const std::array<double, 4>& b, double c) {
+      std::array<double, 4> out{};
+      for (std::size_t i = 0; i < 4; ++i) out[i] = a[i] + c * b[i];
+      return out;
+    };
+    const auto k1 = rate(x), k2 = rate(add(x, k1, h / 2)), k3 = rate(add(x, k2, h / 2)), k4 = rate(add(x, k3, h));
+    for (std::size_t i = 0; i < 4; ++i) x[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  const std::array<double, 2> w = world(x[0], x[1]);
+  EXPECT_NEAR(w[0], w0[0] + 9.0 * 1.5 * std::cos(heading), 1e-3);
+  EXPECT_NEAR(w[1], w0[1] + 9.0 * 1.5 * std::sin(heading), 1e-3);
+  EXPECT_NEAR(kappa * x[0] + x[2], heading, 1e-6);
+  EXPECT_EQ(x[3], 9.0);
+}
+
 TEST(TableI, CrossingVehicleCirclePairsAndSpeedCost) {
   const Config cfg;
   Stage s(make_kbm(cfg) + make_cv(cfg, 1));
   Samples r(9);
-  s.set_param("CV(1).heading", -1.5);
+  s.at("cv/1.heading") = -1.5;
   s.set_param("CV(1).q_speed", 1.3);
   for (int k = 0; k < 5; ++k) {
     r.ego(s);
     s.at("cv/1.x") = s.ego(ego::kX) + r.in(-15.0, 15.0);
     s.at("cv/1.y") = r.in(-8.0, 8.0);
-    s.at("cv/1.vy") = -10.0;
+    s.at("cv/1.speed") = 10.0;
     expect_vehicle_rows(s, "CV(1)", "cv/1", -1.5, cfg.cv.length, cfg.cv.width, cfg.cv.margin);
     const double d = std::hypot(s.ego(ego::kX) - s.at("cv/1.x"), s.ego(ego::kY) - s.at("cv/1.y"));
     const double fade = 1.0 / (1.0 + std::exp(-(cfg.cv.speed.range - d) / cfg.cv.speed.width));

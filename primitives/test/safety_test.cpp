@@ -65,7 +65,7 @@ TEST(SafetyDistance, CrossingVehicleAcrossThePath) {
   const Config cfg;
   Stage s(make_kbm(cfg) + make_cv(cfg, 1), cfg);
   s.ego(ego::kX) = 50.0;
-  s.set_param("CV(1).heading", -1.5707963267948966);  // southbound across an eastbound path
+  s.at("cv/1.heading") = -1.5707963267948966;  // southbound across an eastbound path
   const auto worst = [&](double x, double y) {
     s.at("cv/1.x") = x;
     s.at("cv/1.y") = y;
@@ -78,9 +78,9 @@ TEST(SafetyDistance, CrossingVehicleAcrossThePath) {
   EXPECT_LT(worst(50.0 + 2.25 + 1.0 + 0.9, 6.5), 0.0);
   // Heading matters: centred 3 m beside the path, along it the car is clear, across it its front
   // reaches towards the path and is not.
-  s.set_param("CV(1).heading", 0.0);
+  s.at("cv/1.heading") = 0.0;
   EXPECT_LT(worst(53.5, 3.0), 0.0);
-  s.set_param("CV(1).heading", -1.5707963267948966);
+  s.at("cv/1.heading") = -1.5707963267948966;
   EXPECT_GT(worst(53.5, 3.0), 0.0);
 }
 
