@@ -2,7 +2,6 @@
 // the ego clear of it: PED and PV [x, y, vx, vy] at constant Frenet velocity, CV
 // [x, y, heading, speed] going straight in the world (ego_state.hpp).
 #include <array>
-#include <type_traits>
 
 #include "primitives/detail/math.hpp"
 #include "primitives/primitives.hpp"
@@ -86,28 +85,36 @@ void add_speed_cost(ocp::Primitive& p, const SpeedCostConfig& s, const std::stri
 /// cosine and the other's circle centres are computed once for all pairs. The other's circles lie
 /// along its heading (a parameter, observed) and follow its length and width (parameters):
 ///   d_safe = r_ego + r_other + margin.
-/// With heading_state the other's heading is its block's state `heading` (CV); otherwise the
-/// parameter `heading`, observed (PV).
+/// kHeadingState: the other's heading is its block's state `heading` (CV, a sixth argument);
+/// otherwise the parameter `heading`, observed (PV: five arguments, the heading's sine and cosine
+/// plain numbers).
+template <bool kHeadingState>
 void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentConfig& v,
-                         const std::string& block, bool heading_state) {
-  const int iheading = heading_state ? -1 : p.add_parameter("heading", 0.0);
+                         const std::string& block) {
+  const int iheading = kHeadingState ? -1 : p.add_parameter("heading", 0.0);
   const int ilength = p.add_parameter("length", v.length);
   const int iwidth = p.add_parameter("width", v.width);
   const int imargin = p.add_parameter("margin", v.margin);
   const EgoCircles ego = ego_circles(c);
-  // The other's heading is a[5]: its state, or (PV) the ego's x again, unused, for one arity.
-  const std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY),
-                                         ego::var(ego::kTheta), block + ".x", block + ".y",
-                                         heading_state ? block + ".heading" : ego::var(ego::kX)};
+  std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
+                                   block + ".x", block + ".y"};
+  if (kHeadingState) args.push_back(block + ".heading");
+  constexpr int kArgs = kHeadingState ? 6 : 5;
   with_circle_count(ego.count, [&](auto ne) {
     with_circle_count(c.footprint.vehicle_circles, [&](auto no) {
       constexpr int kEgo = decltype(ne)::value, kOther = decltype(no)::value;
       p.add_inequality(
-          "distance", ocp::make_function<6, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
+          "distance", ocp::make_function<kArgs, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
             const double length = q[ilength], width = q[iwidth];
-            using T = std::decay_t<decltype(a[0])>;
-            const T heading = iheading >= 0 ? T(q[iheading]) : a[5];
-            const T ch = cos(heading), sh = sin(heading);
+            const auto heading = [&] {
+              if constexpr (kHeadingState) {
+                return a[5];
+              } else {
+                return q[iheading];
+              }
+            }();
+            const auto ch = cos(heading);
+            const auto sh = sin(heading);
             const double d_safe = ego.radius + circle_radius(length, width, kOther) + q[imargin];
             const auto ct = cos(a[2]);
             const auto st = sin(a[2]);
@@ -161,14 +168,14 @@ ocp::Primitive make_ped(const Config& config, int id) {
 ocp::Primitive make_pv(const Config& config, int id) {
   ocp::Primitive p(safety_name(kPv, id), ocp::Category::kSafety);
   const std::string block = add_agent_block(p, kPvBlock, id);
-  add_vehicle_circles(p, config, config.pv, block, false);
+  add_vehicle_circles<false>(p, config, config.pv, block);
   return p;
 }
 
 ocp::Primitive make_cv(const Config& config, int id) {
   ocp::Primitive p(safety_name(kCv, id), ocp::Category::kSafety);
   const std::string block = add_crossing_block(p, config, id);
-  add_vehicle_circles(p, config, config.cv, block, true);
+  add_vehicle_circles<true>(p, config, config.cv, block);
   add_speed_cost(p, config.cv.speed, block);
   return p;
 }

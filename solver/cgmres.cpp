@@ -435,28 +435,25 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
 
   residual(u_.data(), 0, dtau, f0_.data());
   rep.residual = norm(f0_.data(), n_);
+  // After Newton iterations moved U: count them, and re-evaluate both slots at the new U.
+  const auto adopt_newton = [&](const InitializeReport& nr) {
+    rep.newton_iterations += nr.newton_iterations;
+    rep.gmres_iterations += nr.gmres_iterations;
+    prepare_slot(0, x0.data(), dtau);
+    prepare_slot(1, x1_.data(), dtau1);
+    residual(u_.data(), 0, dtau, f0_.data());
+    rep.residual = norm(f0_.data(), n_);
+  };
   // Recovery: the continuation only tracks a small residual; a large one (the optimum jumped,
   // the plant left the prediction) is first cut down by a few Newton-GMRES iterations.
   if (settings_.recovery_residual > 0.0 && std::isfinite(rep.residual) &&
       rep.residual > settings_.recovery_residual) {
-    const InitializeReport nr = newton(t, x0, settings_.recovery_newton_iterations);
-    rep.newton_iterations += nr.newton_iterations;
-    rep.gmres_iterations += nr.gmres_iterations;
-    prepare_slot(0, x0.data(), dtau);
-    prepare_slot(1, x1_.data(), dtau1);
-    residual(u_.data(), 0, dtau, f0_.data());
-    rep.residual = norm(f0_.data(), n_);
+    adopt_newton(newton(t, x0, settings_.recovery_newton_iterations));
   }
   if (settings_.restart_residual > 0.0 &&
       (!std::isfinite(rep.residual) || rep.residual > settings_.restart_residual)) {
-    const InitializeReport nr = restart(t, x0, dtau);
     rep.restarted = true;
-    rep.newton_iterations += nr.newton_iterations;
-    rep.gmres_iterations += nr.gmres_iterations;
-    prepare_slot(0, x0.data(), dtau);
-    prepare_slot(1, x1_.data(), dtau1);
-    residual(u_.data(), 0, dtau, f0_.data());
-    rep.residual = norm(f0_.data(), n_);
+    adopt_newton(restart(t, x0, dtau));
   }
   if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
     fallback();
