@@ -174,8 +174,9 @@ void Aggregator::select(const Observation& obs, const TaskCommand& task, Primiti
       add("Avoid", -1, {});
       break;
     case LateralTask::kLaneChange: {
-      // LC keeps its distance to the nearest considered vehicle in the target lane, if any,
-      // until the ego has merged.
+      // LC keeps its distance to the nearest considered vehicle in the target lane, if any;
+      // once the ego has merged, to the nearest one ahead of it (the PV circles alone would let
+      // it close up to ≈ 1.3 m behind a slower car).
       if (merged_ && merged_d_ref_ != task.d_ref) merged_ = false;
       if (!merged_ && std::abs(obs.ego.d - task.d_ref) <= settings_.lc_merged_offset) {
         merged_ = true;
@@ -184,9 +185,9 @@ void Aggregator::select(const Observation& obs, const TaskCommand& task, Primiti
       const SlotAssignment* target = nullptr;
       double best = 1e300;
       for (const SlotAssignment& s : out.slots) {
-        if (merged_) break;
         if (s.type != "PV") continue;
         const AgentObservation& a = obs.agents[static_cast<std::size_t>(s.observation_index)];
+        if (merged_ && a.s <= obs.ego.s) continue;
         const double dist = std::abs(a.s - obs.ego.s);
         if (std::abs(a.d - task.d_ref) < 1.0 && dist < best) {
           best = dist;

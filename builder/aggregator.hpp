@@ -9,8 +9,8 @@
 ///    nearest first, within a distance, capped per kind. A vehicle the task refers to (ACC's lead)
 ///    is always considered;
 ///  - LC keeps d_safe^lc to the nearest vehicle in the target lane until the ego has merged
-///    (|d − d_ref| ≤ lc_merged_offset, latched until the lateral task changes); afterwards LC
-///    tracks the lane without that row, and the vehicles ahead and behind are PVs like any other.
+///    (|d − d_ref| ≤ lc_merged_offset, latched until the lateral task changes); afterwards to the
+///    nearest vehicle ahead in that lane only: a vehicle behind is a PV like any other.
 
 #include "builder/observation.hpp"
 #include "builder/primitive_set.hpp"
@@ -29,8 +29,8 @@ struct AggregatorSettings {
   /// than this from 0 [rad] (crossing, turning across or oncoming).
   double crossing_heading = 0.6;
   /// [m] the lane change has merged once the ego centre is this close to the target lane's
-  /// centre: LC's distance row to the target-lane vehicle is dropped from then on. Kept, the row
-  /// would squeeze the ego between the vehicles ahead and behind it in its new lane.
+  /// centre: from then on LC's distance row keeps to the nearest vehicle *ahead* in the lane. On
+  /// the nearest either way the row squeezed the ego between the vehicles ahead and behind.
   double lc_merged_offset = 1.0;
 
   /// Throws std::invalid_argument naming the setting when a value is out of range.

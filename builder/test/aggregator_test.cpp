@@ -60,11 +60,12 @@ TEST(Aggregator, SpeedPicksTheEgoModelWithHysteresis) {
   EXPECT_EQ(set.requests.front().type, "DBM");
 }
 
-TEST(Aggregator, LaneChangeDropsTheTargetDistanceOnceMergedUntilTheTaskChanges) {
+TEST(Aggregator, LaneChangeKeepsToTheVehicleAheadOnceMergedUntilTheTaskChanges) {
   Aggregator agg(AggregatorSettings{.lc_merged_offset = 0.5});
   PrimitiveSet set;
   Observation o = at_speed(15.0);
-  o.agents = {vehicle(4, -8.0, 3.5), vehicle(5, -20.0, 7.0)};  // behind, in lanes 1 and 2
+  o.agents = {vehicle(4, -8.0, 3.5), vehicle(5, -20.0, 7.0),  // behind, in lanes 1 and 2
+              vehicle(6, 30.0, 3.5)};                           // ahead in lane 1
   TaskCommand t;
   t.lateral = LateralTask::kLaneChange;
   t.d_ref = 3.5;
@@ -75,15 +76,15 @@ TEST(Aggregator, LaneChangeDropsTheTargetDistanceOnceMergedUntilTheTaskChanges) 
   };
   EXPECT_EQ(lc_reads(0.0), "pv/0");
   EXPECT_EQ(lc_reads(2.9), "pv/0");  // 0.6 m from the target centre: still merging
-  EXPECT_EQ(lc_reads(3.1), "");      // merged: no distance row
-  EXPECT_EQ(lc_reads(2.5), "");      // latched while the task stays
+  EXPECT_EQ(lc_reads(3.1), "pv/2");  // merged: the vehicle ahead, not the nearer one behind
+  EXPECT_EQ(lc_reads(2.5), "pv/2");  // latched while the task stays
   t.d_ref = 7.0;                     // a new lane change: a new merge
   EXPECT_EQ(lc_reads(3.5), "pv/1");
   t.lateral = LateralTask::kLaneKeep;
   agg.select(o, t, set);
   t.lateral = LateralTask::kLaneChange;
   t.d_ref = 3.5;
-  EXPECT_EQ(lc_reads(3.4), "");  // merges at once: within 0.5 m
+  EXPECT_EQ(lc_reads(3.4), "pv/2");  // merges at once: within 0.5 m
   agg.reset();
   EXPECT_EQ(lc_reads(0.0), "pv/0");
 }
