@@ -193,9 +193,26 @@ TEST(Observation, NonFiniteValuesAreNamed) {
   EXPECT_THROW(validate(o), std::invalid_argument);  // id twice
 }
 
-TEST(AggregatorSettings, OutOfRangeIsRejected) {
-  EXPECT_THROW(Aggregator(AggregatorSettings{.max_parallel = -1}), std::invalid_argument);
-  EXPECT_THROW(Aggregator(AggregatorSettings{.consider_distance = 0.0}), std::invalid_argument);
+TEST(AggregatorSettings, EveryBadFieldIsNamed) {
+  const std::pair<AggregatorSettings, std::string> cases[] = {
+      {{.kbm_max_speed = -1.0}, "kbm_max_speed"},
+      {{.hysteresis = 6.0}, "hysteresis"},
+      {{.consider_distance = 0.0}, "consider_distance"},
+      {{.max_parallel = -1}, "max_parallel"},
+      {{.max_crossing = -1}, "max_crossing"},
+      {{.max_pedestrians = -1}, "max_pedestrians"},
+      {{.crossing_heading = 2.0}, "crossing_heading"},
+      {{.lc_merged_offset = std::nan("")}, "lc_merged_offset"},
+  };
+  for (const auto& [settings, field] : cases) {
+    try {
+      Aggregator a(settings);
+      ADD_FAILURE() << field << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(Aggregator{AggregatorSettings{}});
 }
 
 }  // namespace
