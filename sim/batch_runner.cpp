@@ -96,10 +96,14 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
   std::exception_ptr error;  // the first exception of any worker (a scenario that cannot spawn)
 
   auto drive_all = [&] {
-    std::unique_ptr<Controller> controller = make_controller();
     for (std::size_t k = next++; k < items.size(); k = next++) {
       const Scenario& sc = scenarios[items[k].scenario];
       const std::uint64_t seed = o.base_seed + static_cast<std::uint64_t>(items[k].index);
+      // A fresh controller per drive: a reused one carried state from the worker's earlier
+      // drives (TI seed 41 passed inside a full run and failed alone), and which drives a worker
+      // gets depends on timing. A new MpcBuilder composes its problems again (microseconds to a
+      // few milliseconds each, in the first cycles).
+      const std::unique_ptr<Controller> controller = make_controller();
       DriveResult r = run_drive(sc, seed, *controller, DriveOptions{true});
 
       DriveOutcome& out = outcomes[k];

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,21 @@ TEST(BatchRunner, SameSummaryWithOneOrTwoJobs) {
   const BatchResult two = run_batch(short_scenarios(), o, simple());
   EXPECT_EQ(outcome_part(one), outcome_part(two));
   EXPECT_EQ(one.scenarios.at("SD").drives(), 4u);
+}
+
+TEST(BatchRunner, EveryDriveGetsAFreshController) {
+  // A controller reused across drives carries state from the worker's earlier drives, and which
+  // drives a worker gets depends on timing: the same seed must not depend on either.
+  std::atomic<int> made{0};
+  const ControllerFactory counting = [&] {
+    ++made;
+    return std::make_unique<testing::SimpleController>(VehicleParams{});
+  };
+  BatchOptions o;
+  o.drives = 3;
+  o.jobs = 2;
+  run_batch(short_scenarios(), o, counting);
+  EXPECT_EQ(made.load(), 3);
 }
 
 TEST(BatchRunner, ShardsPartitionTheRunAndMergeIntoIt) {
