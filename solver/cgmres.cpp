@@ -368,7 +368,7 @@ double CGMRES::merit(const double* U, double dtau) {
 
 InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dtau) {
   // Candidates, cheapest kept in u_: the current iterate, the previous solution shifted by one
-  // stage (last stage repeated), zero inputs and multipliers. A non-finite merit never wins.
+  // stage (as the fallback), zero inputs and multipliers. A non-finite merit never wins.
   prepare_slot(0, x0.data(), dtau);
   double best = merit(u_.data(), dtau);
   if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
@@ -379,9 +379,7 @@ InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dt
       std::copy(u_trial_.begin(), u_trial_.begin() + n_, u_.begin());
     }
   };
-  const auto nw = static_cast<std::ptrdiff_t>(nw_);
-  std::copy(u_prev_.begin() + nw, u_prev_.begin() + n_, u_trial_.begin());
-  std::copy(u_prev_.begin() + n_ - nw, u_prev_.begin() + n_, u_trial_.begin() + n_ - nw);
+  shift_previous_into(u_trial_.data());
   consider();
   std::fill(u_trial_.begin(), u_trial_.begin() + n_, 0.0);
   consider();
@@ -390,11 +388,15 @@ InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dt
   return newton(t, x0, settings_.restart_newton_iterations);
 }
 
-void CGMRES::fallback() {
+void CGMRES::shift_previous_into(double* out) const {
   // Previous solution shifted by one stage; the last stage repeated.
   const auto nw = static_cast<std::ptrdiff_t>(nw_);
-  std::copy(u_prev_.begin() + nw, u_prev_.begin() + n_, u_.begin());
-  std::copy(u_prev_.begin() + n_ - nw, u_prev_.begin() + n_, u_.begin() + n_ - nw);
+  std::copy(u_prev_.begin() + nw, u_prev_.begin() + n_, out);
+  std::copy(u_prev_.begin() + n_ - nw, u_prev_.begin() + n_, out + n_ - nw);
+}
+
+void CGMRES::fallback() {
+  shift_previous_into(u_.data());
   bool finite = true;
   for (int i = 0; i < n_; ++i) finite = finite && std::isfinite(u_[i]);
   if (!finite) std::fill(u_.begin(), u_.begin() + n_, 0.0);

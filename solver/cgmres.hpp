@@ -143,6 +143,8 @@ class CGMRES {
   double merit(const double* U, double dtau);
   /// Settings::restart_residual: the cheapest candidate plan, U̇ = 0, then Newton-GMRES.
   InitializeReport restart(double t, std::span<const double> x0, double dtau);
+  /// U_prev shifted by one stage, the last stage repeated, into out (n_ entries).
+  void shift_previous_into(double* out) const;
   void fallback();
   /// The relaxed barrier of Settings::input_bounds: slopes added to ∇_u, and values.
   void add_input_bound_slopes(const double* u, double* grad_u) const;
