@@ -65,6 +65,20 @@ void validate(const Observation& o) {
     require_finite(o.curvature.s_start[i], "curvature.s_start[" + std::to_string(i) + "]");
     require_finite(o.curvature.kappa[i], "curvature.kappa[" + std::to_string(i) + "]");
   }
+  for (std::size_t i = 0; i < o.conflict_zones.size(); ++i) {
+    const ConflictZone& z = o.conflict_zones[i];
+    const std::string n = "conflict_zones[" + std::to_string(i) + "].";
+    require_finite(z.s_enter, n + "s_enter");
+    require_finite(z.s_exit, n + "s_exit");
+    if (z.s_exit < z.s_enter) throw std::invalid_argument("[mpcb::builder] observation field " + n + "s_exit is before s_enter");
+    for (std::size_t j = 0; j < z.occupancy.size(); ++j) {
+      const ConflictZone::Occupancy& c = z.occupancy[j];
+      const std::string m = n + "occupancy[" + std::to_string(j) + "].";
+      require_finite(c.t_from, m + "t_from");
+      require_finite(c.t_to, m + "t_to");
+      if (c.t_to < c.t_from) throw std::invalid_argument("[mpcb::builder] observation field " + m + "t_to is before t_from");
+    }
+  }
   for (std::size_t i = 0; i < o.agents.size(); ++i) {
     const AgentObservation& a = o.agents[i];
     const std::string n = "agents[" + std::to_string(i) + "] (id " + std::to_string(a.id) + ").";

@@ -61,6 +61,7 @@ solver::Settings solver_settings(const MpcBuilderSettings& s) {
 MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
     : settings_(std::move(settings)),
       aggregator_(settings_.aggregator),
+      gap_acceptance_(settings_.gap_acceptance, settings_.primitives.vehicle.cg_to_front()),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {
   solver_settings(settings_).validate();
   if (settings_.task_change_newton_iterations < 0) {
@@ -161,9 +162,11 @@ void MpcBuilder::set_initial_state(const ocp::Problem& p, const Observation& obs
   }
 }
 
-const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& task) {
+const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& commanded) {
   const auto t0 = Clock::now();
   validate(obs);
+  const TaskCommand& task = gap_acceptance_.apply(obs, commanded);
+  result_.yielding = gap_acceptance_.yielding();
   aggregator_.select(obs, task, set_);
   bool built = false;
   ocp::Problem& problem = composer_.compose(set_, &built);
@@ -217,6 +220,7 @@ void MpcBuilder::reset() {
   problem_ = nullptr;
   have_task_ = false;
   aggregator_.reset();
+  gap_acceptance_.reset();
 }
 
 }  // namespace mpcb::builder

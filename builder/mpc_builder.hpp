@@ -17,6 +17,7 @@
 
 #include "builder/aggregator.hpp"
 #include "builder/composer.hpp"
+#include "builder/gap_acceptance.hpp"
 #include "builder/observation.hpp"
 #include "builder/primitive_pool.hpp"
 #include "builder/task_command.hpp"
@@ -42,6 +43,7 @@ inline solver::Settings default_builder_solver_settings() {
 struct MpcBuilderSettings {
   primitives::Config primitives;  ///< weights, limits, horizon (config/default.yaml)
   AggregatorSettings aggregator;
+  GapAcceptanceSettings gap_acceptance;  ///< yielding at conflict zones (builder/gap_acceptance.hpp)
   /// steps and dt are taken from primitives.horizon; empty input_bounds from primitives.limits
   /// (|δ̇| ≤ ddelta_max, |ȧ| ≤ jerk_max, the plant's saturation).
   solver::Settings solver = default_builder_solver_settings();
@@ -67,6 +69,7 @@ struct StepResult {
   std::string signature;          ///< the Composer's key
   bool composed_now = false;      ///< the set's problem was built this cycle (first time seen)
   bool switched = false;          ///< the problem differs from the previous cycle's
+  bool yielding = false;          ///< gap acceptance replaced the longitudinal task by Stop
   double build_ms = 0.0;          ///< select + compose + parameters + initial state
   double solve_ms = 0.0;          ///< the C/GMRES update
   double residual = 0.0;          ///< ‖F‖ the solver tracks
@@ -91,7 +94,7 @@ class MpcBuilder {
   std::span<const double> trajectory() const;
   int stage_size() const;
   const ocp::Problem* problem() const { return problem_; }
-  /// Start a new drive: forget the warm start and the hysteresis (the cache stays).
+  /// Start a new drive: forget the warm start, the hysteresis and the yield (the cache stays).
   void reset();
 
  private:
@@ -111,6 +114,7 @@ class MpcBuilder {
   MpcBuilderSettings settings_;
   PrimitivePool pool_;
   Aggregator aggregator_;
+  GapAcceptance gap_acceptance_;
   Composer composer_;
   std::map<const ocp::Problem*, Handles> handles_;
   std::unique_ptr<solver::CGMRES> solver_;

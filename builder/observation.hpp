@@ -36,12 +36,26 @@ struct AgentObservation {
   double length = 4.5, width = 1.8;  ///< footprint; a pedestrian has length = width = 2 r
 };
 
+/// A stretch of the reference line the ego must not stand in while another road user needs it: the
+/// crossed lane of a junction, a crosswalk. The map gives where it lies along the line; the
+/// prediction (perception's, not the MPC's) when others occupy the part the ego's footprint sweeps.
+struct ConflictZone {
+  /// Ego centre positions between which its footprint overlaps the zone (s_enter ≤ s_exit).
+  double s_enter = 0.0, s_exit = 0.0;
+  struct Occupancy {
+    int agent_id = -1;
+    double t_from = 0.0, t_to = 0.0;  ///< [s] from now; t_to is the prediction's end if it stays
+  };
+  std::vector<Occupancy> occupancy;
+};
+
 struct Observation {
   double time = 0.0;
   EgoObservation ego;
   std::vector<AgentObservation> agents;
   CurvatureProfile curvature;
   double d_min = -1.75, d_max = 1.75;  ///< lateral bounds of the drivable road around the line
+  std::vector<ConflictZone> conflict_zones;  ///< ahead of or under the ego; empty where there are none
 };
 
 }  // namespace mpcb::builder

@@ -10,6 +10,9 @@ simulation:
   plant_step: 0.001           # [s] RK4 step of the ego plant; must divide control_period
   observation_radius: 80.0    # [m] perfect states of every agent within this of the ego centre
   prediction_log_every: 10    # log predicted trajectories every n control cycles (0: never)
+  occupancy_horizon: 10.0     # [s] conflict zones (TI): constant-velocity prediction of who occupies them,
+  occupancy_step: 0.1         # [s]   sampled this often,
+  occupancy_margin: 0.5       # [m]   with footprints grown by this
 
 ego_vehicle:                  # the plant (not the MPC model); footprint centred at the CG
   length: 4.5                 # [m]

@@ -3,6 +3,7 @@
 add_library(mpcb_sim
   geometry.cpp
   collision.cpp
+  conflict_zone.cpp
   lanelet.cpp
   reference_path.cpp
   frenet.cpp
@@ -32,6 +33,7 @@ target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
   test/collision_test.cpp
+  test/conflict_zone_test.cpp
   test/reference_path_test.cpp
   test/plant_test.cpp
   test/scenario_parser_test.cpp

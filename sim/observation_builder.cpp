@@ -48,6 +48,10 @@ builder::Observation observe(const Scenario& sc, const World& w) {
   const auto [d_min, d_max] = w.road->lateral_bounds(pr.s);
   obs.d_min = d_min;
   obs.d_max = d_max;
+  const SimulationSettings& sim = sc.simulation;
+  obs.conflict_zones = predict_conflict_zones(
+      w.road->conflict_areas, w,
+      {sim.observation_radius, sim.occupancy_horizon, sim.occupancy_step, sim.occupancy_margin});
   return obs;
 }
 

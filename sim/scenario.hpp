@@ -31,6 +31,11 @@ struct SimulationSettings {
   double plant_step = 0.001;         ///< [s] RK4 step of the plant; divides the period
   double observation_radius = 80.0;  ///< [m] agents within this distance of the ego centre
   int prediction_log_every = 10;     ///< log predicted trajectories every n cycles (0: never)
+  /// Perception's prediction of who occupies a conflict zone (constant velocity, sampled every
+  /// occupancy_step up to occupancy_horizon; footprints grown by occupancy_margin).
+  double occupancy_horizon = 10.0;   ///< [s]
+  double occupancy_step = 0.1;       ///< [s]
+  double occupancy_margin = 0.5;     ///< [m]
   bool operator==(const SimulationSettings&) const = default;
 };
 

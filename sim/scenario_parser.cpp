@@ -165,6 +165,9 @@ void read_common(Section& top, Scenario& sc) {
     s.number("plant_step", x.plant_step, 1e-5, 1.0);
     s.positive("observation_radius", x.observation_radius);
     s.integer("prediction_log_every", x.prediction_log_every, 0, 1000000);
+    s.positive("occupancy_horizon", x.occupancy_horizon);
+    s.number("occupancy_step", x.occupancy_step, 1e-3, 10.0);
+    s.number("occupancy_margin", x.occupancy_margin, 0.0, 10.0);
     const double ratio = x.control_period / x.plant_step;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       s.fail("plant_step", "must divide control_period (" + show(x.control_period) + ")");

@@ -133,6 +133,15 @@ ScenarioRoad build_road(const Scenario& sc) {
   if (sc.kind == ScenarioKind::kTI) {
     road.junction_entry_s = road.ego_chain_s[1];
     road.junction_exit_s = road.ego_chain_s[2];
+    const TiSettings& ti = sc.ti();
+    const double h = 0.5 * ti.junction_size, w = ti.lane_width;
+    const double L = sc.ego_vehicle.length, W = sc.ego_vehicle.width;
+    const double pi = std::numbers::pi;
+    road.conflict_areas.push_back(make_conflict_area(
+        "crossed lane", OrientedBox{Vec2(0.5 * w, 0.0), -0.5 * pi, 2.0 * h, w}, *road.ego_path, L, W));
+    road.conflict_areas.push_back(make_conflict_area(
+        "crosswalk", OrientedBox{Vec2(h + ti.crosswalk_distance, 0.0), 0.5 * pi, 2.0 * w, ti.crosswalk_width},
+        *road.ego_path, L, W));
   }
   road.drivable = DrivableArea(road.map);
   return road;

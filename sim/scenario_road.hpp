@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/conflict_zone.hpp"
 #include "sim/drivable_area.hpp"
 #include "sim/lanelet.hpp"
 #include "sim/reference_path.hpp"
@@ -39,6 +40,8 @@ struct ScenarioRoad {
   double junction_entry_s = 0.0;  ///< TI: ego path enters the junction box
   double junction_exit_s = 0.0;   ///< TI: ego path leaves it (start of the exit arm)
   double stop_line_s = 0.0;       ///< SD: the stop line on the ego path
+  /// TI: the crossed lane inside the junction box and the exit arm's crosswalk.
+  std::vector<ConflictArea> conflict_areas;
 
   /// Lateral bounds (d_min, d_max) of the road surface around the ego path at arc length s
   /// (all lanes of the carriageway, both directions; in the junction the turn lanelet only).
