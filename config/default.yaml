@@ -108,7 +108,7 @@ primitives:
                         #   sides by 0.27 m: 0.77 m between bodies side by side, and on SD's 6 m road
                         #   the ego can pass a pedestrian walking 2.5 m from an edge
     speed_cost:         # Table I's {‖v‖²}_Q_ped, faded out with distance d (ego centre to agent):
-      q: 0.5            #   q · v² · σ((range − d) / width)
+      q: 0.1            #   q · v² · σ((range − d) / width)
       range: 15.0       #   [m] distance of half weight
       width: 3.0        #   [m] (> 0)
   pv:                   # parallel vehicle: circle pairs, no cost

@@ -116,7 +116,7 @@ struct SpeedCostConfig {
 struct PedConfig {
   double radius = 0.3;  ///< default pedestrian radius [m]
   double margin = 0.5;  ///< d_safe^ped = r_ego + radius + margin [m]
-  SpeedCostConfig speed{};
+  SpeedCostConfig speed{0.1, 15.0, 3.0};  ///< light: a crawling ego is walked into (docs/tuning.md)
   bool operator==(const PedConfig&) const = default;
 };
 
