@@ -7,6 +7,15 @@
 
 namespace mpcb::builder {
 
+namespace {
+
+/// A vehicle driving along the reference line in the ego's direction (as the Aggregator's PV).
+bool drives_along(const AgentObservation& a) {
+  return a.kind == AgentKind::kVehicle && std::cos(a.heading) > std::cos(0.6);
+}
+
+}  // namespace
+
 void GapAcceptanceSettings::validate() const {
   auto check = [](bool ok, const char* name) {
     if (!ok) {
@@ -15,23 +24,116 @@ void GapAcceptanceSettings::validate() const {
     }
   };
   auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  check(std::isfinite(go_acceleration) && go_acceleration > 0.0, "go_acceleration");
-  check(non_negative(time_before), "time_before");
-  check(non_negative(time_after), "time_after");
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  check(positive(zones.go_acceleration), "zones.go_acceleration");
+  check(non_negative(zones.time_before), "zones.time_before");
+  check(non_negative(zones.time_after), "zones.time_after");
+  check(positive(zones.max_deceleration), "zones.max_deceleration");
+  check(non_negative(zones.stop_margin), "zones.stop_margin");
+  check(non_negative(zones.join_gap), "zones.join_gap");
+  check(positive(lane_change.merge_time), "lane_change.merge_time");
+  check(non_negative(lane_change.merge_acceleration), "lane_change.merge_acceleration");
+  check(non_negative(lane_change.min_gap), "lane_change.min_gap");
+  check(non_negative(lane_change.time_gap_ahead), "lane_change.time_gap_ahead");
+  check(non_negative(lane_change.time_gap_behind), "lane_change.time_gap_behind");
+  check(positive(lane_change.lane_half_width), "lane_change.lane_half_width");
+  check(positive(lane_change.follow_gap), "lane_change.follow_gap");
+  check(non_negative(lane_change.started_offset), "lane_change.started_offset");
   check(non_negative(release_extra), "release_extra");
-  check(std::isfinite(max_deceleration) && max_deceleration > 0.0, "max_deceleration");
-  check(non_negative(stop_margin), "stop_margin");
-  check(non_negative(join_gap), "join_gap");
 }
 
-GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front)
-    : settings_(settings), cg_to_front_(cg_to_front) {
+GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length)
+    : settings_(settings), cg_to_front_(cg_to_front), ego_length_(ego_length) {
   settings_.validate();
 }
 
+void GapAcceptance::reset() {
+  yielding_ = waiting_ = committed_ = have_lane_ = changing_ = false;
+}
+
+const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
+  effective_ = task;
+  lane_change(obs, task);
+  zones(obs, effective_);
+  return effective_;
+}
+
+// --- Lane change -------------------------------------------------------------------------------
+
+void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task) {
+  const bool was_waiting = waiting_;
+  waiting_ = false;
+  if (task.lateral == LateralTask::kLaneKeep) {
+    have_lane_ = true;
+    lane_d_ref_ = task.d_ref;
+  }
+  if (task.lateral != LateralTask::kLaneChange) {
+    changing_ = committed_ = false;
+    return;
+  }
+  const LaneChangeGapSettings& s = settings_.lane_change;
+  if (!changing_ || change_d_ref_ != task.d_ref) {
+    changing_ = true;
+    change_d_ref_ = task.d_ref;
+    committed_ = false;
+    if (!have_lane_) {  // a lane change from the first cycle: the lane is where the ego is
+      have_lane_ = true;
+      lane_d_ref_ = obs.ego.d;
+    }
+  }
+  if (!s.enabled || committed_ || std::abs(lane_d_ref_ - task.d_ref) < s.lane_half_width) return;
+  if (std::abs(obs.ego.d - lane_d_ref_) > s.started_offset) {
+    committed_ = true;
+    return;
+  }
+  if (target_lane_gap_open(obs, task, was_waiting ? 1.0 + settings_.release_extra : 1.0)) return;
+
+  waiting_ = true;
+  effective_.lateral = LateralTask::kLaneKeep;
+  effective_.d_ref = lane_d_ref_;
+  if (task.longitudinal != LongitudinalTask::kConstantSpeed) return;
+  int lead = -1;
+  double nearest = 1e300;
+  for (const AgentObservation& a : obs.agents) {
+    if (!drives_along(a) || std::abs(a.d - lane_d_ref_) >= s.lane_half_width) continue;
+    if (a.s > obs.ego.s && a.s < nearest) {
+      nearest = a.s;
+      lead = a.id;
+    }
+  }
+  if (lead >= 0) {
+    effective_.longitudinal = LongitudinalTask::kAdaptiveCruise;
+    effective_.lead_id = lead;
+    effective_.gap = s.follow_gap;
+  }
+}
+
+bool GapAcceptance::target_lane_gap_open(const Observation& obs, const TaskCommand& task,
+                                         double scale) const {
+  const LaneChangeGapSettings& s = settings_.lane_change;
+  const double v = std::max(obs.ego.v, 0.0);
+  const double dv_max = 0.5 * s.merge_acceleration * s.merge_time;
+  const double v_merge = v + std::clamp(task.v_ref - v, -dv_max, dv_max);  // mean over the merge
+  for (const AgentObservation& a : obs.agents) {
+    if (!drives_along(a) || std::abs(a.d - task.d_ref) >= s.lane_half_width) continue;
+    const double ds = a.s - obs.ego.s;
+    const double half = 0.5 * (ego_length_ + a.length);
+    const bool ahead = ds >= 0.0;
+    const double gap_now = std::abs(ds) - half;
+    const double closing = ahead ? v_merge - a.vs : a.vs - v_merge;
+    const double gap_end = gap_now - closing * s.merge_time;
+    const double need =
+        s.min_gap + (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
+    if (gap_now < scale * s.min_gap || gap_end < scale * need) return false;
+  }
+  return true;
+}
+
+// --- Conflict zones ----------------------------------------------------------------------------
+
 double GapAcceptance::time_to_cover(double distance, double v0, double v_ref) const {
   if (distance <= 0.0) return 0.0;
-  const double a = settings_.go_acceleration;
+  const double a = settings_.zones.go_acceleration;
   v0 = std::max(v0, 0.0);
   if (v0 >= v_ref) return distance / std::max(v_ref, 1e-3);  // slowing to v_ref: v_ref bounds it
   const double t_acc = (v_ref - v0) / a;
@@ -40,12 +142,11 @@ double GapAcceptance::time_to_cover(double distance, double v0, double v_ref) co
   return t_acc + (distance - d_acc) / v_ref;
 }
 
-const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
-  effective_ = task;
-  if (!settings_.enabled || obs.conflict_zones.empty() ||
-      task.longitudinal == LongitudinalTask::kStop) {
+void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
+  const ZoneGapSettings& set = settings_.zones;
+  if (!set.enabled || obs.conflict_zones.empty() || task.longitudinal == LongitudinalTask::kStop) {
     yielding_ = false;
-    return effective_;
+    return;
   }
   // The first group of zones the ego has not left: zones joined while there is no room between.
   const double s = obs.ego.s;
@@ -60,7 +161,7 @@ const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskComman
   });
   for (std::size_t k = 0; k < order.size(); ++k) {
     const ConflictZone& z = obs.conflict_zones[order[k]];
-    if (found && z.s_enter > s_exit + settings_.join_gap) break;
+    if (found && z.s_enter > s_exit + set.join_gap) break;
     if (!found && z.s_exit <= s) continue;
     if (!found) {
       found = true;
@@ -70,19 +171,18 @@ const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskComman
     last = k;
     s_exit = std::max(s_exit, z.s_exit);
   }
-  const double s_wait = s_enter - settings_.stop_margin;
+  const double s_wait = s_enter - set.stop_margin;
   const double v = std::max(obs.ego.v, 0.0);
   // Committed: past the waiting point, or (not yet yielding) unable to stop before it.
   const bool committed =
-      !found || s > s_wait ||
-      (!yielding_ && v * v > 2.0 * settings_.max_deceleration * (s_wait - s));
+      !found || s > s_wait || (!yielding_ && v * v > 2.0 * set.max_deceleration * (s_wait - s));
   if (committed) {
     yielding_ = false;
-    return effective_;
+    return;
   }
   const double v_go = task.longitudinal == LongitudinalTask::kConstantSpeed ? task.v_ref : std::max(v, 1.0);
   const double scale = yielding_ ? 1.0 + settings_.release_extra : 1.0;
-  const double before = scale * settings_.time_before, after = scale * settings_.time_after;
+  const double before = scale * set.time_before, after = scale * set.time_after;
   bool conflict = v_go <= 0.0;
   for (std::size_t k = first; k <= last && !conflict; ++k) {
     const ConflictZone& z = obs.conflict_zones[order[k]];
@@ -100,7 +200,6 @@ const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskComman
     effective_.longitudinal = LongitudinalTask::kStop;
     effective_.s_stop = s_wait + cg_to_front_;
   }
-  return effective_;
 }
 
 }  // namespace mpcb::builder

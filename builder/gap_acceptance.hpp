@@ -1,16 +1,22 @@
 #pragma once
-/// Gap acceptance at conflict zones (an extension of the paper's Aggregator rules).
+/// Gap acceptance (an extension of the paper's Aggregator rules): the builder decides *when* the
+/// ego may enter others' space, the MPC how. The MPC sees 3 s ahead, and its soft constraints
+/// trade a little overlap against a large cost: left alone it crept into a junction's crossed
+/// lane and was caught there, or pulled into the target lane beside a car. Two rules, each
+/// rewriting the task command before the Aggregator picks the primitives:
 ///
-/// The MPC sees 3 s ahead; crossing a junction and the crosswalk behind it takes the ego longer
-/// from a standstill, and the space between them is shorter than the ego. An MPC left to find the
-/// timing alone creeps into the crossed lane and is caught there. So, before the ego reaches a
-/// conflict zone (builder/observation.hpp), the builder checks the gap: from the ego's state at
-/// the reference speed it predicts when the ego would enter and leave each zone and compares that
-/// with the zones' predicted occupancy, with a safety time on each side. Zones with no room for
-/// the ego to stand between them are one: it enters the first only when it can pass them all.
-/// When the gap is not acceptable and the ego can still stop comfortably before the first zone,
-/// the longitudinal task becomes Stop at the zone's entry (the MPC still plans the motion, with
-/// the crossing agents' safety primitives); once the gap opens, the task as commanded.
+///  - Conflict zones (builder/observation.hpp: the crossed lane of a junction, a crosswalk). From
+///    the ego's state at the reference speed the rule predicts when the ego would enter and leave
+///    each zone and compares that with the zones' predicted occupancy, with a safety time on each
+///    side. Zones with no room for the ego between them are one: it enters the first only when it
+///    can pass them all. When the gap is not acceptable and the ego can still stop comfortably
+///    before the first zone, the longitudinal task becomes Stop at the zone's entry.
+///  - Lane change. Until the target lane has a gap around the ego (bumper gaps to the vehicles
+///    ahead and behind in it, after the merge time at the closing speeds, at least a minimum plus
+///    a time gap), the ego keeps its lane (LK on the lane it started from) and follows the
+///    vehicle ahead in it (ACC) instead of the commanded constant speed; then LC as commanded.
+///    Once the ego has left its lane (lateral offset from it above `started_offset`) the change
+///    is committed; before that a gap that closes again sends it back to waiting.
 
 #include <vector>
 
@@ -19,17 +25,34 @@
 
 namespace mpcb::builder {
 
-struct GapAcceptanceSettings {
+struct ZoneGapSettings {
   bool enabled = true;
   double go_acceleration = 1.0;    ///< [m/s²] assumed acceleration towards v_ref when going
   double time_before = 1.0;        ///< [s] a zone must be free this long before the ego enters
   double time_after = 1.5;         ///< [s] and this long after it has left
-  /// While yielding, the gap must be free for (1 + release_extra) × the safety times before the
-  /// ego goes: a gap at the margin does not toggle Stop and the commanded task every cycle.
-  double release_extra = 0.3;
   double max_deceleration = 3.0;   ///< [m/s²] yield only if the ego can stop at this or less
   double stop_margin = 0.5;        ///< [m] the ego centre waits this far before s_enter
   double join_gap = 1.0;           ///< [m] zones closer than this along the line form one
+};
+
+struct LaneChangeGapSettings {
+  bool enabled = true;
+  double merge_time = 3.0;         ///< [s] the ego is assumed to need this to reach the lane
+  double merge_acceleration = 2.0; ///< [m/s²] towards v_ref meanwhile (the speed it merges at)
+  double min_gap = 3.0;            ///< [m] bumper gap left at the end of the merge, plus
+  double time_gap_ahead = 0.3;     ///< [s] × the ego's speed to the vehicle ahead
+  double time_gap_behind = 0.3;    ///< [s] × the follower's speed to the vehicle behind
+  double lane_half_width = 1.75;   ///< [m] a vehicle this close to a lane centre is in the lane
+  double follow_gap = 20.0;        ///< [m] ACC's target gap to the vehicle ahead while waiting
+  double started_offset = 0.5;     ///< [m] from its lane's centre the ego is committed
+};
+
+struct GapAcceptanceSettings {
+  ZoneGapSettings zones;
+  LaneChangeGapSettings lane_change;
+  /// While waiting, a gap must pass with its times and distances × (1 + release_extra) before
+  /// the ego goes: a gap at the margin does not toggle the task every cycle.
+  double release_extra = 0.3;
 
   /// Throws std::invalid_argument naming the setting when a value is out of range.
   void validate() const;
@@ -37,24 +60,36 @@ struct GapAcceptanceSettings {
 
 class GapAcceptance {
  public:
-  /// `cg_to_front`: ego centre to front bumper [m] (the Stop primitive's line is the bumper's).
-  GapAcceptance(GapAcceptanceSettings settings, double cg_to_front);
+  /// `cg_to_front` and `ego_length` [m]: the Stop line is the front bumper's; gaps are bumper gaps.
+  GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length);
 
-  /// The task to compose this cycle: `task`, or Stop before the next conflict zone.
+  /// The task to compose this cycle: `task`, or the task rewritten by a rule.
   const TaskCommand& apply(const Observation& observation, const TaskCommand& task);
 
+  /// The conflict-zone rule replaced the longitudinal task by Stop this cycle.
   bool yielding() const { return yielding_; }
-  void reset() { yielding_ = false; }
+  /// The lane-change rule kept the ego in its lane this cycle.
+  bool waiting_for_gap() const { return waiting_; }
+  void reset();
 
  private:
+  void zones(const Observation& obs, const TaskCommand& task);
+  void lane_change(const Observation& obs, const TaskCommand& task);
+  bool target_lane_gap_open(const Observation& obs, const TaskCommand& task, double scale) const;
   /// Seconds for the ego to cover `distance` from speed v0 towards v_ref at go_acceleration.
   double time_to_cover(double distance, double v0, double v_ref) const;
 
   GapAcceptanceSettings settings_;
-  double cg_to_front_;
+  double cg_to_front_, ego_length_;
   bool yielding_ = false;
+  bool waiting_ = false;
+  bool committed_ = false;              // the lane change has left its lane
+  bool have_lane_ = false;              // lane_d_ref_ is known
+  double lane_d_ref_ = 0.0;             // the lane the last lane keep held
+  bool changing_ = false;               // a lane change to change_d_ref_ is commanded
+  double change_d_ref_ = 0.0;
   TaskCommand effective_;
-  std::vector<std::size_t> order_;  // zones by s_enter, reused
+  std::vector<std::size_t> order_;      // zones by s_enter, reused
 };
 
 }  // namespace mpcb::builder

@@ -61,7 +61,8 @@ solver::Settings solver_settings(const MpcBuilderSettings& s) {
 MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
     : settings_(std::move(settings)),
       aggregator_(settings_.aggregator),
-      gap_acceptance_(settings_.gap_acceptance, settings_.primitives.vehicle.cg_to_front()),
+      gap_acceptance_(settings_.gap_acceptance, settings_.primitives.vehicle.cg_to_front(),
+                      settings_.primitives.vehicle.length),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {
   solver_settings(settings_).validate();
   if (settings_.task_change_newton_iterations < 0) {
@@ -167,6 +168,7 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
   validate(obs);
   const TaskCommand& task = gap_acceptance_.apply(obs, commanded);
   result_.yielding = gap_acceptance_.yielding();
+  result_.waiting_for_gap = gap_acceptance_.waiting_for_gap();
   aggregator_.select(obs, task, set_);
   bool built = false;
   ocp::Problem& problem = composer_.compose(set_, &built);

@@ -43,7 +43,7 @@ inline solver::Settings default_builder_solver_settings() {
 struct MpcBuilderSettings {
   primitives::Config primitives;  ///< weights, limits, horizon (config/default.yaml)
   AggregatorSettings aggregator;
-  GapAcceptanceSettings gap_acceptance;  ///< yielding at conflict zones (builder/gap_acceptance.hpp)
+  GapAcceptanceSettings gap_acceptance;  ///< conflict zones, lane changes (builder/gap_acceptance.hpp)
   /// steps and dt are taken from primitives.horizon; empty input_bounds from primitives.limits
   /// (|δ̇| ≤ ddelta_max, |ȧ| ≤ jerk_max, the plant's saturation).
   solver::Settings solver = default_builder_solver_settings();
@@ -70,6 +70,7 @@ struct StepResult {
   bool composed_now = false;      ///< the set's problem was built this cycle (first time seen)
   bool switched = false;          ///< the problem differs from the previous cycle's
   bool yielding = false;          ///< gap acceptance replaced the longitudinal task by Stop
+  bool waiting_for_gap = false;   ///< gap acceptance kept the ego in its lane (lane change)
   double build_ms = 0.0;          ///< select + compose + parameters + initial state
   double solve_ms = 0.0;          ///< the C/GMRES update
   double residual = 0.0;          ///< ‖F‖ the solver tracks

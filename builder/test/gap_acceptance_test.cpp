@@ -19,7 +19,7 @@ constexpr double kFront = 2.25;  // ego centre to front bumper
 struct OneZone : ::testing::Test {
   Observation obs;
   TaskCommand task;
-  GapAcceptance gap{GapAcceptanceSettings{}, kFront};
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5};
   OneZone() {
     obs.ego.s = 50.0;
     obs.ego.v = 5.0;
@@ -101,19 +101,100 @@ TEST_F(OneZone, AStopTaskAndADisabledRuleArePassedThrough) {
   task.s_stop = 100.0;
   EXPECT_DOUBLE_EQ(gap.apply(obs, task).s_stop, 100.0);
   GapAcceptanceSettings off;
-  off.enabled = false;
-  GapAcceptance disabled(off, kFront);
+  off.zones.enabled = false;
+  GapAcceptance disabled(off, kFront, 4.5);
   task.longitudinal = LongitudinalTask::kConstantSpeed;
   EXPECT_EQ(disabled.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+// The ego in lane 0 (d = 0) at 20 m/s after a lane keep there; a lane change to d = −3.5 at
+// 22 m/s. Over the 3 s merge (2 m/s², at most +3 m/s) it averages 20 + min(2, 3) = 22 m/s.
+struct LaneChange : ::testing::Test {
+  Observation obs;
+  TaskCommand keep, change;
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5};
+  LaneChange() {
+    obs.ego.s = 100.0;
+    obs.ego.v = 20.0;
+    keep.v_ref = 20.0;
+    change.lateral = LateralTask::kLaneChange;
+    change.d_ref = -3.5;
+    change.v_ref = 22.0;
+    gap.apply(obs, keep);  // the lane it starts from
+  }
+  static AgentObservation car(int id, double s, double d, double v) {
+    AgentObservation a;
+    a.id = id;
+    a.s = s;
+    a.d = d;
+    a.vs = v;
+    return a;
+  }
+};
+
+TEST_F(LaneChange, AnEmptyTargetLanePassesTheCommand) {
+  const TaskCommand& t = gap.apply(obs, change);
+  EXPECT_FALSE(gap.waiting_for_gap());
+  EXPECT_EQ(t.lateral, LateralTask::kLaneChange);
+  EXPECT_DOUBLE_EQ(t.d_ref, -3.5);
+}
+
+TEST_F(LaneChange, ACarAlongsideKeepsTheLaneAndFollowsTheVehicleAhead) {
+  obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 130.0, 0.0, 15.0), car(3, 160.0, 0.2, 15.0)};
+  const TaskCommand& t = gap.apply(obs, change);
+  EXPECT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(t.lateral, LateralTask::kLaneKeep);
+  EXPECT_DOUBLE_EQ(t.d_ref, 0.0);
+  EXPECT_EQ(t.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_EQ(t.lead_id, 2);  // the nearest ahead in the ego's lane, not the target lane's car
+  EXPECT_DOUBLE_EQ(t.gap, 20.0);
+  obs.agents = {car(1, 101.0, -3.5, 20.0)};
+  EXPECT_EQ(gap.apply(obs, change).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
+TEST_F(LaneChange, GapsCountTheClosingSpeedOverTheMerge) {
+  // Behind by 20 m centre to centre (15.5 m bumper gap); needed: 3 m + 0.3 s × its speed.
+  obs.agents = {car(1, 80.0, -3.5, 22.0)};  // same speed: 15.5 ≥ 9.6
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents = {car(1, 80.0, -3.5, 25.0)};  // closes 3 m/s: 15.5 − 9 = 6.5 < 10.5
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  // Ahead by 20 m: needed 3 + 0.3 s × 22 = 9.6 m at the end of the merge.
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents = {car(1, 120.0, -3.5, 22.5)};  // opens: 17 ≥ 9.6
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.agents = {car(1, 120.0, -3.5, 19.0)};  // closes 3 m/s: 6.5 < 9.6
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+}
+
+TEST_F(LaneChange, WaitingNeedsTheLargerGapToGo) {
+  obs.agents = {car(1, 84.5, -3.5, 22.0)};  // 11 m: ≥ 9.6 but < 1.3 × 9.6 = 12.48
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.agents = {car(1, 101.0, -3.5, 22.0)};  // closed: wait
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.agents = {car(1, 84.5, -3.5, 22.0)};   // the same 11 m no longer suffices while waiting
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.agents[0].s = 82.0;                    // 13.5 m ≥ 12.48
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+}
+
+TEST_F(LaneChange, CommittedOnceTheEgoHasLeftItsLane) {
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.ego.d = -0.6;
+  obs.agents = {car(1, 101.0, -3.5, 20.0)};  // a car appears alongside
+  EXPECT_EQ(gap.apply(obs, change).lateral, LateralTask::kLaneChange);
+  EXPECT_FALSE(gap.waiting_for_gap());
+}
+
 TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
   GapAcceptanceSettings s;
-  s.go_acceleration = 0.0;
+  s.zones.go_acceleration = 0.0;
   EXPECT_THROW(
       {
         try {
-          GapAcceptance g(s, kFront);
+          GapAcceptance g(s, kFront, 4.5);
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("go_acceleration"), std::string::npos);
           throw;
@@ -121,7 +202,10 @@ TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
       },
       std::invalid_argument);
   s = {};
-  s.time_after = -1.0;
+  s.zones.time_after = -1.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.lane_change.merge_time = 0.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
 

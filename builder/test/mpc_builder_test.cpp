@@ -44,32 +44,37 @@ AgentObservation car(int id, double s, double d, double v) {
   return a;
 }
 
-TEST(MpcBuilder, LaneChangeBesideAParallelVehicleMergesWithoutViolatingTheSafetyDistance) {
+TEST(MpcBuilder, LaneChangeBesideAParallelVehicleWaitsForTheGapThenMergesClearOfIt) {
   MpcBuilder b{MpcBuilderSettings{}};
   Observation o;
   o.ego.v = 20.0;
   o.d_min = -1.75;
   o.d_max = 5.25;
-  // Right beside the ego in the target lane, 1 m/s slower than the ego's reference. (At exactly
-  // the reference speed the ego creeps ahead at ≈ 0.4 m/s and merges only after ≈ 25 s: with a
-  // 3 s horizon the speed cost outweighs a merge that lies beyond it; docs/tuning.md.)
-  o.agents = {car(7, 1.0, 3.5, 19.0)};
+  // Right beside the ego in the target lane, 3 m/s slower than the ego's reference: gap
+  // acceptance keeps the ego in its lane until it is far enough ahead (builder/gap_acceptance.hpp).
+  o.agents = {car(7, 1.0, 3.5, 17.0)};
   TaskCommand t;
   t.lateral = LateralTask::kLaneChange;
   t.d_ref = 3.5;
   t.v_ref = 20.0;
   double worst = 1e9;
-  for (int k = 0; k < 1200; ++k) {
+  int waited = 0;
+  for (int k = 0; k < 2000; ++k) {
     const StepResult& r = b.step(o, t);
     ASSERT_EQ(r.status, solver::Status::kOk) << "cycle " << k;
+    if (r.waiting_for_gap) {
+      ++waited;
+      EXPECT_LT(std::abs(o.ego.d), 0.5) << "waiting, the ego keeps its lane (cycle " << k << ")";
+    }
     advance(b, o, 0.01);
     // Overlap of the footprints is what must never happen; check the true rectangles' gap.
     const double ds = std::abs(o.ego.s - o.agents[0].s), dd = std::abs(o.ego.d - o.agents[0].d);
     EXPECT_FALSE(ds < 4.5 && dd < 1.8) << "footprints overlap at cycle " << k;
     worst = std::min(worst, ds > 4.5 ? 1e9 : dd - 1.8);
   }
-  EXPECT_NEAR(o.ego.d, 3.5, 0.2);  // merged into the target lane
-  EXPECT_GT(std::abs(o.ego.s - o.agents[0].s), 4.5);  // ahead of or behind the other car
+  EXPECT_GT(waited, 100);            // the car beside closed the gap at first
+  EXPECT_NEAR(o.ego.d, 3.5, 0.2);    // merged into the target lane
+  EXPECT_GT(o.ego.s - o.agents[0].s, 4.5 + 10.0);  // ahead of the other car, with room
   EXPECT_GT(worst, 0.0);
 }
 
