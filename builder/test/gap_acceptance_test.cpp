@@ -7,9 +7,12 @@
 #include <string>
 
 #include "builder/aggregator.hpp"
+#include "builder/test/test_agents.hpp"
 
 namespace mpcb::builder {
 namespace {
+
+using testing::car;
 
 constexpr double kFront = 2.25;  // ego centre to front bumper
 
@@ -121,14 +124,6 @@ struct LaneChange : ::testing::Test {
     change.d_ref = -3.5;
     change.v_ref = 22.0;
     gap.apply(obs, keep);  // the lane it starts from
-  }
-  static AgentObservation car(int id, double s, double d, double v) {
-    AgentObservation a;
-    a.id = id;
-    a.s = s;
-    a.d = d;
-    a.vs = v;
-    return a;
   }
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "builder/mpc_builder.hpp"
+#include "builder/test/test_agents.hpp"
 
 namespace mpcb::builder {
 namespace {
@@ -35,14 +36,7 @@ void advance(const MpcBuilder& b, Observation& o, double period) {
   o.time += period;
 }
 
-AgentObservation car(int id, double s, double d, double v) {
-  AgentObservation a;
-  a.id = id;
-  a.s = s;
-  a.d = d;
-  a.vs = v;
-  return a;
-}
+using testing::car;
 
 TEST(MpcBuilder, LaneChangeBesideAParallelVehicleWaitsForTheGapThenMergesClearOfIt) {
   MpcBuilder b{MpcBuilderSettings{}};
