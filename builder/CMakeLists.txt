@@ -4,6 +4,6 @@ target_include_directories(mpcb_builder PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_builder PUBLIC mpcb_ocp mpcb_primitives mpcb_solver)
 
 add_executable(builder_tests test/aggregator_test.cpp test/composer_test.cpp test/gap_acceptance_test.cpp
-                             test/mpc_builder_test.cpp)
+                             test/mpc_builder_test.cpp test/observation_test.cpp)
 target_link_libraries(builder_tests PRIVATE mpcb_builder GTest::gtest_main)
 gtest_discover_tests(builder_tests)

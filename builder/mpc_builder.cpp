@@ -30,15 +30,6 @@ bool task_changed(const TaskCommand& a, const TaskCommand& b) {
          a.lead_id != b.lead_id;
 }
 
-/// κ(s) of a piecewise-constant profile (the curvature before the first start is the first's).
-double curvature_at(const CurvatureProfile& c, double s) {
-  double kappa = c.kappa.empty() ? 0.0 : c.kappa.front();
-  for (std::size_t i = 0; i < c.s_start.size() && i < c.kappa.size(); ++i) {
-    if (c.s_start[i] <= s) kappa = c.kappa[i];
-  }
-  return kappa;
-}
-
 void set_if(ocp::Problem& p, int index, double value) {
   if (index >= 0) p.set_parameter(index, value);
 }
@@ -145,7 +136,7 @@ void MpcBuilder::set_initial_state(const ocp::Problem& p, const Observation& obs
         if (s.type == "CV") {
           // Heading and world speed: (1 − κ d) vs is the speed along the tangent.
           namespace cv = primitives::crossing;
-          const double along = (1.0 - curvature_at(obs.curvature, a.s) * a.d) * a.vs;
+          const double along = (1.0 - obs.curvature.kappa_at(a.s) * a.d) * a.vs;
           x[cv::kX] = a.s;
           x[cv::kY] = a.d;
           x[cv::kHeading] = a.heading;

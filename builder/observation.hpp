@@ -4,6 +4,8 @@
 /// the route planner chose: s is arc length along it, d the lateral offset (positive to the left),
 /// headings are relative to the line's tangent.
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace mpcb::builder {
@@ -13,6 +15,17 @@ namespace mpcb::builder {
 struct CurvatureProfile {
   std::vector<double> s_start;
   std::vector<double> kappa;
+
+  /// Index of the segment in force at s (the first one before its start; 0 when empty).
+  std::size_t segment_at(double s) const {
+    std::size_t i = 0;
+    while (i + 1 < s_start.size() && s_start[i + 1] <= s) ++i;
+    return i;
+  }
+  /// κ(s), piecewise constant (0 when empty).
+  double kappa_at(double s) const {
+    return kappa.empty() ? 0.0 : kappa[std::min(segment_at(s), kappa.size() - 1)];
+  }
 };
 
 /// Measured ego state; the same quantities as the ego block of the MPC (see primitives/ego_state.hpp).

@@ -58,9 +58,7 @@ bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
                                   std::to_string(i) + "])");
     }
   }
-  // First segment still in force at s_from.
-  std::size_t first = 0;
-  while (first + 1 < n && profile.s_start[first + 1] <= s_from) ++first;
+  const std::size_t first = profile.segment_at(s_from);
   const std::size_t count = n == 0 ? 0 : std::min<std::size_t>(n - first, kMaxCurvatureSegments);
 
   const auto params = problem.parameters();

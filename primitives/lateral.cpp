@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 
+#include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
 #include "primitives/primitives.hpp"
 
@@ -125,24 +126,16 @@ ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
   const int imargin = p.add_parameter("margin", w.margin);
   // d_safe^av − ‖c_i − (x_o, y_o)‖ ≤ 0 for each ego circle c_i = (x + o_i cosθ, y + o_i sinθ);
   // d_safe^av = r_ego + size/√2 + margin (the square's circumscribed circle).
-  const VehicleConfig& veh = config.vehicle;
-  const int n = config.footprint.ego_circles;
-  const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
-  const double r_ego = circle_radius(veh.length, veh.width, n);
+  const EgoCircles ego = ego_circles(config);
   // One term "obstacle" with one row per ego circle: the heading's sine and cosine once.
-  with_circle_count(n, [&](auto ne) {
+  with_circle_count(ego.count, [&](auto ne) {
     constexpr int kEgo = decltype(ne)::value;
-    std::array<double, kEgo> offsets{};
-    for (int i = 0; i < kEgo; ++i) {
-      offsets[static_cast<std::size_t>(i)] = centre + circle_offset(veh.length, n, i);
-    }
     p.add_inequality("obstacle", ocp::make_function<3, kEgo>([=](const auto* a, const double* q, auto* y) {
                        const auto ct = cos(a[2]);
                        const auto st = sin(a[2]);
-                       const double d_safe = r_ego + q[isize] / std::sqrt(2.0) + q[imargin];
+                       const double d_safe = ego.radius + q[isize] / std::sqrt(2.0) + q[imargin];
                        for (int i = 0; i < kEgo; ++i) {
-                         const auto cx = a[0] + offsets[static_cast<std::size_t>(i)] * ct;
-                         const auto cy = a[1] + offsets[static_cast<std::size_t>(i)] * st;
+                         const auto [cx, cy] = ego.centre(i, a[0], a[1], ct, st);
                          y[i] = d_safe - distance(cx - q[ixo], cy - q[iyo]);
                        }
                      }),

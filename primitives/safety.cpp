@@ -3,6 +3,7 @@
 // [x, y, heading, speed] going straight in the world (ego_state.hpp).
 #include <array>
 
+#include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
 #include "primitives/primitives.hpp"
 
@@ -46,24 +47,6 @@ std::string add_crossing_block(ocp::Primitive& p, const Config& c, int id) {
               }),
               {block + ".x", block + ".y", block + ".heading", block + ".speed"});
   return block;
-}
-
-/// Ego circle centres relative to the centre of gravity, along the heading (at most 4, the
-/// configuration's limit).
-struct EgoCircles {
-  std::array<double, 4> offsets{};
-  int count = 0;
-  double radius = 0.0;
-};
-EgoCircles ego_circles(const Config& c) {
-  const VehicleConfig& veh = c.vehicle;
-  const int n = c.footprint.ego_circles;
-  const double centre = 0.5 * (veh.cg_to_front() - veh.cg_to_rear());
-  EgoCircles e;
-  e.count = n;
-  e.radius = circle_radius(veh.length, veh.width, n);
-  for (int i = 0; i < n; ++i) e.offsets[static_cast<std::size_t>(i)] = centre + circle_offset(veh.length, n, i);
-  return e;
 }
 
 /// Table I's {‖v‖²}_Q of PED and CV, faded out with the distance d between the ego's centre of
@@ -119,9 +102,7 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
             const auto ct = cos(a[2]);
             const auto st = sin(a[2]);
             for (int i = 0; i < kEgo; ++i) {
-              const double oi = ego.offsets[static_cast<std::size_t>(i)];
-              const auto ex = a[0] + oi * ct;
-              const auto ey = a[1] + oi * st;
+              const auto [ex, ey] = ego.centre(i, a[0], a[1], ct, st);
               for (int j = 0; j < kOther; ++j) {
                 const double oj = circle_offset(length, kOther, j);
                 const auto ox = a[3] + oj * ch;
@@ -152,9 +133,7 @@ ocp::Primitive make_ped(const Config& config, int id) {
                        const auto ct = cos(a[2]);
                        const auto st = sin(a[2]);
                        for (int i = 0; i < kEgo; ++i) {
-                         const double oi = ego.offsets[static_cast<std::size_t>(i)];
-                         const auto ex = a[0] + oi * ct;
-                         const auto ey = a[1] + oi * st;
+                         const auto [ex, ey] = ego.centre(i, a[0], a[1], ct, st);
                          y[i] = ego.radius + q[iradius] + q[imargin] - distance(ex - a[3], ey - a[4]);
                        }
                      }),

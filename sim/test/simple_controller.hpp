@@ -27,7 +27,7 @@ class SimpleController : public Controller {
     const double L = p_.wheelbase();
     // Steering: pure pursuit towards (s + L_d, d_ref), plus the path's curvature.
     const double ld = std::max(5.0, 0.8 * e.v);
-    const double kappa = curvature_at(obs, e.s + 0.5 * ld);
+    const double kappa = obs.curvature.kappa_at(e.s + 0.5 * ld);
     const double alpha = std::atan2(task.d_ref - e.d, ld) - e.heading;
     const double delta_des = std::atan(L * kappa) + std::atan(2.0 * L * std::sin(alpha) / ld);
     // Speed.
@@ -58,13 +58,6 @@ class SimpleController : public Controller {
   }
 
  private:
-  static double curvature_at(const builder::Observation& obs, double s) {
-    double k = 0.0;
-    for (std::size_t i = 0; i < obs.curvature.s_start.size(); ++i) {
-      if (s >= obs.curvature.s_start[i]) k = obs.curvature.kappa[i];
-    }
-    return k;
-  }
   VehicleParams p_;
   double period_;
   double forced_speed_ = -1.0;
