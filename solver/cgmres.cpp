@@ -22,6 +22,10 @@ const char* to_string(Status s) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Relative GMRES tolerance of the Newton steps of initialize(): a cold start solves them tightly.
+constexpr double kInitialForcing = 1e-6;
+
 double micros_since(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 }
@@ -258,10 +262,14 @@ InitializeReport CGMRES::initialize(double t, std::span<const double> x0) {
   t0_set_ = true;
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
   pending_newton_ = 0;
-  return newton(t, x0, settings_.newton_max_iterations);
+  return newton(t, x0, settings_.newton_max_iterations, kInitialForcing);
 }
 
 InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations) {
+  return newton(t, x0, iterations, settings_.newton_forcing);
+}
+
+InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations, double forcing) {
   const auto start = Clock::now();
   if (static_cast<int>(x0.size()) != nx_) {
     throw std::invalid_argument("[mpcb::solver::CGMRES::newton] x0 has " +
@@ -290,7 +298,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
     for (int i = 0; i < n_; ++i) r0_[i] = -f0_[i];
     std::fill(d_.begin(), d_.begin() + n_, 0.0);
     const GmresResult g = gmres_.solve(n_, settings_.newton_kmax, apply, r0_.data(), d_.data(),
-                                       1e-6, 0.1 * settings_.newton_tolerance);
+                                       forcing, 0.1 * settings_.newton_tolerance);
     rep.gmres_iterations += g.iterations;
     ++rep.newton_iterations;
     double slope = 0.0;  // dJ/dα at α = 0, divided by Δτ

@@ -89,7 +89,8 @@ class CGMRES {
   /// optimum; with equalities the merit is ‖F‖. Resets U̇ = 0 and sets t₀ of the growing
   /// horizon to t.
   InitializeReport initialize(double t, std::span<const double> x0);
-  /// Up to `iterations` Newton-GMRES iterations (no reset of U̇, no change of t₀).
+  /// Up to `iterations` Newton-GMRES iterations (no reset of U̇, no change of t₀), each step
+  /// solved to the relative tolerance newton_forcing.
   InitializeReport newton(double t, std::span<const double> x0, int iterations);
 
   /// One continuation step at time t and measured state x0 (size nx of the current problem).
@@ -131,6 +132,8 @@ class CGMRES {
   const RelaxedBarrier& barrier() const { return barrier_; }
 
  private:
+  /// Newton-GMRES with steps solved to the relative tolerance `forcing`.
+  InitializeReport newton(double t, std::span<const double> x0, int iterations, double forcing);
   /// Sizes and index lists of the current problem; grows workspaces.
   void adopt(const ocp::Problem& problem);
   /// Row 0 of slot s ← x0; uncontrolled states of rows 1…N by Euler steps of Δτ.

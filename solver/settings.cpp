@@ -34,6 +34,7 @@ void Settings::validate() const {
   positive(newton_tolerance, "newton_tolerance");
   if (newton_max_iterations < 0) fail("newton_max_iterations must be non-negative");
   if (newton_kmax < 1) fail("newton_kmax must be at least 1");
+  if (!(newton_forcing > 0.0 && newton_forcing < 1.0)) fail("newton_forcing must be in (0, 1)");
   if (switch_newton_iterations < 0) fail("switch_newton_iterations must be non-negative");
   positive(failure_residual, "failure_residual");
   if (!(recovery_residual >= 0.0)) fail("recovery_residual must be non-negative (0: off)");

@@ -45,6 +45,10 @@ struct Settings {
   int newton_max_iterations = 50;
   /// Krylov dimension of one Newton step (restarted over Newton iterations).
   int newton_kmax = 50;
+  /// Relative tolerance of the GMRES solve of each Newton step taken while running (problem
+  /// switches, task changes, recovery, restart): an inexact Newton step ‖F_U d + F‖ ≤ η ‖F‖ that
+  /// stops before newton_kmax when η is met. initialize() always solves to 1e-6.
+  double newton_forcing = 1e-6;
   /// Newton-GMRES iterations run by the first update() after switch_problem() (0: none).
   int switch_newton_iterations = 2;
 

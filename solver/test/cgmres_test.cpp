@@ -49,6 +49,30 @@ TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {
   EXPECT_NEAR(c.residual_norm(0.0, vp.x0), r.residual, 1e-12);
 }
 
+/// Running Newton steps solved to η = 0.1 (Settings::newton_forcing) stop GMRES early and still
+/// cut the residual by about η per step; initialize() keeps solving its steps tightly.
+TEST(CGMRES, InexactNewtonStepsStopEarlyAndStillConverge) {
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
+  Settings tight = vp.settings;
+  tight.newton_forcing = 1e-6;
+  Settings loose = vp.settings;
+  loose.newton_forcing = 0.1;
+  CGMRES a(p, tight), b(p, loose);
+  const double start = a.residual_norm(0.0, vp.x0);
+  ASSERT_GT(start, 1.0);
+  const InitializeReport ra = a.newton(0.0, vp.x0, 1);
+  const InitializeReport rb = b.newton(0.0, vp.x0, 1);
+  ASSERT_EQ(ra.newton_iterations, 1);
+  ASSERT_EQ(rb.newton_iterations, 1);
+  EXPECT_LT(rb.gmres_iterations, ra.gmres_iterations);
+  EXPECT_LT(rb.residual, 0.5 * start);
+  const InitializeReport more = b.newton(0.0, vp.x0, 8);
+  EXPECT_LT(more.residual, 1e-3 * start);
+  CGMRES c(p, loose);
+  EXPECT_TRUE(c.initialize(0.0, vp.x0).converged);
+}
+
 TEST(CGMRES, EqualityThatReadsNoInputIsRejectedByName) {
   ocp::Primitive coupling("heading_lock", ocp::Category::kUser);
   coupling.add_equality("th=0", ocp::make_function<1, 1>([](const auto* a, const double*, auto* y) {

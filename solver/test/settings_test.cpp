@@ -35,6 +35,8 @@ TEST(Settings, EveryBadFieldIsNamed) {
       {[](Settings& s) { s.barrier_relaxation = -1.0; }, "barrier_relaxation"},
       {[](Settings& s) { s.newton_tolerance = 0.0; }, "newton_tolerance"},
       {[](Settings& s) { s.newton_kmax = 0; }, "newton_kmax"},
+      {[](Settings& s) { s.newton_forcing = 1.0; }, "newton_forcing"},
+      {[](Settings& s) { s.newton_forcing = 0.0; }, "newton_forcing"},
       {[](Settings& s) { s.switch_newton_iterations = -1; }, "switch_newton_iterations"},
       {[](Settings& s) { s.failure_residual = 0.0; }, "failure_residual"},
       {[](Settings& s) { s.recovery_residual = -1.0; }, "recovery_residual"},
