@@ -25,7 +25,21 @@ constexpr int kArgs = ego::kSize + input::kSize;
 constexpr int kUDdelta = ego::kSize + input::kDdelta;
 constexpr int kUDa = ego::kSize + input::kDa;
 
-/// The rows both models share: Frenet kinematics, v̇ = a, ȧ = u_da, δ̇ = u_ddelta.
+/// The car brakes to a standstill but does not reverse (neither does the plant): near v = 0 the
+/// speed follows v̇ = max(a, −v/τ), smoothed over kBrakeWidth. Above about 1 m/s (a ≥ a_min)
+/// softplus' argument is beyond 40 and v̇ = a, bit for bit. Without it a plan could reverse where
+/// the plant stands still with a < 0, and the two never met again (TI seeds 22, 46).
+constexpr double kStandstillTime = 0.1;  // τ [s]
+constexpr double kBrakeWidth = 0.05;     // [m/s²]
+template <class T>
+T speed_rate(const T& v, const T& accel) {
+  const T brake_limit = -v / kStandstillTime;
+  const T z = (accel - brake_limit) / kBrakeWidth;
+  if (value(z) > 40.0) return accel;  // softplus(z) = z to the last bit: skip the rounding
+  return brake_limit + kBrakeWidth * softplus(z);
+}
+
+/// The rows both models share: Frenet kinematics, v̇ = a (no reversing), ȧ = u_da, δ̇ = u_ddelta.
 template <class T>
 void common_rows(const T* a, const double* curvature_params, T* y) {
   const FrenetRates<T> fr = frenet_rates(a[ego::kX], a[ego::kY], a[ego::kTheta], a[ego::kV],
@@ -33,7 +47,7 @@ void common_rows(const T* a, const double* curvature_params, T* y) {
   y[ego::kX] = fr.s_dot;
   y[ego::kY] = fr.y_dot;
   y[ego::kTheta] = fr.theta_dot;
-  y[ego::kV] = a[ego::kA];
+  y[ego::kV] = speed_rate(a[ego::kV], a[ego::kA]);
   y[ego::kA] = a[kUDa];
   y[ego::kDelta] = a[kUDdelta];
 }

@@ -576,6 +576,27 @@ TEST(TableI, KinematicBicycleRowsAreTheTextbookModel) {
   EXPECT_NEAR(f[ego::kR], (v * std::tan(d) / 2.7 - r) / 0.05, 1e-9);
 }
 
+/// v̇ = a while driving; at a standstill braking holds the car (the plant does not reverse
+/// either): v̇ = max(a, −v/τ), τ = 0.1 s, smoothed. Both models share the row.
+TEST(TableI, BothModelsBrakeToAStandstillButDoNotReverse) {
+  const Config cfg;
+  for (const ocp::Primitive& model : {make_kbm(cfg), make_dbm(cfg)}) {
+    Stage s(model);
+    testing::set_driving_state(s);
+    const auto vdot = [&](double v, double a) {
+      s.ego(ego::kV) = v;
+      s.ego(ego::kA) = a;
+      return s.f()[ego::kV];
+    };
+    EXPECT_EQ(vdot(10.0, -8.0), -8.0) << model.members()[0]->name;  // driving: exactly a
+    EXPECT_EQ(vdot(1.5, -3.0), -3.0) << model.members()[0]->name;
+    EXPECT_NEAR(vdot(0.0, -1.5), 0.0, 1e-9) << model.members()[0]->name;  // standing on the brake
+    EXPECT_NEAR(vdot(0.3, -8.0), -3.0, 1e-6) << model.members()[0]->name;  // the last 0.3 m/s: −v/τ
+    EXPECT_NEAR(vdot(0.0, 2.0), 2.0, 1e-9) << model.members()[0]->name;  // pulling away
+    EXPECT_GT(vdot(-0.05, -2.0), 0.0) << model.members()[0]->name;  // a trial state below 0 returns to it
+  }
+}
+
 TEST(TableI, DynamicBicycleRowsAreLinearTyreModel) {
   const Config cfg;
   Stage s(make_dbm(cfg));
