@@ -35,7 +35,8 @@ template <class T>
 T speed_rate(const T& v, const T& accel) {
   const T brake_limit = -v / kStandstillTime;
   const T z = (accel - brake_limit) / kBrakeWidth;
-  if (value(z) > 40.0) return accel;  // softplus(z) = z to the last bit: skip the rounding
+  // softplus(z) = z there, but brake_limit + w·z would round away from accel: return it as is.
+  if (value(z) > kSoftplusLinearFrom) return accel;
   return brake_limit + kBrakeWidth * softplus(z);
 }
 

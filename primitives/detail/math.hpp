@@ -32,6 +32,9 @@ T logistic(const T& z) {
   return 0.5 * (1.0 + tanh(0.5 * z));
 }
 
+/// Above this, softplus(z) = z to the last bit (see softplus).
+inline constexpr double kSoftplusLinearFrom = 40.0;
+
 /// softplus(z) = log(1 + e^z), evaluated without overflow on either side.
 /// For z > 40, e^{−z} < 4.3e-18 is below half an ulp of 1, so log(1 + e^{−z}) is exactly 0 in
 /// double and its derivative e^{−z}/(1 + e^{−z}) vanishes against 1: softplus(z) = z, value and
@@ -39,7 +42,7 @@ T logistic(const T& z) {
 /// stage of every drive on a straight or gently curved road).
 template <class T>
 T softplus(const T& z) {
-  if (value(z) > 40.0) return z;
+  if (value(z) > kSoftplusLinearFrom) return z;
   if (value(z) > 0.0) return z + log(1.0 + exp(-z));
   return log(1.0 + exp(z));
 }

@@ -581,6 +581,7 @@ TEST(TableI, KinematicBicycleRowsAreTheTextbookModel) {
 TEST(TableI, BothModelsBrakeToAStandstillButDoNotReverse) {
   const Config cfg;
   for (const ocp::Primitive& model : {make_kbm(cfg), make_dbm(cfg)}) {
+    SCOPED_TRACE(model.members()[0]->name);
     Stage s(model);
     testing::set_driving_state(s);
     const auto vdot = [&](double v, double a) {
@@ -588,12 +589,12 @@ TEST(TableI, BothModelsBrakeToAStandstillButDoNotReverse) {
       s.ego(ego::kA) = a;
       return s.f()[ego::kV];
     };
-    EXPECT_EQ(vdot(10.0, -8.0), -8.0) << model.members()[0]->name;  // driving: exactly a
-    EXPECT_EQ(vdot(1.5, -3.0), -3.0) << model.members()[0]->name;
-    EXPECT_NEAR(vdot(0.0, -1.5), 0.0, 1e-9) << model.members()[0]->name;  // standing on the brake
-    EXPECT_NEAR(vdot(0.3, -8.0), -3.0, 1e-6) << model.members()[0]->name;  // the last 0.3 m/s: −v/τ
-    EXPECT_NEAR(vdot(0.0, 2.0), 2.0, 1e-9) << model.members()[0]->name;  // pulling away
-    EXPECT_GT(vdot(-0.05, -2.0), 0.0) << model.members()[0]->name;  // a trial state below 0 returns to it
+    EXPECT_EQ(vdot(10.0, -8.0), -8.0);  // driving: exactly a
+    EXPECT_EQ(vdot(1.5, -3.0), -3.0);
+    EXPECT_NEAR(vdot(0.0, -1.5), 0.0, 1e-9);  // standing on the brake
+    EXPECT_NEAR(vdot(0.3, -8.0), -3.0, 1e-6);  // the last 0.3 m/s: −v/τ
+    EXPECT_NEAR(vdot(0.0, 2.0), 2.0, 1e-9);  // pulling away
+    EXPECT_GT(vdot(-0.05, -2.0), 0.0);  // a trial state below 0 returns to it
   }
 }
 

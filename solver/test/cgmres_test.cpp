@@ -50,7 +50,7 @@ TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {
 }
 
 /// Running Newton steps solved to η = 0.1 (Settings::newton_forcing) stop GMRES early and still
-/// cut the residual by about η per step; initialize() keeps solving its steps tightly.
+/// cut the residual (at least halved in one step, by 1e3 in eight); initialize() still converges.
 TEST(CGMRES, InexactNewtonStepsStopEarlyAndStillConverge) {
   const verify::VerifyProblem vp = verify::bicycle_problem();
   const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
