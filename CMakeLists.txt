@@ -27,6 +27,8 @@ if(MPCB_NATIVE)
   check_cxx_compiler_flag(-march=native MPCB_HAVE_MARCH_NATIVE)
   if(MPCB_HAVE_MARCH_NATIVE)
     add_compile_options(-march=native)
+    # Dual2 values are hundreds of bytes: copy them with vector moves, not calls to memcpy.
+    add_compile_options(-minline-all-stringops)
   endif()
 endif()
 if(MPCB_SANITIZE)

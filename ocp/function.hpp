@@ -6,12 +6,15 @@
 /// problem reads their outputs. A Function never knows where its arguments live in the state:
 /// the composed problem gathers them by index.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 
 #include "ocp/dual.hpp"
+#include "ocp/dual2.hpp"
 
 namespace mpcb::ocp {
 
@@ -35,6 +38,13 @@ class Function {
   virtual void jacobian_batch(int n, const double* a, const double* p, int num_seeds,
                               const int* seeds, double* y, double* jac) const;
 
+  /// jacobian_batch() and the second derivatives in the same S directions: hess is n × M × T,
+  /// T = S(S+1)/2, per output the upper triangle of ∂²y/∂a_s∂a_t (s ≤ t, seed order) packed row
+  /// by row. AutoDiffFunction computes them exactly; this default, for Functions written by hand,
+  /// differentiates jacobian() by central differences.
+  virtual void hessian_batch(int n, const double* a, const double* p, int num_seeds,
+                             const int* seeds, double* y, double* jac, double* hess) const;
+
   /// Largest K × M of the default jacobian_batch's scratch (ocp::Problem checks its terms).
   static constexpr int kMaxJacobianSize = 32 * 32;
 };
@@ -49,6 +59,37 @@ inline void Function::jacobian_batch(int n, const double* a, const double* p, in
     for (int r = 0; r < M; ++r) {
       for (int s = 0; s < num_seeds; ++s) {
         out[r * num_seeds + s] = full[static_cast<std::size_t>(r * K + seeds[s])];
+      }
+    }
+  }
+}
+
+inline void Function::hessian_batch(int n, const double* a, const double* p, int num_seeds,
+                                    const int* seeds, double* y, double* jac, double* hess) const {
+  const int K = num_args(), M = num_outputs(), S = num_seeds, T = triangle_size(S);
+  jacobian_batch(n, a, p, num_seeds, seeds, y, jac);
+  std::array<double, kMaxJacobianSize> plus, minus;
+  std::array<double, 32> ap, scratch;
+  for (int k = 0; k < n; ++k) {
+    double* hk = hess + k * M * T;
+    std::fill(hk, hk + M * T, 0.0);
+    for (int s = 0; s < S; ++s) {
+      const int i = seeds[s];
+      std::copy(a + k * K, a + (k + 1) * K, ap.begin());
+      const double step = 1e-5 * std::max(1.0, std::abs(ap[static_cast<std::size_t>(i)]));
+      ap[static_cast<std::size_t>(i)] += step;
+      jacobian(ap.data(), p, scratch.data(), plus.data());
+      ap[static_cast<std::size_t>(i)] -= 2.0 * step;
+      jacobian(ap.data(), p, scratch.data(), minus.data());
+      // Column t of the difference is ∂²y/∂a_s∂a_t; each off-diagonal entry averages both orders.
+      for (int r = 0; r < M; ++r) {
+        for (int t = 0; t < S; ++t) {
+          const int c = r * K + seeds[t];
+          const double d = (plus[static_cast<std::size_t>(c)] - minus[static_cast<std::size_t>(c)]) / (2.0 * step);
+          const int lo = std::min(s, t), hi = std::max(s, t);
+          const int idx = lo * S - lo * (lo - 1) / 2 + (hi - lo);
+          hk[r * T + idx] += s == t ? d : 0.5 * d;
+        }
       }
     }
   }
@@ -92,6 +133,19 @@ class AutoDiffFunction final : public Function {
     }
   }
 
+  void hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
+                     double* y, double* jac, double* hess) const override {
+    if constexpr (K <= kMaxSeededArgs) {
+      if (num_seeds == K) {
+        second_order<K>(n, a, p, seeds, y, jac, hess);
+      } else {
+        hessian_table(std::make_integer_sequence<int, K>{})[num_seeds](this, n, a, p, seeds, y, jac, hess);
+      }
+    } else {
+      Function::hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
+    }
+  }
+
  private:
   /// Terms with more arguments get no reduced-direction variants (compile time and code size:
   /// the functor is instantiated once per direction count).
@@ -125,6 +179,40 @@ class AutoDiffFunction final : public Function {
         [](const AutoDiffFunction* self, int n, const double* a, const double* p, const int* seeds,
            double* y, double* jac) {
           if constexpr (I > 0) self->template seeded<I>(n, a, p, seeds, y, jac);
+        }...};
+    return table;
+  }
+
+  /// The batch loop with Dual2<S>: values, gradients and packed Hessians in the seeded directions.
+  template <int S>
+  [[gnu::flatten]] void second_order(int n, const double* a, const double* p, const int* seeds,
+                                     double* y, double* jac, double* hess) const {
+    constexpr int T = triangle_size(S);
+    for (int k = 0; k < n; ++k) {
+      const double* ak = a + k * K;
+      Dual2<S> ad[K];
+      for (int i = 0; i < K; ++i) ad[i] = Dual2<S>(ak[i]);
+      for (int s = 0; s < S; ++s) ad[seeds[s]].g(s) = 1.0;
+      Dual2<S> out[M];
+      f_(static_cast<const Dual2<S>*>(ad), p, static_cast<Dual2<S>*>(out));
+      double* yk = y + k * M;
+      double* jk = jac + k * M * S;
+      double* hk = hess + k * M * T;
+      for (int r = 0; r < M; ++r) {
+        yk[r] = out[r].v();
+        for (int c = 0; c < S; ++c) jk[r * S + c] = out[r].g(c);
+        for (int c = 0; c < T; ++c) hk[r * T + c] = out[r].h(c);
+      }
+    }
+  }
+  using SecondOrder = void (*)(const AutoDiffFunction*, int, const double*, const double*,
+                               const int*, double*, double*, double*);
+  template <int... I>
+  static const std::array<SecondOrder, K>& hessian_table(std::integer_sequence<int, I...>) {
+    static constexpr std::array<SecondOrder, K> table = {
+        [](const AutoDiffFunction* self, int n, const double* a, const double* p, const int* seeds,
+           double* y, double* jac, double* hess) {
+          if constexpr (I > 0) self->template second_order<I>(n, a, p, seeds, y, jac, hess);
         }...};
     return table;
   }

@@ -133,6 +133,12 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
   }
   for (std::size_t b = 0; b < blocks_.size(); ++b) dynamics_[b].controlled = blocks_[b].controlled;
   resolve_seeds(controlled_var);
+  controlled_position_.assign(static_cast<std::size_t>(nz()), -1);
+  int position = 0;
+  for (int i = 0; i < nz(); ++i) {
+    if (controlled_var[static_cast<std::size_t>(i)] != 0) controlled_position_[static_cast<std::size_t>(i)] = position++;
+  }
+  nxc_ = position - nu_;
 
   auto row_owner = [](const std::vector<Resolved>& terms, int rows) {
     std::vector<int> owner(static_cast<std::size_t>(rows));
@@ -151,7 +157,7 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
 void Problem::resolve_seeds(const std::vector<char>& controlled_var) {
   seed_position_.clear();
   seed_index_.clear();
-  for (auto* terms : {&stage_costs_, &inequalities_, &equalities_}) {
+  for (auto* terms : {&stage_costs_, &inequalities_, &equalities_, &dynamics_, &terminal_costs_}) {
     for (Resolved& r : *terms) {
       r.seed_begin = static_cast<int>(seed_position_.size());
       const int* idx = args_of(r);
@@ -467,6 +473,117 @@ void Problem::equality_vjp(const double* z, const double* nu, double* grad) cons
 void Problem::equality_jacobian(const double* z, double* jac) const {
   dense_jacobian(equalities_, nh_, nz(), parameters_.data(), arg_index_.data(),
                  [&](const Resolved& r, double* a) { gather(r, z, a); }, jac);
+}
+
+namespace {
+/// Q += Σ_r w_r H_r (+ Σ_r c_r ∇y_r ∇y_rᵀ) of one term, scattered from its S directions to the
+/// controlled positions pos. S_: S at compile time (0: any); the sums stay in registers.
+template <int S_>
+void accumulate_term_hessian(int M, int S_any, const int* pos, const double* w, const double* c,
+                             const double* jac, const double* hess, int nc, double* Q) {
+  const int S = S_ > 0 ? S_ : S_any, T = S * (S + 1) / 2;
+  constexpr int kMaxT = S_ > 0 ? S_ * (S_ + 1) / 2 : Problem::kMaxTermArgs * (Problem::kMaxTermArgs + 1) / 2;
+  double sum[kMaxT];
+  for (int t = 0; t < T; ++t) sum[t] = 0.0;
+  for (int r = 0; r < M; ++r) {
+    const double wr = w[r];
+    const double* hr = hess + r * T;
+    for (int t = 0; t < T; ++t) sum[t] += wr * hr[t];
+  }
+  if (c != nullptr) {
+    for (int r = 0; r < M; ++r) {
+      const double* jr = jac + r * S;
+      double* st = sum;
+      for (int s = 0; s < S; ++s) {
+        const double cs = c[r] * jr[s];
+        for (int u = s; u < S; ++u) st[u - s] += cs * jr[u];
+        st += S - s;
+      }
+    }
+  }
+  int t = 0;
+  for (int s = 0; s < S; ++s) {
+    Q[pos[s] * nc + pos[s]] += sum[t++];
+    for (int u = s + 1; u < S; ++u, ++t) {
+      Q[pos[s] * nc + pos[u]] += sum[t];
+      Q[pos[u] * nc + pos[s]] += sum[t];
+    }
+  }
+}
+}  // namespace
+
+void Problem::add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
+                               const double* jac, const double* hess, double* Q) const {
+  int pos[kMaxTermArgs];
+  for (int s = 0; s < S; ++s) pos[s] = controlled_position_[static_cast<std::size_t>(zidx[s])];
+  const int nc = nzc();
+  switch (S) {
+    case 1: return accumulate_term_hessian<1>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 2: return accumulate_term_hessian<2>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 3: return accumulate_term_hessian<3>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 4: return accumulate_term_hessian<4>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 8: return accumulate_term_hessian<8>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 10: return accumulate_term_hessian<10>(M, S, pos, w, c, jac, hess, nc, Q);
+    default: return accumulate_term_hessian<0>(M, S, pos, w, c, jac, hess, nc, Q);
+  }
+}
+
+void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
+                                double* Q, int q_stride) const {
+  for (const Resolved& r : dynamics_) {
+    if (!r.controlled) continue;
+    batch_term_second_order(r, n, Z, z_stride, [&](int k, const double*, const double* jac,
+                                                   const double* hess, int S, const int* zidx) {
+      if (S == 0) return;
+      const double* w = W + static_cast<std::ptrdiff_t>(k) * w_stride + r.out_offset;
+      add_term_hessian(r.num_outputs, S, zidx, w, nullptr, jac, hess,
+                       Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+    });
+  }
+}
+
+void Problem::dynamics_packed_dense(const double* packed, double* A) const {
+  const int nc = nzc();
+  std::fill(A, A + static_cast<std::ptrdiff_t>(nxc_) * nc, 0.0);
+  for (const Resolved& r : dynamics_) {
+    if (!r.controlled) continue;
+    const int* idx = args_of(r);
+    for (int i = 0; i < r.num_outputs; ++i) {
+      const int row = controlled_position_[static_cast<std::size_t>(r.out_offset + i)];
+      for (int c = 0; c < r.num_args; ++c) {
+        const int col = controlled_position_[static_cast<std::size_t>(idx[c])];
+        if (col >= 0) A[row * nc + col] += packed[i * r.num_args + c];
+      }
+    }
+    packed += r.num_outputs * r.num_args;
+  }
+}
+
+void Problem::terminal_cost_hessian(const double* x, double* Q) const {
+  static constexpr double kOne[1] = {1.0};
+  for (const Resolved& r : terminal_costs_) {
+    batch_term_second_order(r, 1, x, 0, [&](int, const double*, const double* jac,
+                                            const double* hess, int S, const int* zidx) {
+      if (S > 0) add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q);
+    });
+  }
+}
+
+void Problem::equality_hessian(const double* z, const double* nu, double* Q, double* jac_c) const {
+  const int nc = nzc();
+  std::fill(jac_c, jac_c + static_cast<std::ptrdiff_t>(nh_) * nc, 0.0);
+  for (const Resolved& r : equalities_) {
+    batch_term_second_order(r, 1, z, 0, [&](int, const double*, const double* jac,
+                                            const double* hess, int S, const int* zidx) {
+      if (S == 0) return;
+      add_term_hessian(r.num_outputs, S, zidx, nu + r.out_offset, nullptr, jac, hess, Q);
+      for (int i = 0; i < r.num_outputs; ++i) {
+        for (int s = 0; s < S; ++s) {
+          jac_c[(r.out_offset + i) * nc + controlled_position_[static_cast<std::size_t>(zidx[s])]] += jac[i * S + s];
+        }
+      }
+    });
+  }
 }
 
 std::span<const int> Problem::dynamics_row_args(int row) const {

@@ -106,6 +106,14 @@ class Problem {
   int parameter_index(const std::string& qualified_name) const;
   void set_parameter(int index, double value) { parameters_[static_cast<std::size_t>(index)] = value; }
 
+  /// The controlled variables (states of controlled blocks, then the inputs, in z order): their
+  /// number nzc, the number of controlled states nxc, and the position of each z index among them
+  /// (−1 for the states of uncontrolled blocks). Second-order evaluations work in these
+  /// coordinates: nzc × nzc matrices, row-major.
+  int nzc() const { return nxc_ + nu_; }
+  int nxc() const { return nxc_; }
+  std::span<const int> controlled_positions() const { return controlled_position_; }
+
   // --- stage evaluation -------------------------------------------------------------------
   /// f(x, u) for the chosen blocks (other entries of f are left untouched).
   void dynamics(const double* z, double* f, Blocks which = Blocks::kAll) const;
@@ -155,6 +163,26 @@ class Problem {
   double stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
                          int g_stride, Directions directions = Directions::kAll) const;
 
+  /// stage_gradients() and, in the controlled coordinates, the Hessians of the same sums:
+  ///   Q_k += ∇²ℓ(z_k) + Σ_i [ψ''(g_i) ∇g_i ∇g_iᵀ + ψ'(g_i) ∇²g_i],   Q_k = Q + k·q_stride (nzc × nzc).
+  /// G_k and the returned sum are those of stage_gradients(…, Directions::kControlled) (to
+  /// rounding: the second-order arithmetic orders some operations differently). Penalty: `void operator()(double g, int row, double& psi, double& slope,
+  /// double& curvature) const`.
+  template <class Penalty>
+  double stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
+                        int g_stride, double* Q, int q_stride) const;
+  /// Q_k += Σ_r w_k[r] ∇²f_r(z_k) over the controlled blocks' dynamics, in the controlled
+  /// coordinates; w_k = W + k·w_stride has nx entries (a solver passes the costate λ_{k+1}).
+  void dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
+                         double* Q, int q_stride) const;
+  /// A (nxc × nzc, controlled coordinates) = ∂f/∂z of the controlled blocks, from a `packed`
+  /// linearisation made with Blocks::kControlled (arguments of uncontrolled blocks dropped).
+  void dynamics_packed_dense(const double* packed, double* A) const;
+  /// Q (nzc × nzc) += ∇²φ(x) in the controlled coordinates; x has nx entries.
+  void terminal_cost_hessian(const double* x, double* Q) const;
+  /// Q (nzc × nzc) += Σ_r ν_r ∇²h_r(z), and jac (nh × nzc) = ∂h/∂z in the controlled coordinates.
+  void equality_hessian(const double* z, const double* nu, double* Q, double* jac) const;
+
   void equalities(const double* z, double* h) const;
   void equality_vjp(const double* z, const double* nu, double* grad) const;
   void equality_jacobian(const double* z, double* jac) const;  ///< nh × nz
@@ -187,6 +215,15 @@ class Problem {
   template <class Visit>
   void batch_term(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
                   Visit&& visit) const;
+  /// As batch_term with Directions::kControlled, through hessian_batch: visit(k, y_k, jac_k
+  /// (M × S), hess_k (M × S(S+1)/2), S, z indices of the S directions).
+  template <class Visit>
+  void batch_term_second_order(const Resolved& r, int n, const double* Z, int z_stride,
+                               Visit&& visit) const;
+  /// Q += Σ_r w[r] H_r (+ Σ_r c[r] jac_r jac_rᵀ when c is given) for one term's M outputs in its
+  /// S directions (z indices zidx), scattered to the controlled coordinates.
+  void add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
+                        const double* jac, const double* hess, double* Q) const;
   /// Fills seed_begin/num_seeds of stage-cost and inequality terms (after the controlled blocks
   /// are known).
   void resolve_seeds(const std::vector<char>& controlled_var);
@@ -207,6 +244,8 @@ class Problem {
   std::vector<double> parameters_;
   std::vector<int> arg_index_;
   std::vector<int> seed_position_, seed_index_;
+  std::vector<int> controlled_position_;
+  int nxc_ = 0;
   std::vector<Resolved> dynamics_, stage_costs_, terminal_costs_, inequalities_, equalities_;
   std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
 };
@@ -283,6 +322,71 @@ void Problem::batch_term(const Resolved& r, int n, const double* Z, int z_stride
     r.function->jacobian_batch(m, a, p, S, positions, y, jac);
     for (int k = 0; k < m; ++k) visit(k0 + k, y + k * M, jac + k * M * S, S, zidx);
   }
+}
+
+template <class Visit>
+void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z, int z_stride,
+                                      Visit&& visit) const {
+  // Scratch as batch_term's, and the packed Hessians (up to 32 outputs × 528 entries: one stage
+  // of the widest term).
+  constexpr int kChunk = 32, kJacobian = 4096, kHessian = kMaxTermOutputs * (kMaxTermArgs * (kMaxTermArgs + 1) / 2);
+  double a[kChunk * kMaxTermArgs], y[kChunk * kMaxTermOutputs], jac[kJacobian], hess[kHessian];
+  const int K = r.num_args, M = r.num_outputs, S = r.num_seeds, T = S * (S + 1) / 2;
+  const int* positions = seed_position_.data() + r.seed_begin;
+  const int* zidx = seed_index_.data() + r.seed_begin;
+  const int* idx = args_of(r);
+  const double* p = parameters_.data() + r.param_offset;
+  const int chunk = std::max(1, std::min({kChunk, kJacobian / std::max(1, M * S), kHessian / std::max(1, M * T)}));
+  for (int k0 = 0; k0 < n; k0 += chunk) {
+    const int m = std::min(chunk, n - k0);
+    for (int k = 0; k < m; ++k) {
+      const double* z = Z + static_cast<std::ptrdiff_t>(k0 + k) * z_stride;
+      for (int i = 0; i < K; ++i) a[k * K + i] = z[idx[i]];
+    }
+    if (S == 0) {
+      for (int k = 0; k < m; ++k) r.function->value(a + k * K, p, y + k * M);
+      for (int k = 0; k < m; ++k) {
+        visit(k0 + k, y + k * M, static_cast<const double*>(nullptr), static_cast<const double*>(nullptr), 0, zidx);
+      }
+      continue;
+    }
+    r.function->hessian_batch(m, a, p, S, positions, y, jac, hess);
+    for (int k = 0; k < m; ++k) visit(k0 + k, y + k * M, jac + k * M * S, hess + k * M * T, S, zidx);
+  }
+}
+
+template <class Penalty>
+double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty,
+                               double* G, int g_stride, double* Q, int q_stride) const {
+  double total = 0.0;
+  static constexpr double kOne[1] = {1.0};
+  for (const Resolved& r : stage_costs_) {
+    batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
+                                                   const double* hess, int S, const int* zidx) {
+      total += y[0];
+      if (S == 0) return;
+      double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+      for (int c = 0; c < S; ++c) g[zidx[c]] += jac[c];
+      add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+    });
+  }
+  for (const Resolved& r : inequalities_) {
+    batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
+                                                   const double* hess, int S, const int* zidx) {
+      double slopes[kMaxTermOutputs], curvatures[kMaxTermOutputs];
+      for (int i = 0; i < r.num_outputs; ++i) {
+        double psi = 0.0;
+        penalty(y[i], r.out_offset + i, psi, slopes[i], curvatures[i]);
+        total += psi;
+      }
+      if (S == 0) return;
+      double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+      for (int c = 0; c < S; ++c) g[zidx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, S);
+      add_term_hessian(r.num_outputs, S, zidx, slopes, curvatures, jac, hess,
+                       Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+    });
+  }
+  return total;
 }
 
 template <class Penalty>

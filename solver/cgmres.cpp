@@ -81,6 +81,8 @@ void CGMRES::adopt(const ocp::Problem& p) {
   nw_ = nu_ + nh_;
   n_ = steps_ * nw_;
   packed_ = p.dynamics_packed_size(ocp::Blocks::kControlled);
+  nxc_ = p.nxc();
+  nzc_ = p.nzc();
 
   controlled_.clear();
   uncontrolled_.clear();
@@ -100,6 +102,14 @@ void CGMRES::adopt(const ocp::Problem& p) {
   size_to(grad_, N * static_cast<std::size_t>(nz_));
   for (auto* v : {&fbuf_, &lambda_, &tmp_, &x1_}) size_to(*v, static_cast<std::size_t>(nz_));
   size_to(gbuf_, static_cast<std::size_t>(p.ng()));
+  const auto nzc = static_cast<std::size_t>(nzc_), nxc = static_cast<std::size_t>(nxc_);
+  size_to(a_, N * nxc * nzc);
+  size_to(q_, N * nzc * nzc);
+  size_to(hz_, N * static_cast<std::size_t>(nh_) * nzc);
+  size_to(q_terminal_, nzc * nzc);
+  size_to(costate_, N * static_cast<std::size_t>(nx_));
+  size_to(dz_, N * nzc);
+  for (auto* v : {&dx_, &dlambda_, &dq_}) size_to(*v, nzc);
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
 
   members_next_.clear();
@@ -173,7 +183,7 @@ void CGMRES::prepare_slot(int slot, const double* x0, double dtau) {
   }
 }
 
-void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
+void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool linearize) {
   const ocp::Problem& p = *problem_;
   double* Z = z_[slot].data();
   double* f = fbuf_.data();
@@ -191,16 +201,28 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
   // directions of inputs and controlled states only (no costate for the others); then the input
   // bounds and νᵀh stage by stage.
   std::fill(grad_.begin(), grad_.begin() + static_cast<std::ptrdiff_t>(steps_) * nz_, 0.0);
-  p.stage_gradients(steps_, Z, nz_, barrier_.slope_only(), grad_.data(), nz_,
-                    ocp::Directions::kControlled);
+  const auto qsize = static_cast<std::ptrdiff_t>(nzc_) * nzc_;
+  if (linearize) {
+    std::fill(q_.begin(), q_.begin() + steps_ * qsize, 0.0);
+    p.stage_hessians(steps_, Z, nz_, barrier_.slope_curvature(), grad_.data(), nz_, q_.data(),
+                     static_cast<int>(qsize));
+  } else {
+    p.stage_gradients(steps_, Z, nz_, barrier_.slope_only(), grad_.data(), nz_,
+                      ocp::Directions::kControlled);
+  }
   for (int k = 0; k < steps_; ++k) {
     const double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
     double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
     add_input_bound_slopes(z + nx_, g + nx_);
+    if (linearize) add_input_bound_curvatures(z + nx_, q_.data() + k * qsize);
     if (nh_ > 0) {
       const double* w = U + static_cast<std::ptrdiff_t>(k) * nw_;
       p.equality_vjp(z, w + nu_, g);
       p.equalities(z, F + static_cast<std::ptrdiff_t>(k) * nw_ + nu_);
+      if (linearize) {
+        p.equality_hessian(z, w + nu_, q_.data() + k * qsize,
+                           hz_.data() + static_cast<std::ptrdiff_t>(k) * nh_ * nzc_);
+      }
     }
   }
   // Backward sweep: λ_N = φ_x(x_N); H_z = ∇(ℓ + Σψ + νᵀh) + f_zᵀ λ_{k+1}; λ_k = λ_{k+1} + H_x Δτ.
@@ -209,12 +231,120 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F) {
   std::fill(lambda, lambda + nx_, 0.0);
   p.terminal_cost_gradient(Z + static_cast<std::ptrdiff_t>(steps_) * nz_, lambda);
   for (int k = steps_ - 1; k >= 0; --k) {
+    if (linearize) std::copy(lambda, lambda + nx_, costate_.data() + static_cast<std::ptrdiff_t>(k) * nx_);
     const double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
     std::copy(g, g + nz_, hz);
     p.dynamics_packed_vjp(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, lambda, hz,
                           ocp::Blocks::kControlled);
     std::copy(hz + nx_, hz + nz_, F + static_cast<std::ptrdiff_t>(k) * nw_);
     for (int i : controlled_) lambda[i] += dtau * hz[i];
+  }
+  if (!linearize) return;
+  // The second-order part: λ_{k+1}ᵀ∇²f, the dense A_k and ∇²φ.
+  p.dynamics_hessians(steps_, Z, nz_, costate_.data(), nx_, q_.data(), static_cast<int>(qsize));
+  const auto asize = static_cast<std::ptrdiff_t>(nxc_) * nzc_;
+  for (int k = 0; k < steps_; ++k) {
+    p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, a_.data() + k * asize);
+  }
+  std::fill(q_terminal_.begin(), q_terminal_.begin() + qsize, 0.0);
+  p.terminal_cost_hessian(Z + static_cast<std::ptrdiff_t>(steps_) * nz_, q_terminal_.data());
+  linearized_dtau_ = dtau;
+}
+
+namespace {
+
+/// The stored linearisation that a Jacobian product reads (controlled coordinates).
+struct Linearization {
+  int steps, nxc, nzc, nu, nh, nw;
+  double dtau;
+  const double *a, *q, *hz, *q_terminal;
+  double *dz, *dx, *dl, *dq;
+};
+
+/// out = F_U v. W: nzc when known at compile time (δx, δλ and δH_z then live in registers and the
+/// loops unroll), 0 for any width.
+template <int W>
+void jacobian_product_kernel(const Linearization& L, const double* __restrict v, double* __restrict out) {
+  constexpr int kLocal = W > 0 ? W : 1;
+  const int nzc = W > 0 ? W : L.nzc, nxc = L.nxc, nu = L.nu, nh = L.nh, nw = L.nw;
+  const double dtau = L.dtau;
+  const auto asize = static_cast<std::ptrdiff_t>(nxc) * nzc, qsize = static_cast<std::ptrdiff_t>(nzc) * nzc;
+  double dx_local[kLocal], dl_local[kLocal], q_local[kLocal];
+  double* __restrict dx = W > 0 ? dx_local : L.dx;
+  double* __restrict dl = W > 0 ? dl_local : L.dl;
+  double* __restrict q = W > 0 ? q_local : L.dq;
+  for (int i = 0; i < nzc; ++i) dx[i] = 0.0;
+  // Forward: δz_k = [δx_k; δu_k], δx_{k+1} = δx_k + Δτ A_k δz_k (δx_0 = 0: x(t) is given).
+  for (int k = 0; k < L.steps; ++k) {
+    double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nzc;
+    const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
+    for (int i = 0; i < nxc; ++i) dz[i] = dx[i];
+    for (int i = 0; i < nu; ++i) dz[nxc + i] = vk[i];
+    const double* __restrict A = L.a + k * asize;
+    for (int i = 0; i < nxc; ++i) {
+      const double* row = A + static_cast<std::ptrdiff_t>(i) * nzc;
+      double s = 0.0;
+      for (int j = 0; j < nzc; ++j) s += row[j] * dz[j];
+      dx[i] += dtau * s;
+    }
+  }
+  // Backward: δλ_N = ∇²φ δx_N; δH_z = Q_k δz_k + A_kᵀ δλ_{k+1} + (∂h/∂z)ᵀ δν_k,
+  // δF_k = [δH_u; ∂h/∂z δz_k], δλ_k = δλ_{k+1} + Δτ δH_x.
+  for (int i = 0; i < nxc; ++i) {
+    const double* row = L.q_terminal + static_cast<std::ptrdiff_t>(i) * nzc;
+    double s = 0.0;
+    for (int j = 0; j < nxc; ++j) s += row[j] * dx[j];
+    dl[i] = s;
+  }
+  for (int k = L.steps - 1; k >= 0; --k) {
+    const double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nzc;
+    const double* __restrict Q = L.q + k * qsize;
+    const double* __restrict A = L.a + k * asize;
+    // Q is symmetric: accumulate it by columns, like Aᵀ, so both are axpys over whole rows.
+    for (int j = 0; j < nzc; ++j) q[j] = 0.0;
+    for (int i = 0; i < nzc; ++i) {
+      const double di = dz[i];
+      const double* row = Q + static_cast<std::ptrdiff_t>(i) * nzc;
+      for (int j = 0; j < nzc; ++j) q[j] += row[j] * di;
+    }
+    for (int i = 0; i < nxc; ++i) {
+      const double li = dl[i];
+      const double* row = A + static_cast<std::ptrdiff_t>(i) * nzc;
+      for (int j = 0; j < nzc; ++j) q[j] += row[j] * li;
+    }
+    double* o = out + static_cast<std::ptrdiff_t>(k) * nw;
+    if (nh > 0) {
+      const double* Hz = L.hz + static_cast<std::ptrdiff_t>(k) * nh * nzc;
+      const double* dnu = v + static_cast<std::ptrdiff_t>(k) * nw + nu;
+      for (int r = 0; r < nh; ++r) {
+        const double* row = Hz + static_cast<std::ptrdiff_t>(r) * nzc;
+        double s = 0.0;
+        for (int j = 0; j < nzc; ++j) {
+          s += row[j] * dz[j];
+          q[j] += row[j] * dnu[r];
+        }
+        o[nu + r] = s;
+      }
+    }
+    for (int i = 0; i < nu; ++i) o[i] = q[nxc + i];
+    for (int i = 0; i < nxc; ++i) dl[i] += dtau * q[i];
+  }
+}
+
+}  // namespace
+
+void CGMRES::jacobian_product(const double* v, double* out) {
+  const Linearization L{steps_, nxc_, nzc_, nu_, nh_, nw_, linearized_dtau_,
+                        a_.data(), q_.data(), hz_.data(), q_terminal_.data(),
+                        dz_.data(), dx_.data(), dlambda_.data(), dq_.data()};
+  switch (nzc_) {
+    case 4: return jacobian_product_kernel<4>(L, v, out);
+    case 6: return jacobian_product_kernel<6>(L, v, out);
+    case 8: return jacobian_product_kernel<8>(L, v, out);
+    case 10: return jacobian_product_kernel<10>(L, v, out);
+    case 12: return jacobian_product_kernel<12>(L, v, out);
+    case 16: return jacobian_product_kernel<16>(L, v, out);
+    default: return jacobian_product_kernel<0>(L, v, out);
   }
 }
 
@@ -223,6 +353,15 @@ void CGMRES::add_input_bound_slopes(const double* u, double* grad_u) const {
     const double c = input_scale_[i];
     if (c == 0.0) continue;
     grad_u[i] += c * (barrier_.slope(c * u[i] - 1.0) - barrier_.slope(-c * u[i] - 1.0));
+  }
+}
+
+void CGMRES::add_input_bound_curvatures(const double* u, double* Q) const {
+  for (std::size_t i = 0; i < input_scale_.size(); ++i) {
+    const double c = input_scale_[i];
+    if (c == 0.0) continue;
+    const auto d = static_cast<std::ptrdiff_t>(nxc_) + static_cast<std::ptrdiff_t>(i);
+    Q[d * nzc_ + d] += c * c * (barrier_.curvature(c * u[i] - 1.0) + barrier_.curvature(-c * u[i] - 1.0));
   }
 }
 
@@ -247,6 +386,24 @@ double CGMRES::residual_norm(double t, std::span<const double> x0) {
   prepare_slot(0, x0.data(), dtau);
   residual(u_.data(), 0, dtau, f0_.data());
   return norm(f0_.data(), n_);
+}
+
+void CGMRES::linearize(double t, std::span<const double> x0, std::span<double> F) {
+  if (static_cast<int>(x0.size()) != nx_ || static_cast<int>(F.size()) != n_) {
+    throw std::invalid_argument("[mpcb::solver::CGMRES::linearize] x0 needs " + std::to_string(nx_) +
+                                " entries and F " + std::to_string(n_));
+  }
+  const double dtau = stage_dt(t);
+  prepare_slot(0, x0.data(), dtau);
+  residual(u_.data(), 0, dtau, F.data(), true);
+}
+
+void CGMRES::jacobian_product(std::span<const double> v, std::span<double> out) {
+  if (static_cast<int>(v.size()) != n_ || static_cast<int>(out.size()) != n_) {
+    throw std::invalid_argument("[mpcb::solver::CGMRES::jacobian_product] v and out need " +
+                                std::to_string(n_) + " entries");
+  }
+  jacobian_product(v.data(), out.data());
 }
 
 void CGMRES::inputs(std::span<double> out) const {
@@ -280,7 +437,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
   const double h = settings_.difference_step;
   const double dtau = stage_dt(t);
   prepare_slot(0, x0.data(), dtau);
-  residual(u_.data(), 0, dtau, f0_.data());
+  residual(u_.data(), 0, dtau, f0_.data(), true);
   double fnorm = norm(f0_.data(), n_);
   // Without equalities F = ∇J / Δτ: the cost J is the merit function, and a regularisation
   // (F_U + μ I) d = −F makes d a descent direction where F_U is indefinite (Levenberg–
@@ -289,9 +446,8 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
   double mu = 0.0;
   double merit = cost_merit ? cost(u_.data(), 0, dtau) : fnorm;
   auto apply = [&](const double* v, double* av) {
-    for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * v[i];
-    residual(u_trial_.data(), 0, dtau, av);
-    for (int i = 0; i < n_; ++i) av[i] = (av[i] - f0_[i]) / h + mu * v[i];
+    jacobian_product(v, av);
+    for (int i = 0; i < n_; ++i) av[i] += mu * v[i];
   };
   for (int it = 0; it < iterations && std::isfinite(fnorm) && fnorm > settings_.newton_tolerance;
        ++it) {
@@ -335,7 +491,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
     if (alpha == 1.0) mu = mu < 1e-6 ? 0.0 : 0.1 * mu;
     for (int i = 0; i < n_; ++i) u_[i] += alpha * d_[i];
     merit = trial_merit;
-    residual(u_.data(), 0, dtau, f0_.data());
+    residual(u_.data(), 0, dtau, f0_.data(), true);
     fnorm = norm(f0_.data(), n_);
     if (!cost_merit) merit = fnorm;
   }
@@ -443,7 +599,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   prepare_slot(0, x0.data(), dtau);
   prepare_slot(1, x1_.data(), dtau1);
 
-  residual(u_.data(), 0, dtau, f0_.data());
+  residual(u_.data(), 0, dtau, f0_.data(), true);
   rep.residual = norm(f0_.data(), n_);
   // After Newton iterations moved U: count them, and re-evaluate both slots at the new U.
   const auto adopt_newton = [&](const InitializeReport& nr) {
@@ -451,7 +607,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     rep.gmres_iterations += nr.gmres_iterations;
     prepare_slot(0, x0.data(), dtau);
     prepare_slot(1, x1_.data(), dtau1);
-    residual(u_.data(), 0, dtau, f0_.data());
+    residual(u_.data(), 0, dtau, f0_.data(), true);
     rep.residual = norm(f0_.data(), n_);
   };
   // Recovery: the continuation only tracks a small residual; a large one (the optimum jumped,
@@ -471,17 +627,13 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     rep.time_us = micros_since(start);
     return rep;
   }
+  // F_x ẋ + F_t by one forward difference; F_U exactly from the linearisation at (U, x, t):
+  // r₀ = −ζF − (F(U, x₁, t₁) − F(U, x, t)) / h − F_U U̇_prev.
   residual(u_.data(), 1, dtau1, f1_.data());
-  for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * udot_[i];
-  residual(u_trial_.data(), 1, dtau1, f2_.data());
-  const double c = 1.0 - settings_.zeta * h;
-  for (int i = 0; i < n_; ++i) r0_[i] = (c * f0_[i] - f2_[i]) / h;
+  jacobian_product(udot_.data(), f2_.data());
+  for (int i = 0; i < n_; ++i) r0_[i] = -settings_.zeta * f0_[i] - (f1_[i] - f0_[i]) / h - f2_[i];
 
-  auto apply = [&](const double* v, double* av) {
-    for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + h * v[i];
-    residual(u_trial_.data(), 1, dtau1, av);
-    for (int i = 0; i < n_; ++i) av[i] = (av[i] - f1_[i]) / h;
-  };
+  auto apply = [&](const double* v, double* av) { jacobian_product(v, av); };
   std::fill(d_.begin(), d_.begin() + n_, 0.0);
   const GmresResult g = gmres_.solve(n_, settings_.kmax, apply, r0_.data(), d_.data());
   rep.gmres_iterations += g.iterations;

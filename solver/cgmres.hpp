@@ -104,6 +104,12 @@ class CGMRES {
 
   /// ‖F(U, x0, t)‖ of the current solution (one evaluation).
   double residual_norm(double t, std::span<const double> x0);
+  /// F(U, x0, t) of the current solution into F (num_unknowns() entries), and the linearisation
+  /// at that point that jacobian_product() multiplies (update() and the Newton steps make the
+  /// same one internally).
+  void linearize(double t, std::span<const double> x0, std::span<double> F);
+  /// out = F_U v, exact, at the last linearisation (v and out: num_unknowns() entries).
+  void jacobian_product(std::span<const double> v, std::span<double> out);
 
   /// u_0: the input to apply.
   std::span<const double> input() const { return {u_.data(), static_cast<std::size_t>(nu_)}; }
@@ -138,8 +144,13 @@ class CGMRES {
   void adopt(const ocp::Problem& problem);
   /// Row 0 of slot s ← x0; uncontrolled states of rows 1…N by Euler steps of Δτ.
   void prepare_slot(int slot, const double* x0, double dtau);
-  /// F(U, slot): forward and backward sweep. U has n_ entries, F gets n_.
-  void residual(const double* U, int slot, double dtau, double* F);
+  /// F(U, slot): forward and backward sweep. U has n_ entries, F gets n_. With `linearize`, also
+  /// the stage derivatives that jacobian_product() multiplies (A_k, Q_k, ∂h/∂z, ∇²φ).
+  void residual(const double* U, int slot, double dtau, double* F, bool linearize = false);
+  /// out = F_U v, exactly, at the point of the last residual(…, linearize = true): a forward
+  /// sweep δx_{k+1} = δx_k + Δτ A_k δz_k and a backward sweep of δλ through Q_k and A_kᵀ; matrix
+  /// arithmetic on stored stage derivatives, no term evaluated.
+  void jacobian_product(const double* v, double* out);
   /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
   double cost(const double* U, int slot, double dtau);
   /// The Newton line search's merit at x0 (slot 0 prepared): J without equalities, else ‖F‖.
@@ -152,6 +163,8 @@ class CGMRES {
   /// The relaxed barrier of Settings::input_bounds: slopes added to ∇_u, and values.
   void add_input_bound_slopes(const double* u, double* grad_u) const;
   double input_bound_values(const double* u) const;
+  /// Their curvatures added to the input diagonal of a stage's Q (nzc × nzc).
+  void add_input_bound_curvatures(const double* u, double* Q) const;
   static double norm(const double* v, int n);
 
   const ocp::Problem* problem_ = nullptr;
@@ -160,6 +173,7 @@ class CGMRES {
   Gmres gmres_;
 
   int steps_ = 0, nx_ = 0, nu_ = 0, nz_ = 0, nh_ = 0, nw_ = 0, n_ = 0, packed_ = 0;
+  int nxc_ = 0, nzc_ = 0;  ///< controlled states; controlled states and inputs
   double t0_ = 0.0;
   bool t0_set_ = false;
   int pending_newton_ = 0;
@@ -172,6 +186,11 @@ class CGMRES {
   std::vector<double> lin_;   ///< packed dynamics linearisation, N × packed_
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, gbuf_;
+  // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
+  // A_k = ∂f/∂z (nxc × nzc), Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the
+  // costates λ_{k+1} that weight ∇²f; and the sweeps' scratch.
+  std::vector<double> a_, q_, hz_, q_terminal_, costate_, dz_, dx_, dlambda_, dq_;
+  double linearized_dtau_ = 0.0;
 
   /// Equality rows of each member, to map multipliers across switches.
   struct MemberRows {

@@ -52,6 +52,17 @@ class RelaxedBarrier {
   };
   SlopeOnly slope_only() const { return SlopeOnly{this}; }
 
+  /// The Penalty interface of ocp::Problem::stage_hessians: slope and curvature (ψ reported as 0).
+  struct SlopeCurvature {
+    const RelaxedBarrier* barrier;
+    void operator()(double g, int /*row*/, double& psi, double& dpsi, double& ddpsi) const {
+      psi = 0.0;
+      dpsi = barrier->slope(g);
+      ddpsi = barrier->curvature(g);
+    }
+  };
+  SlopeCurvature slope_curvature() const { return SlopeCurvature{this}; }
+
   /// The Penalty interface of ocp::Problem::penalized_inequalities.
   void operator()(double g, int /*row*/, double& psi, double& dpsi) const {
     const double s = -g;

@@ -67,7 +67,111 @@ struct SoftPlusPenalty {
     psi = w * std::log1p(std::exp(g));
     slope = w / (1.0 + std::exp(-g));
   }
+  void operator()(double g, int row, double& psi, double& slope, double& curvature) const {
+    (*this)(g, row, psi, slope);
+    const double e = std::exp(-g);
+    curvature = (1.0 + 0.1 * row) * e / ((1.0 + e) * (1.0 + e));
+  }
 };
+
+/// The second derivatives of `prob` at z (controlled coordinates) against central differences
+/// of its exact gradients: ∇²(ℓ + Σψ(g)) (stage_hessians), Σ λ_r ∇²f_r (dynamics_hessians),
+/// ∇²φ, Σ ν_r ∇²h_r and ∂h/∂z (equality_hessian), and the dense controlled ∂f/∂z
+/// (dynamics_packed_dense).
+inline void expect_second_derivatives_match_finite_differences(const Problem& prob, const Vec& z,
+                                                               std::mt19937& rng,
+                                                               double tolerance = 1e-6) {
+  const int nx = prob.nx(), nz = prob.nz(), nc = prob.nzc(), nh = prob.nh();
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  const auto pos = prob.controlled_positions();
+  std::vector<int> controlled;  // z index of each controlled position
+  for (int i = 0; i < nz; ++i) {
+    if (pos[static_cast<std::size_t>(i)] >= 0) controlled.push_back(i);
+  }
+  ASSERT_EQ(static_cast<int>(controlled.size()), nc);
+  // The Jacobian of a gradient (nz entries, controlled ones meaningful) in controlled coordinates.
+  const auto hessian_of = [&](const std::function<void(const double*, double*)>& gradient,
+                              const Vec& at) {
+    const Vec full = finite_jacobian(
+        [&](const double* zz, double* out) {
+          Vec g(static_cast<std::size_t>(nz), 0.0);
+          gradient(zz, g.data());
+          for (int i = 0; i < nc; ++i) out[i] = g[static_cast<std::size_t>(controlled[static_cast<std::size_t>(i)])];
+        },
+        at, nc);
+    const int n = static_cast<int>(at.size());
+    Vec h(static_cast<std::size_t>(nc * nc), 0.0);
+    for (int i = 0; i < nc; ++i) {
+      for (int j = 0; j < nc; ++j) {
+        const int col = controlled[static_cast<std::size_t>(j)];
+        if (col < n) h[static_cast<std::size_t>(i * nc + j)] = full[static_cast<std::size_t>(i * n + col)];
+      }
+    }
+    return h;
+  };
+
+  const SoftPlusPenalty pen;
+  Vec G(static_cast<std::size_t>(nz), 0.0), Q(static_cast<std::size_t>(nc * nc), 0.0);
+  prob.stage_hessians(1, z.data(), nz, pen, G.data(), nz, Q.data(), nc * nc);
+  Vec G1(static_cast<std::size_t>(nz), 0.0);
+  prob.stage_gradients(1, z.data(), nz, pen, G1.data(), nz, Directions::kControlled);
+  for (int i : controlled) {
+    const auto ui = static_cast<std::size_t>(i);
+    EXPECT_NEAR(G[ui], G1[ui], 1e-12 * std::max(1.0, std::abs(G1[ui]))) << "gradient " << i;
+  }
+  expect_close(Q,
+               hessian_of([&](const double* zz, double* g) {
+                 prob.stage_gradients(1, zz, nz, pen, g, nz, Directions::kControlled);
+               }, z),
+               "stage Hessian", tolerance);
+
+  Vec lambda(static_cast<std::size_t>(nx));
+  for (double& x : lambda) x = d(rng);
+  Vec Qf(static_cast<std::size_t>(nc * nc), 0.0);
+  prob.dynamics_hessians(1, z.data(), nz, lambda.data(), nx, Qf.data(), nc * nc);
+  expect_close(Qf,
+               hessian_of([&](const double* zz, double* g) {
+                 prob.dynamics_vjp(zz, lambda.data(), g, Blocks::kControlled);
+               }, z),
+               "lambda' d2f", tolerance);
+
+  Vec packed(static_cast<std::size_t>(prob.dynamics_packed_size(Blocks::kControlled))), f(static_cast<std::size_t>(nx));
+  prob.dynamics_linearize(z.data(), f.data(), packed.data(), Blocks::kControlled);
+  Vec A(static_cast<std::size_t>(prob.nxc() * nc));
+  prob.dynamics_packed_dense(packed.data(), A.data());
+  Vec jf(static_cast<std::size_t>(nx * nz));
+  prob.dynamics_jacobian(z.data(), jf.data());
+  for (int r = 0; r < prob.nxc(); ++r) {
+    for (int c = 0; c < nc; ++c) {
+      EXPECT_EQ(A[static_cast<std::size_t>(r * nc + c)],
+                jf[static_cast<std::size_t>(controlled[static_cast<std::size_t>(r)] * nz + controlled[static_cast<std::size_t>(c)])])
+          << "dense controlled df/dz " << r << "," << c;
+    }
+  }
+
+  const Vec x(z.begin(), z.begin() + nx);
+  Vec Qt(static_cast<std::size_t>(nc * nc), 0.0);
+  prob.terminal_cost_hessian(x.data(), Qt.data());
+  expect_close(Qt, hessian_of([&](const double* xx, double* g) { prob.terminal_cost_gradient(xx, g); }, x),
+               "terminal Hessian", tolerance);
+
+  if (nh > 0) {
+    Vec nu(static_cast<std::size_t>(nh));
+    for (double& v : nu) v = d(rng);
+    Vec Qh(static_cast<std::size_t>(nc * nc), 0.0), jh(static_cast<std::size_t>(nh * nc));
+    prob.equality_hessian(z.data(), nu.data(), Qh.data(), jh.data());
+    expect_close(Qh, hessian_of([&](const double* zz, double* g) { prob.equality_vjp(zz, nu.data(), g); }, z),
+                 "nu' d2h", tolerance);
+    Vec full(static_cast<std::size_t>(nh * nz));
+    prob.equality_jacobian(z.data(), full.data());
+    for (int r = 0; r < nh; ++r) {
+      for (int c = 0; c < nc; ++c) {
+        EXPECT_EQ(jh[static_cast<std::size_t>(r * nc + c)],
+                  full[static_cast<std::size_t>(r * nz + controlled[static_cast<std::size_t>(c)])]);
+      }
+    }
+  }
+}
 
 /// Every derivative of `prob` at z against central finite differences; λ, μ, ν drawn from rng.
 inline void expect_derivatives_match_finite_differences(const Problem& prob, const Vec& z,

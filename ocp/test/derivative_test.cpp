@@ -37,6 +37,7 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
     for (double& v : z) v = d(rng);
     z[static_cast<std::size_t>(prob.index_of("car.v"))] += 5.0;  // keep away from v = 0
     testing::expect_derivatives_match_finite_differences(prob, z, rng);
+    testing::expect_second_derivatives_match_finite_differences(prob, z, rng);
 
     Vec lambda(static_cast<std::size_t>(nx));
     for (double& v : lambda) v = d(rng);

@@ -40,6 +40,7 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
       s.at(b.name + ".y") = in(-3.0, 3.0);
     }
     ocp::testing::expect_derivatives_match_finite_differences(prob, s.z, rng, 2e-6);
+    ocp::testing::expect_second_derivatives_match_finite_differences(prob, s.z, rng, 2e-5);
   }
 }
 

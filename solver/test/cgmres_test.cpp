@@ -39,6 +39,40 @@ TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
   EXPECT_NEAR(c.residual_norm(0.0, vp.x0), std::sqrt(norm), 1e-5 * std::sqrt(norm));
 }
 
+/// F_U v from the stored linearisation equals central differences of F along v, on problems with
+/// inequalities and an uncontrolled agent (obstacle), a steering model (bicycle) and equality
+/// rows with their multipliers (lq_equality), at a random U away from the optimum.
+TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
+  for (const verify::VerifyProblem& vp :
+       verify::verify_problems()) {
+    Settings s = vp.settings;
+    s.steps = 40;
+    s.dt = 0.05;
+    const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
+    CGMRES c(p, s);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> d(-0.3, 0.3);
+    for (double& u : c.solution()) u = d(rng);
+    const auto n = static_cast<std::size_t>(c.num_unknowns());
+    std::vector<double> v(n), F(n), Jv(n), Fp(n), Fm(n);
+    for (double& x : v) x = d(rng);
+    c.linearize(0.0, vp.x0, F);
+    c.jacobian_product(v, Jv);
+    const std::vector<double> U(c.solution().begin(), c.solution().end());
+    const double h = 1e-6;
+    for (std::size_t i = 0; i < n; ++i) c.solution()[i] = U[i] + h * v[i];
+    c.linearize(0.0, vp.x0, Fp);
+    for (std::size_t i = 0; i < n; ++i) c.solution()[i] = U[i] - h * v[i];
+    c.linearize(0.0, vp.x0, Fm);
+    double scale = 0.0;
+    for (double x : Jv) scale = std::max(scale, std::abs(x));
+    ASSERT_GT(scale, 0.0) << vp.name;
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(Jv[i], (Fp[i] - Fm[i]) / (2 * h), 1e-6 * scale) << vp.name << " entry " << i;
+    }
+  }
+}
+
 TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {
   const verify::VerifyProblem vp = verify::bicycle_problem();
   const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
