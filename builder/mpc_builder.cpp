@@ -154,8 +154,7 @@ void MpcBuilder::set_initial_state(const ocp::Problem& p, const Observation& obs
   }
 }
 
-const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& commanded) {
-  const auto t0 = Clock::now();
+ocp::Problem& MpcBuilder::prepare(const Observation& obs, const TaskCommand& commanded) {
   validate(obs);
   const TaskCommand& task = gap_acceptance_.apply(obs, commanded);
   result_.yielding = gap_acceptance_.yielding();
@@ -176,6 +175,24 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
     result_.signature = set_.signature();
   }
   result_.state_dim = problem.nx();
+  prepared_task_ = task;
+  return problem;
+}
+
+solver::InitializeReport MpcBuilder::engage(const Observation& obs, const TaskCommand& commanded) {
+  ocp::Problem& problem = prepare(obs, commanded);
+  solver_ = std::make_unique<solver::CGMRES>(problem, solver_settings(settings_));
+  const solver::InitializeReport report = solver_->initialize(obs.time, x0_);
+  problem_ = &problem;
+  last_task_ = prepared_task_;
+  have_task_ = true;
+  return report;
+}
+
+const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& commanded) {
+  const auto t0 = Clock::now();
+  ocp::Problem& problem = prepare(obs, commanded);
+  const TaskCommand task = prepared_task_;
   result_.build_ms = ms_since(t0);
 
   const auto t1 = Clock::now();
@@ -186,7 +203,8 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
     solver_->switch_problem(problem);
   } else if (have_task_ && task_changed(task, last_task_) &&
              settings_.task_change_newton_iterations > 0) {
-    solver_->newton(obs.time, x0_, settings_.task_change_newton_iterations);
+    // Within the cycle's evaluation budget (what does not fit runs in the next cycles).
+    solver_->schedule_newton(settings_.task_change_newton_iterations);
   }
   last_task_ = task;
   have_task_ = true;
@@ -195,6 +213,8 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
   result_.solve_ms = ms_since(t1);
   result_.residual = report.residual;
   result_.gmres_iterations = report.gmres_iterations;
+  result_.evaluations = report.evaluations;
+  result_.products = report.products;
   result_.status = report.status;
   const auto u = solver_->input();
   result_.ddelta = u[primitives::input::kDdelta];

@@ -32,7 +32,8 @@ namespace mpcb::builder {
 /// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step), the restart (still
 /// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations) and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
-/// newton_kmax = 50 iterations; docs/tuning.md §6).
+/// newton_kmax = 50 iterations; docs/tuning.md §6), and at most 8 evaluations per control cycle
+/// (the continuation step's 2 and about two Newton iterations; docs/solver.md).
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
   s.recovery_residual = 10.0;
@@ -40,6 +41,7 @@ inline solver::Settings default_builder_solver_settings() {
   s.restart_residual = 1e4;
   s.restart_newton_iterations = 5;
   s.newton_forcing = 0.1;
+  s.evaluation_budget = 8;
   return s;
 }
 
@@ -78,6 +80,8 @@ struct StepResult {
   double solve_ms = 0.0;          ///< the C/GMRES update
   double residual = 0.0;          ///< ‖F‖ the solver tracks
   int gmres_iterations = 0;
+  int evaluations = 0;            ///< work of the update: evaluations of every term (≤ the budget)
+  int products = 0;               ///< and Jacobian products
   solver::Status status = solver::Status::kOk;
   std::vector<PredictedBlock> blocks;
 };
@@ -88,6 +92,12 @@ class MpcBuilder {
 
   /// Register user primitives here before the first step.
   PrimitivePool& pool() { return pool_; }
+
+  /// The cold start, before the controller engages (a vehicle initialises its controller before
+  /// it drives): composes the problem of the situation and converges C/GMRES on it by
+  /// Newton-GMRES, without the per-cycle budget. Returns its report. step() does the same on its
+  /// first call when engage() was not called (and its solve time then includes it).
+  solver::InitializeReport engage(const Observation& observation, const TaskCommand& task);
 
   /// One control cycle. Throws std::invalid_argument for a malformed observation (NaN/Inf) or a
   /// task naming an agent that is not observed; a failing solver is reported in the result's
@@ -111,6 +121,9 @@ class MpcBuilder {
     std::vector<Agent> agents;  // in the order of the set's slots
   };
   Handles find_handles(const ocp::Problem& problem, const PrimitiveSet& set) const;
+  /// Selects, composes and parameterises the problem of the situation (the builder part of a
+  /// cycle) and returns it; sets x0_ and the result's build fields.
+  ocp::Problem& prepare(const Observation& observation, const TaskCommand& commanded);
   void set_parameters(ocp::Problem& problem, const Handles& h, const Observation& obs,
                       const TaskCommand& task);
   void set_initial_state(const ocp::Problem& problem, const Observation& obs);
@@ -126,6 +139,7 @@ class MpcBuilder {
   PrimitiveSet set_;
   std::vector<double> x0_;
   TaskCommand last_task_;
+  TaskCommand prepared_task_;  ///< the task of the last prepare(), after gap acceptance
   bool have_task_ = false;
   StepResult result_;
 };

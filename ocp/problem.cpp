@@ -485,7 +485,7 @@ void accumulate_term_hessian(int M, int S_any, const int* pos, const double* w, 
   constexpr int kMaxT = S_ > 0 ? S_ * (S_ + 1) / 2 : Problem::kMaxTermArgs * (Problem::kMaxTermArgs + 1) / 2;
   double sum[kMaxT];
   for (int t = 0; t < T; ++t) sum[t] = 0.0;
-  for (int r = 0; r < M; ++r) {
+  for (int r = 0; w != nullptr && r < M; ++r) {
     const double wr = w[r];
     const double* hr = hess + r * T;
     for (int t = 0; t < T; ++t) sum[t] += wr * hr[t];

@@ -50,6 +50,11 @@ enum class Blocks { kAll, kControlled, kUncontrolled };
 /// needs; an agent's position then costs no derivative lanes in a distance constraint).
 enum class Directions { kAll, kControlled };
 
+/// How a second-order evaluation treats the curvature of the inequality rows inside a penalty
+/// ψ(g): exactly (ψ'' ∇g∇gᵀ + ψ' ∇²g), or Gauss–Newton (ψ'' ∇g∇gᵀ only: positive semidefinite,
+/// and no second derivatives of the rows).
+enum class ConstraintCurvature { kExact, kGaussNewton };
+
 struct BlockLayout {
   std::string name;
   std::vector<std::string> variables;
@@ -165,12 +170,15 @@ class Problem {
 
   /// stage_gradients() and, in the controlled coordinates, the Hessians of the same sums:
   ///   Q_k += ∇²ℓ(z_k) + Σ_i [ψ''(g_i) ∇g_i ∇g_iᵀ + ψ'(g_i) ∇²g_i],   Q_k = Q + k·q_stride (nzc × nzc).
+  /// With ConstraintCurvature::kGaussNewton the term ψ'(g_i) ∇²g_i is left out (the constraint
+  /// rows are then differentiated once only).
   /// G_k and the returned sum are those of stage_gradients(…, Directions::kControlled) (to
   /// rounding: the second-order arithmetic orders some operations differently). Penalty: `void operator()(double g, int row, double& psi, double& slope,
   /// double& curvature) const`.
   template <class Penalty>
   double stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
-                        int g_stride, double* Q, int q_stride) const;
+                        int g_stride, double* Q, int q_stride,
+                        ConstraintCurvature curvature = ConstraintCurvature::kExact) const;
   /// Q_k += Σ_r w_k[r] ∇²f_r(z_k) over the controlled blocks' dynamics, in the controlled
   /// coordinates; w_k = W + k·w_stride has nx entries (a solver passes the costate λ_{k+1}).
   void dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
@@ -220,8 +228,8 @@ class Problem {
   template <class Visit>
   void batch_term_second_order(const Resolved& r, int n, const double* Z, int z_stride,
                                Visit&& visit) const;
-  /// Q += Σ_r w[r] H_r (+ Σ_r c[r] jac_r jac_rᵀ when c is given) for one term's M outputs in its
-  /// S directions (z indices zidx), scattered to the controlled coordinates.
+  /// Q += Σ_r w[r] H_r (when w is given) + Σ_r c[r] jac_r jac_rᵀ (when c is given) for one term's
+  /// M outputs in its S directions (z indices zidx), scattered to the controlled coordinates.
   void add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
                         const double* jac, const double* hess, double* Q) const;
   /// Fills seed_begin/num_seeds of stage-cost and inequality terms (after the controlled blocks
@@ -357,7 +365,8 @@ void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z,
 
 template <class Penalty>
 double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty,
-                               double* G, int g_stride, double* Q, int q_stride) const {
+                               double* G, int g_stride, double* Q, int q_stride,
+                               ConstraintCurvature curvature) const {
   double total = 0.0;
   static constexpr double kOne[1] = {1.0};
   for (const Resolved& r : stage_costs_) {
@@ -371,8 +380,8 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
     });
   }
   for (const Resolved& r : inequalities_) {
-    batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
-                                                   const double* hess, int S, const int* zidx) {
+    const auto add_row_terms = [&](int k, const double* y, const double* jac, const double* hess,
+                                   int S, const int* zidx) {
       double slopes[kMaxTermOutputs], curvatures[kMaxTermOutputs];
       for (int i = 0; i < r.num_outputs; ++i) {
         double psi = 0.0;
@@ -382,9 +391,17 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
       if (S == 0) return;
       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
       for (int c = 0; c < S; ++c) g[zidx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, S);
-      add_term_hessian(r.num_outputs, S, zidx, slopes, curvatures, jac, hess,
-                       Q + static_cast<std::ptrdiff_t>(k) * q_stride);
-    });
+      add_term_hessian(r.num_outputs, S, zidx, hess != nullptr ? slopes : nullptr, curvatures, jac,
+                       hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+    };
+    if (curvature == ConstraintCurvature::kExact) {
+      batch_term_second_order(r, n, Z, z_stride, add_row_terms);
+    } else {
+      batch_term(r, n, Z, z_stride, Directions::kControlled,
+                 [&](int k, const double* y, const double* jac, int S, const int* zidx) {
+                   add_row_terms(k, y, jac, nullptr, S, zidx);
+                 });
+    }
   }
   return total;
 }

@@ -20,6 +20,7 @@ add_library(mpcb_sim
   drive_log.cpp
   drive_runner.cpp
   timing_histogram.cpp
+  work_histogram.cpp
   scenario_summary.cpp
   replay_export.cpp
   batch_runner.cpp

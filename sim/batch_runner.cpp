@@ -110,7 +110,7 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
       std::set<std::string> primitives, sets;
       for (const CycleRecord& c : r.log.cycles) {
         out.summary.add_cycle(c.state_dimension, c.build_time * 1e3, c.solve_time * 1e3,
-                              (c.build_time + c.solve_time) * 1e3);
+                              (c.build_time + c.solve_time) * 1e3, c.evaluations);
         if (!c.primitive_set.empty() && sets.insert(c.primitive_set).second) {
           for (const std::string& p : primitives_of_set(c.primitive_set)) primitives.insert(p);
         }

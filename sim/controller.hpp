@@ -34,6 +34,7 @@ struct ControlOutput {
   std::string primitive_set;                     ///< e.g. "{DBM, LC, CS, PV×3}"
   int state_dimension = 0;
   double residual = 0.0;  ///< optimality residual ‖F‖ of the solver
+  int evaluations = 0;    ///< the solver's work in the cycle (evaluations of every term)
 };
 
 class Controller {
@@ -41,6 +42,10 @@ class Controller {
   virtual ~Controller() = default;
   /// Called at the start of every drive (forget warm starts and caches of the last drive).
   virtual void reset() {}
+  /// Called once per drive before its clock starts, with the first observation and task: the
+  /// cold start a vehicle makes before it engages (C/GMRES's initialisation). Its time is not
+  /// part of any control cycle; it is reported as the drive's engage time.
+  virtual void engage(const builder::Observation& /*observation*/, const builder::TaskCommand& /*task*/) {}
   virtual ControlOutput step(const builder::Observation& observation,
                              const builder::TaskCommand& task) = 0;
 };

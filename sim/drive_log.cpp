@@ -97,6 +97,7 @@ json to_json(const DriveLog& log) {
                       {"state_dim", c.state_dimension},
                       {"build_time", c.build_time},
                       {"solve_time", c.solve_time},
+                      {"evaluations", c.evaluations},
                       {"residual", c.residual}});
   }
   j["cycles"] = cycles;

@@ -33,6 +33,7 @@ struct CycleRecord {
   std::string primitive_set;
   int state_dimension = 0;
   double build_time = 0.0, solve_time = 0.0, residual = 0.0;
+  int evaluations = 0;  ///< the solver's work in the cycle
 };
 
 struct PredictionRecord {

@@ -1,5 +1,6 @@
 #include "sim/drive_runner.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "sim/behaviour.hpp"
@@ -37,6 +38,19 @@ DriveResult run_drive(const Scenario& sc, std::uint64_t seed, Controller& contro
   }
 
   controller.reset();
+  {
+    // The cold start, before the clock: the controller initialises on the first observation.
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      controller.engage(observe(sc, w), script->command(w));
+    } catch (const std::exception& e) {
+      result.success = false;
+      result.reason = "solver_failure";
+      result.message = std::string("controller could not engage: ") + e.what();
+      return result;
+    }
+    result.engage_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   Outcome outcome = monitor.check(w, 0.0);
   long step = 0;
   auto fail = [&](const std::string& message) {
@@ -73,6 +87,7 @@ DriveResult run_drive(const Scenario& sc, std::uint64_t seed, Controller& contro
       c.build_time = out.build_time;
       c.solve_time = out.solve_time;
       c.residual = out.residual;
+      c.evaluations = out.evaluations;
       log.cycles.push_back(std::move(c));
       const int every = sc.simulation.prediction_log_every;
       if (every > 0 && result.cycles % every == 0 && !out.predictions.empty()) {

@@ -27,6 +27,7 @@ struct DriveResult {
   std::string message;  ///< details (solver failure message, …)
   double end_time = 0.0;
   int cycles = 0;
+  double engage_time = 0.0;  ///< [s] the controller's cold start before the clock started
   DriveLog log;         ///< empty unless options.record_log
 };
 

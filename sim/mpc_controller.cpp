@@ -12,6 +12,11 @@ void MpcController::reset() {
   failed_in_a_row_ = 0;
 }
 
+void MpcController::engage(const builder::Observation& observation,
+                           const builder::TaskCommand& task) {
+  builder_.engage(observation, task);
+}
+
 ControlOutput MpcController::step(const builder::Observation& observation,
                                   const builder::TaskCommand& task) {
   const builder::StepResult& r = builder_.step(observation, task);
@@ -23,6 +28,7 @@ ControlOutput MpcController::step(const builder::Observation& observation,
   out.primitive_set = r.set_summary;
   out.state_dimension = r.state_dim;
   out.residual = r.residual;
+  out.evaluations = r.evaluations;
 
   if (r.status == solver::Status::kFailed) {
     ++failed_in_a_row_;

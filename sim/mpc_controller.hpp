@@ -24,6 +24,7 @@ class MpcController final : public Controller {
  public:
   explicit MpcController(MpcControllerSettings settings);
   void reset() override;
+  void engage(const builder::Observation& observation, const builder::TaskCommand& task) override;
   ControlOutput step(const builder::Observation& observation,
                      const builder::TaskCommand& task) override;
 

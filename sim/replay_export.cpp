@@ -102,7 +102,8 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
                       {"da", c.da},
                       {"residual", c.residual},
                       {"build_ms", c.build_time * 1e3},
-                      {"solve_ms", c.solve_time * 1e3}});
+                      {"solve_ms", c.solve_time * 1e3},
+                      {"evaluations", c.evaluations}});
   }
   return {{"scenario", sc.name},
           {"seed", log.seed},

@@ -6,7 +6,9 @@
 
 namespace mpcb::sim {
 
-void ScenarioSummary::add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms) {
+void ScenarioSummary::add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms,
+                                int work) {
+  work_.add(work);
   build_.add(build_ms);
   solve_.add(solve_ms);
   cycle_.add(cycle_ms);
@@ -16,6 +18,8 @@ void ScenarioSummary::add_cycle(int state_dim, double build_ms, double solve_ms,
   d.solve_sum_ms += solve_ms;
   d.build_max_ms = std::max(d.build_max_ms, build_ms);
   d.solve_max_ms = std::max(d.solve_max_ms, solve_ms);
+  d.work_sum += static_cast<std::uint64_t>(work);
+  d.work_max = std::max(d.work_max, work);
 }
 
 void ScenarioSummary::add_drive(std::uint64_t seed, bool success, const std::string& reason,
@@ -47,7 +51,10 @@ void ScenarioSummary::merge(const ScenarioSummary& o) {
     d.solve_sum_ms += t.solve_sum_ms;
     d.build_max_ms = std::max(d.build_max_ms, t.build_max_ms);
     d.solve_max_ms = std::max(d.solve_max_ms, t.solve_max_ms);
+    d.work_sum += t.work_sum;
+    d.work_max = std::max(d.work_max, t.work_max);
   }
+  work_.merge(o.work_);
   build_.merge(o.build_);
   solve_.merge(o.solve_);
   cycle_.merge(o.cycle_);
@@ -64,7 +71,9 @@ nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
                     {"build_mean_ms", t.build_sum_ms / n},
                     {"build_max_ms", t.build_max_ms},
                     {"solve_mean_ms", t.solve_sum_ms / n},
-                    {"solve_max_ms", t.solve_max_ms}});
+                    {"solve_max_ms", t.solve_max_ms},
+                    {"work_mean", static_cast<double>(t.work_sum) / n},
+                    {"work_max", t.work_max}});
   }
   nlohmann::json j = {{"drives", drives_},
                       {"successes", successes_},
@@ -75,12 +84,15 @@ nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
                       {"build_ms", build_.statistics()},
                       {"solve_ms", solve_.statistics()},
                       {"cycle_ms", cycle_.statistics()},
+                      {"work_per_cycle", work_.statistics()},
                       {"by_state_dim", dims}};
   if (with_histograms) {
-    j["histograms"] = {{"build", build_.to_json()}, {"solve", solve_.to_json()}, {"cycle", cycle_.to_json()}};
+    j["histograms"] = {{"build", build_.to_json()}, {"solve", solve_.to_json()},
+                       {"cycle", cycle_.to_json()}, {"work", work_.to_json()}};
     nlohmann::json sums = nlohmann::json::array();
     for (const auto& [dim, t] : by_dim_) {
-      sums.push_back({dim, t.cycles, t.build_sum_ms, t.build_max_ms, t.solve_sum_ms, t.solve_max_ms});
+      sums.push_back({dim, t.cycles, t.build_sum_ms, t.build_max_ms, t.solve_sum_ms, t.solve_max_ms,
+                      t.work_sum, t.work_max});
     }
     j["by_state_dim_sums"] = sums;
   }
@@ -102,6 +114,7 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
     s.build_ = TimingHistogram::from_json(h.at("build"));
     s.solve_ = TimingHistogram::from_json(h.at("solve"));
     s.cycle_ = TimingHistogram::from_json(h.at("cycle"));
+    s.work_ = WorkHistogram::from_json(h.at("work"));
     for (const auto& row : j.at("by_state_dim_sums")) {
       DimensionTimes& d = s.by_dim_[row.at(0).get<int>()];
       d.cycles = row.at(1).get<std::uint64_t>();
@@ -109,6 +122,8 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
       d.build_max_ms = row.at(3).get<double>();
       d.solve_sum_ms = row.at(4).get<double>();
       d.solve_max_ms = row.at(5).get<double>();
+      d.work_sum = row.at(6).get<std::uint64_t>();
+      d.work_max = row.at(7).get<int>();
     }
     if (s.successes_ + s.failures_.size() != s.drives_) {
       throw std::invalid_argument("successes and failures do not add up to drives");

@@ -12,6 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "sim/timing_histogram.hpp"
+#include "sim/work_histogram.hpp"
 
 namespace mpcb::sim {
 
@@ -21,17 +22,21 @@ struct DriveFailure {
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
-/// Per state dimension: how many cycles, mean and max build and solve time.
+/// Per state dimension: how many cycles, mean and max build and solve time, and the solver's
+/// work (evaluations per cycle).
 struct DimensionTimes {
   std::uint64_t cycles = 0;
   double build_sum_ms = 0.0, build_max_ms = 0.0;
   double solve_sum_ms = 0.0, solve_max_ms = 0.0;
+  std::uint64_t work_sum = 0;
+  int work_max = 0;
 };
 
 class ScenarioSummary {
  public:
   /// One control cycle of a drive.
-  void add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms);
+  /// `work`: the solver's evaluations in the cycle.
+  void add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms, int work);
   /// The end of a drive.
   void add_drive(std::uint64_t seed, bool success, const std::string& reason,
                  const std::set<std::string>& primitives, const std::set<std::string>& sets);
@@ -47,6 +52,7 @@ class ScenarioSummary {
   const TimingHistogram& build_ms() const { return build_; }
   const TimingHistogram& solve_ms() const { return solve_; }
   const TimingHistogram& cycle_ms() const { return cycle_; }
+  const WorkHistogram& work() const { return work_; }
 
   /// The summary.json entry of the scenario; `with_histograms` adds what merging needs.
   nlohmann::json to_json(bool with_histograms) const;
@@ -59,6 +65,7 @@ class ScenarioSummary {
   std::set<std::string> primitives_, sets_;
   std::map<int, DimensionTimes> by_dim_;
   TimingHistogram build_, solve_, cycle_;
+  WorkHistogram work_;
 };
 
 }  // namespace mpcb::sim

@@ -104,6 +104,7 @@ void CGMRES::adopt(const ocp::Problem& p) {
   size_to(gbuf_, static_cast<std::size_t>(p.ng()));
   const auto nzc = static_cast<std::size_t>(nzc_), nxc = static_cast<std::size_t>(nxc_);
   size_to(a_, N * nxc * nzc);
+  size_to(at_, N * nxc * nzc);
   size_to(q_, N * nzc * nzc);
   size_to(hz_, N * static_cast<std::size_t>(nh_) * nzc);
   size_to(q_terminal_, nzc * nzc);
@@ -184,6 +185,7 @@ void CGMRES::prepare_slot(int slot, const double* x0, double dtau) {
 }
 
 void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool linearize) {
+  ++evaluations_;
   const ocp::Problem& p = *problem_;
   double* Z = z_[slot].data();
   double* f = fbuf_.data();
@@ -205,7 +207,7 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   if (linearize) {
     std::fill(q_.begin(), q_.begin() + steps_ * qsize, 0.0);
     p.stage_hessians(steps_, Z, nz_, barrier_.slope_curvature(), grad_.data(), nz_, q_.data(),
-                     static_cast<int>(qsize));
+                     static_cast<int>(qsize), settings_.constraint_curvature);
   } else {
     p.stage_gradients(steps_, Z, nz_, barrier_.slope_only(), grad_.data(), nz_,
                       ocp::Directions::kControlled);
@@ -244,7 +246,12 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   p.dynamics_hessians(steps_, Z, nz_, costate_.data(), nx_, q_.data(), static_cast<int>(qsize));
   const auto asize = static_cast<std::ptrdiff_t>(nxc_) * nzc_;
   for (int k = 0; k < steps_; ++k) {
-    p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, a_.data() + k * asize);
+    double* A = a_.data() + k * asize;
+    double* At = at_.data() + k * asize;
+    p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, A);
+    for (int i = 0; i < nxc_; ++i) {
+      for (int j = 0; j < nzc_; ++j) At[j * nxc_ + i] = A[i * nzc_ + j];
+    }
   }
   std::fill(q_terminal_.begin(), q_terminal_.begin() + qsize, 0.0);
   p.terminal_cost_hessian(Z + static_cast<std::ptrdiff_t>(steps_) * nz_, q_terminal_.data());
@@ -257,7 +264,7 @@ namespace {
 struct Linearization {
   int steps, nxc, nzc, nu, nh, nw;
   double dtau;
-  const double *a, *q, *hz, *q_terminal;
+  const double *a, *at, *q, *hz, *q_terminal;
   double *dz, *dx, *dl, *dq;
 };
 
@@ -280,13 +287,17 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
     const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
     for (int i = 0; i < nxc; ++i) dz[i] = dx[i];
     for (int i = 0; i < nu; ++i) dz[nxc + i] = vk[i];
-    const double* __restrict A = L.a + k * asize;
-    for (int i = 0; i < nxc; ++i) {
-      const double* row = A + static_cast<std::ptrdiff_t>(i) * nzc;
-      double s = 0.0;
-      for (int j = 0; j < nzc; ++j) s += row[j] * dz[j];
-      dx[i] += dtau * s;
+    // By the columns of A_k (the rows of A_kᵀ): axpys of whole registers, no horizontal sums.
+    const double* __restrict At = L.at + k * asize;
+    double t[kLocal > 1 ? kLocal : 1];
+    double* __restrict acc = W > 0 ? t : L.dq;
+    for (int i = 0; i < nxc; ++i) acc[i] = 0.0;
+    for (int j = 0; j < nzc; ++j) {
+      const double dj = dz[j];
+      const double* col = At + static_cast<std::ptrdiff_t>(j) * nxc;
+      for (int i = 0; i < nxc; ++i) acc[i] += col[i] * dj;
     }
+    for (int i = 0; i < nxc; ++i) dx[i] += dtau * acc[i];
   }
   // Backward: δλ_N = ∇²φ δx_N; δH_z = Q_k δz_k + A_kᵀ δλ_{k+1} + (∂h/∂z)ᵀ δν_k,
   // δF_k = [δH_u; ∂h/∂z δz_k], δλ_k = δλ_{k+1} + Δτ δH_x.
@@ -334,8 +345,9 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
 }  // namespace
 
 void CGMRES::jacobian_product(const double* v, double* out) {
+  ++products_;
   const Linearization L{steps_, nxc_, nzc_, nu_, nh_, nw_, linearized_dtau_,
-                        a_.data(), q_.data(), hz_.data(), q_terminal_.data(),
+                        a_.data(), at_.data(), q_.data(), hz_.data(), q_terminal_.data(),
                         dz_.data(), dx_.data(), dlambda_.data(), dq_.data()};
   switch (nzc_) {
     case 4: return jacobian_product_kernel<4>(L, v, out);
@@ -419,38 +431,58 @@ InitializeReport CGMRES::initialize(double t, std::span<const double> x0) {
   t0_set_ = true;
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
   pending_newton_ = 0;
-  return newton(t, x0, settings_.newton_max_iterations, kInitialForcing);
+  return newton(t, x0, settings_.newton_max_iterations, kInitialForcing, -1, false);
 }
 
 InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations) {
-  return newton(t, x0, iterations, settings_.newton_forcing);
+  return newton(t, x0, iterations, settings_.newton_forcing, -1, false);
 }
 
-InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations, double forcing) {
+InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations, double forcing,
+                                int max_evaluations, bool linearized) {
   const auto start = Clock::now();
   if (static_cast<int>(x0.size()) != nx_) {
     throw std::invalid_argument("[mpcb::solver::CGMRES::newton] x0 has " +
                                 std::to_string(x0.size()) + " entries, the problem " +
                                 std::to_string(nx_));
   }
+  const long e0 = evaluations_, p0 = products_;
+  // Evaluations still allowed (every trial keeps one in hand for the final linearisation).
+  const auto left = [&] {
+    return max_evaluations < 0 ? std::numeric_limits<long>::max() : max_evaluations - (evaluations_ - e0);
+  };
   InitializeReport rep;
-  const double h = settings_.difference_step;
   const double dtau = stage_dt(t);
-  prepare_slot(0, x0.data(), dtau);
-  residual(u_.data(), 0, dtau, f0_.data(), true);
+  if (!linearized) {
+    if (left() < 1) {
+      rep.iterations_left = iterations;
+      return rep;
+    }
+    prepare_slot(0, x0.data(), dtau);
+    residual(u_.data(), 0, dtau, f0_.data(), true);
+  }
   double fnorm = norm(f0_.data(), n_);
   // Without equalities F = ∇J / Δτ: the cost J is the merit function, and a regularisation
   // (F_U + μ I) d = −F makes d a descent direction where F_U is indefinite (Levenberg–
   // Marquardt). With equalities (a saddle point) the merit is ‖F‖ and μ = 0.
   const bool cost_merit = nh_ == 0;
   double mu = 0.0;
-  double merit = cost_merit ? cost(u_.data(), 0, dtau) : fnorm;
+  bool merit_known = !cost_merit;
+  double merit = fnorm;
+  // Slot 0 holds the linearisation at u_ until a line-search trial overwrites its states.
+  bool slot0_current = true;
   auto apply = [&](const double* v, double* av) {
     jacobian_product(v, av);
     for (int i = 0; i < n_; ++i) av[i] += mu * v[i];
   };
-  for (int it = 0; it < iterations && std::isfinite(fnorm) && fnorm > settings_.newton_tolerance;
-       ++it) {
+  int it = 0;
+  for (; it < iterations && std::isfinite(fnorm) && fnorm > settings_.newton_tolerance; ++it) {
+    if (left() < (merit_known ? 2 : 3)) break;  // a trial and the final linearisation
+    if (!merit_known) {
+      merit = cost(u_.data(), 0, dtau);
+      merit_known = true;
+      slot0_current = false;
+    }
     for (int i = 0; i < n_; ++i) r0_[i] = -f0_[i];
     std::fill(d_.begin(), d_.begin() + n_, 0.0);
     const GmresResult g = gmres_.solve(n_, settings_.newton_kmax, apply, r0_.data(), d_.data(),
@@ -464,12 +496,13 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
       if (mu > 1e8) break;
       continue;
     }
-    // Backtracking (Armijo on the merit), at most 8 halvings.
+    // Backtracking (Armijo on the merit), at most 8 halvings, within the budget.
     double alpha = 1.0;
     bool accepted = false;
     double trial_merit = merit;
-    for (int ls = 0; ls < 9; ++ls, alpha *= 0.5) {
+    for (int ls = 0; ls < 9 && left() >= 2; ++ls, alpha *= 0.5) {
       for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + alpha * d_[i];
+      slot0_current = false;
       if (cost_merit) {
         trial_merit = cost(u_trial_.data(), 0, dtau);
         // (the slack admits steps that change J only by rounding, near the optimum)
@@ -483,6 +516,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
       if (accepted) break;
     }
     if (!accepted) {
+      if (left() < 2) break;  // out of budget mid-search: try again in a later update
       if (!cost_merit) break;  // no decrease of ‖F‖ along the Newton direction: stop
       mu = mu == 0.0 ? 1e-2 : 10.0 * mu;
       if (mu > 1e8) break;
@@ -492,17 +526,24 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
     for (int i = 0; i < n_; ++i) u_[i] += alpha * d_[i];
     merit = trial_merit;
     residual(u_.data(), 0, dtau, f0_.data(), true);
+    slot0_current = true;
     fnorm = norm(f0_.data(), n_);
     if (!cost_merit) merit = fnorm;
   }
+  if (fnorm > settings_.newton_tolerance && std::isfinite(fnorm)) rep.iterations_left = iterations - it;
+  // Leave slot 0 as update() expects it: the linearisation at u_ (trials overwrote its states).
+  if (!slot0_current) residual(u_.data(), 0, dtau, f0_.data(), true);
   rep.residual = fnorm;
   rep.converged = fnorm <= settings_.newton_tolerance;
   rep.status = std::isfinite(fnorm) ? Status::kOk : Status::kFailed;
+  rep.evaluations = static_cast<int>(evaluations_ - e0);
+  rep.products = static_cast<int>(products_ - p0);
   rep.time_us = micros_since(start);
   return rep;
 }
 
 double CGMRES::cost(const double* U, int slot, double dtau) {
+  ++evaluations_;
   const ocp::Problem& p = *problem_;
   double* Z = z_[slot].data();
   double* f = fbuf_.data();
@@ -530,9 +571,11 @@ double CGMRES::merit(const double* U, double dtau) {
   return norm(f1_.data(), n_);
 }
 
-InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dtau) {
+InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dtau,
+                                 int max_evaluations) {
   // Candidates, cheapest kept in u_: the current iterate, the previous solution shifted by one
   // stage (as the fallback), zero inputs and multipliers. A non-finite merit never wins.
+  const long e0 = evaluations_;
   prepare_slot(0, x0.data(), dtau);
   double best = merit(u_.data(), dtau);
   if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
@@ -549,7 +592,12 @@ InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dt
   consider();
   if (!std::isfinite(best)) std::fill(u_.begin(), u_.begin() + n_, 0.0);
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
-  return newton(t, x0, settings_.restart_newton_iterations);
+  const int left = max_evaluations < 0 ? -1 : std::max(0, max_evaluations - static_cast<int>(evaluations_ - e0));
+  // At least the linearisation at the chosen plan, which update() needs.
+  InitializeReport rep = newton(t, x0, settings_.restart_newton_iterations, settings_.newton_forcing,
+                                left < 0 ? -1 : std::max(1, left), false);
+  rep.evaluations = static_cast<int>(evaluations_ - e0);
+  return rep;
 }
 
 void CGMRES::shift_previous_into(double* out) const {
@@ -579,16 +627,30 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     t0_set_ = true;
   }
   UpdateReport rep;
-  std::copy(u_.begin(), u_.begin() + n_, u_prev_.begin());
-  if (pending_newton_ > 0) {
-    const InitializeReport nr = newton(t, x0, pending_newton_);
-    pending_newton_ = 0;
-    rep.newton_iterations = nr.newton_iterations;
+  const long e0 = evaluations_, p0 = products_;
+  // Evaluations the Newton iterations of this update may take: the budget less what was used
+  // and the continuation step's own two (its linearisation is the one Newton leaves behind).
+  const auto newton_budget = [&] {
+    if (settings_.evaluation_budget <= 0) return -1;
+    return std::max(0, settings_.evaluation_budget - 1 - static_cast<int>(evaluations_ - e0));
+  };
+  const auto count = [&](const InitializeReport& nr) {
+    rep.newton_iterations += nr.newton_iterations;
     rep.gmres_iterations += nr.gmres_iterations;
-  }
-
+  };
+  std::copy(u_.begin(), u_.begin() + n_, u_prev_.begin());
   const double h = settings_.difference_step;
   const double dtau = stage_dt(t), dtau1 = stage_dt(t + h);
+  bool linearized = false;  // slot 0 holds the linearisation at (u_, x0)
+  if (pending_newton_ > 0) {
+    const InitializeReport nr =
+        newton(t, x0, pending_newton_, settings_.newton_forcing, newton_budget(), false);
+    count(nr);
+    pending_newton_ = nr.iterations_left;
+    linearized = nr.evaluations > 0;
+  }
+  rep.newton_deferred = pending_newton_;
+
   const ocp::Problem& p = *problem_;
   // ẋ = f(x, u_0), x₁ = x + h ẋ.
   double* z = tmp_.data();
@@ -596,36 +658,38 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
   p.dynamics(z, fbuf_.data());
   for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * fbuf_[i];
-  prepare_slot(0, x0.data(), dtau);
   prepare_slot(1, x1_.data(), dtau1);
-
-  residual(u_.data(), 0, dtau, f0_.data(), true);
-  rep.residual = norm(f0_.data(), n_);
-  // After Newton iterations moved U: count them, and re-evaluate both slots at the new U.
-  const auto adopt_newton = [&](const InitializeReport& nr) {
-    rep.newton_iterations += nr.newton_iterations;
-    rep.gmres_iterations += nr.gmres_iterations;
+  if (!linearized) {
     prepare_slot(0, x0.data(), dtau);
-    prepare_slot(1, x1_.data(), dtau1);
     residual(u_.data(), 0, dtau, f0_.data(), true);
-    rep.residual = norm(f0_.data(), n_);
-  };
+  }
+  rep.residual = norm(f0_.data(), n_);
   // Recovery: the continuation only tracks a small residual; a large one (the optimum jumped,
-  // the plant left the prediction) is first cut down by a few Newton-GMRES iterations.
+  // the plant left the prediction) is first cut down by a few Newton-GMRES iterations. Newton
+  // leaves slot 0 linearised at the new U.
   if (settings_.recovery_residual > 0.0 && std::isfinite(rep.residual) &&
       rep.residual > settings_.recovery_residual) {
-    adopt_newton(newton(t, x0, settings_.recovery_newton_iterations));
+    count(newton(t, x0, settings_.recovery_newton_iterations, settings_.newton_forcing,
+                 newton_budget(), true));
+    rep.residual = norm(f0_.data(), n_);
   }
   if (settings_.restart_residual > 0.0 &&
-      (!std::isfinite(rep.residual) || rep.residual > settings_.restart_residual)) {
+      (!std::isfinite(rep.residual) || rep.residual > settings_.restart_residual) &&
+      (settings_.evaluation_budget <= 0 || newton_budget() >= 4)) {  // 3 candidates + 1
     rep.restarted = true;
-    adopt_newton(restart(t, x0, dtau));
+    count(restart(t, x0, dtau, newton_budget()));
+    rep.residual = norm(f0_.data(), n_);
   }
+  const auto finish = [&] {
+    rep.evaluations = static_cast<int>(evaluations_ - e0);
+    rep.products = static_cast<int>(products_ - p0);
+    rep.time_us = micros_since(start);
+    return rep;
+  };
   if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
     fallback();
     rep.status = Status::kFailed;
-    rep.time_us = micros_since(start);
-    return rep;
+    return finish();
   }
   // F_x ẋ + F_t by one forward difference; F_U exactly from the linearisation at (U, x, t):
   // r₀ = −ζF − (F(U, x₁, t₁) − F(U, x, t)) / h − F_U U̇_prev.
@@ -649,8 +713,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     fallback();
     rep.status = Status::kFailed;
   }
-  rep.time_us = micros_since(start);
-  return rep;
+  return finish();
 }
 
 }  // namespace mpcb::solver

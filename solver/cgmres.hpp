@@ -34,6 +34,7 @@
 /// No allocation happens in initialize(), update() or switch_problem() once a problem of the
 /// same sizes (or larger) has been seen: workspaces only grow.
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -63,6 +64,13 @@ struct UpdateReport {
   int newton_iterations = 0;
   /// The update restarted from the cheapest of its candidate plans (Settings::restart_residual).
   bool restarted = false;
+  /// Work done: evaluations (sweeps evaluating every term: F, F with its linearisation, the
+  /// cost J) and Jacobian products (matrix sweeps). Settings::evaluation_budget bounds the first.
+  int evaluations = 0;
+  int products = 0;
+  /// Newton iterations scheduled (switch, task change) that did not fit the budget and wait for
+  /// the next updates.
+  int newton_deferred = 0;
   double time_us = 0.0;
   Status status = Status::kOk;
 };
@@ -74,6 +82,9 @@ struct InitializeReport {
   double time_us = 0.0;
   bool converged = false;  ///< residual ≤ Settings::newton_tolerance
   Status status = Status::kOk;
+  int evaluations = 0, products = 0;  ///< work done, as UpdateReport's
+  /// Iterations not run because the evaluation budget ran out.
+  int iterations_left = 0;
 };
 
 class CGMRES {
@@ -90,8 +101,11 @@ class CGMRES {
   /// horizon to t.
   InitializeReport initialize(double t, std::span<const double> x0);
   /// Up to `iterations` Newton-GMRES iterations (no reset of U̇, no change of t₀), each step
-  /// solved to the relative tolerance newton_forcing.
+  /// solved to the relative tolerance newton_forcing, now and unbounded by the budget.
   InitializeReport newton(double t, std::span<const double> x0, int iterations);
+  /// Schedules `iterations` Newton-GMRES iterations for the next update()s (as a switch does),
+  /// run within Settings::evaluation_budget: the way a controller asks for them in real time.
+  void schedule_newton(int iterations) { pending_newton_ += std::max(0, iterations); }
 
   /// One continuation step at time t and measured state x0 (size nx of the current problem).
   UpdateReport update(double t, std::span<const double> x0);
@@ -138,8 +152,12 @@ class CGMRES {
   const RelaxedBarrier& barrier() const { return barrier_; }
 
  private:
-  /// Newton-GMRES with steps solved to the relative tolerance `forcing`.
-  InitializeReport newton(double t, std::span<const double> x0, int iterations, double forcing);
+  /// Newton-GMRES with steps solved to the relative tolerance `forcing`, stopping before an
+  /// iteration that might exceed `max_evaluations` evaluations in all (< 0: no limit).
+  /// `linearized`: slot 0 already holds the linearisation at (U, x0). On return it holds the
+  /// one at the final U (what update() continues from).
+  InitializeReport newton(double t, std::span<const double> x0, int iterations, double forcing,
+                          int max_evaluations, bool linearized);
   /// Sizes and index lists of the current problem; grows workspaces.
   void adopt(const ocp::Problem& problem);
   /// Row 0 of slot s ← x0; uncontrolled states of rows 1…N by Euler steps of Δτ.
@@ -156,7 +174,7 @@ class CGMRES {
   /// The Newton line search's merit at x0 (slot 0 prepared): J without equalities, else ‖F‖.
   double merit(const double* U, double dtau);
   /// Settings::restart_residual: the cheapest candidate plan, U̇ = 0, then Newton-GMRES.
-  InitializeReport restart(double t, std::span<const double> x0, double dtau);
+  InitializeReport restart(double t, std::span<const double> x0, double dtau, int max_evaluations);
   /// U_prev shifted by one stage, the last stage repeated, into out (n_ entries).
   void shift_previous_into(double* out) const;
   void fallback();
@@ -177,6 +195,7 @@ class CGMRES {
   double t0_ = 0.0;
   bool t0_set_ = false;
   int pending_newton_ = 0;
+  long evaluations_ = 0, products_ = 0;  ///< running counts of the work done
 
   std::vector<int> controlled_, uncontrolled_;  ///< state indices
   std::vector<double> input_scale_;  ///< 1 / input_bounds[i] (0: unbounded); empty: none
@@ -187,9 +206,9 @@ class CGMRES {
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, gbuf_;
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
-  // A_k = ∂f/∂z (nxc × nzc), Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the
+  // A_k = ∂f/∂z (nxc × nzc) and its transpose, Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the
   // costates λ_{k+1} that weight ∇²f; and the sweeps' scratch.
-  std::vector<double> a_, q_, hz_, q_terminal_, costate_, dz_, dx_, dlambda_, dq_;
+  std::vector<double> a_, at_, q_, hz_, q_terminal_, costate_, dz_, dx_, dlambda_, dq_;
   double linearized_dtau_ = 0.0;
 
   /// Equality rows of each member, to map multipliers across switches.

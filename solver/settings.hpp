@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "ocp/problem.hpp"
+
 namespace mpcb::solver {
 
 struct Settings {
@@ -24,8 +26,13 @@ struct Settings {
   double sampling_period = 0.01;
   /// GMRES iterations per update (k_max).
   int kmax = 10;
-  /// h of the forward differences: F_U v ≈ (F(U + h v) − F(U)) / h, and the same h in x and t.
+  /// h of the forward difference F_x ẋ + F_t ≈ (F(U, x + h ẋ, t + h) − F(U, x, t)) / h. (F_U v is
+  /// exact: a product with the stored linearisation.)
   double difference_step = 1e-8;
+  /// The curvature of the inequality rows in F_U: Gauss–Newton (ψ'' ∇g∇gᵀ; positive
+  /// semidefinite, and the rows are differentiated once only) or exact (+ ψ' ∇²g). F itself, and
+  /// so the solution, is the same either way; only the continuation's and Newton's steps differ.
+  ocp::ConstraintCurvature constraint_curvature = ocp::ConstraintCurvature::kGaussNewton;
 
   // --- relaxed logarithmic barrier for g ≤ 0 -----------------------------------------------
   /// r of ψ(g) = −r ln(−g) (the weight of the barrier in the stage cost).
@@ -67,6 +74,17 @@ struct Settings {
   /// at least no worse, instead of the shifted copy of a diverged one.
   double restart_residual = 0.0;
   int restart_newton_iterations = 5;
+
+  // --- bounded work per update -------------------------------------------------------------
+  /// At most this many evaluations (sweeps over the horizon that evaluate every term: F, F with
+  /// its linearisation, or the cost J) in one update(), Newton iterations of switches, task
+  /// changes, recoveries and restarts included; 0: unbounded. The update's own continuation step
+  /// takes 2; Newton iterations that do not fit are left for the following updates (switches,
+  /// task changes) or run again when the residual still asks for them (recovery, restart).
+  /// Jacobian products (matrix sweeps, no term evaluated) are bounded by the Krylov dimensions:
+  /// kmax + 1 per update and newton_kmax per Newton iteration. initialize() is not bounded:
+  /// it is the cold start before the controller engages.
+  int evaluation_budget = 0;
 
   // --- failure detection -------------------------------------------------------------------
   /// An update whose ‖F‖ is not finite or above this is a failure: the solver falls back to the

@@ -33,7 +33,7 @@ TEST(TimingHistogram, QuantilesWithinABinAndExactMeanAndMax) {
 ScenarioSummary shard(int first_seed, int drives) {
   ScenarioSummary s;
   for (int i = first_seed; i < first_seed + drives; ++i) {
-    for (int c = 0; c < 10; ++c) s.add_cycle(8 + 4 * (c % 3), 0.01 * (i + 1), 0.1 * (c + 1), 0.2 * (c + 1));
+    for (int c = 0; c < 10; ++c) s.add_cycle(8 + 4 * (c % 3), 0.01 * (i + 1), 0.1 * (c + 1), 0.2 * (c + 1), 2 + (c + i) % 5);
     const bool ok = i % 4 != 1;
     s.add_drive(static_cast<std::uint64_t>(i), ok, ok ? "" : "timeout", {"KBM", "LK"},
                 {"{KBM, LK, CS}", i % 2 ? "{KBM, LK, CS, PV}" : "{KBM, LK, CS}"});
@@ -50,6 +50,9 @@ TEST(ScenarioSummary, ShardsMergeIntoTheWholeRun) {
   for (const char* key : {"drives", "successes", "success_rate", "failures", "primitives_used", "mpc_sets"}) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
+  // Work per cycle is counted exactly: merged statistics equal the whole run's.
+  EXPECT_EQ(a["work_per_cycle"], b["work_per_cycle"]);
+  EXPECT_EQ(b["work_per_cycle"]["max"], 6);
   for (const char* key : {"build_ms", "solve_ms", "cycle_ms"}) {
     for (const char* stat : {"mean", "p50", "p99", "max"}) {
       EXPECT_NEAR(a[key][stat].get<double>(), b[key][stat].get<double>(), 1e-12) << key << "." << stat;
@@ -58,6 +61,8 @@ TEST(ScenarioSummary, ShardsMergeIntoTheWholeRun) {
   ASSERT_EQ(a["by_state_dim"].size(), b["by_state_dim"].size());
   for (std::size_t i = 0; i < a["by_state_dim"].size(); ++i) {
     EXPECT_EQ(a["by_state_dim"][i]["cycles"], b["by_state_dim"][i]["cycles"]);
+    EXPECT_EQ(a["by_state_dim"][i]["work_max"], b["by_state_dim"][i]["work_max"]);
+    EXPECT_DOUBLE_EQ(a["by_state_dim"][i]["work_mean"].get<double>(), b["by_state_dim"][i]["work_mean"].get<double>());
     EXPECT_NEAR(a["by_state_dim"][i]["solve_mean_ms"].get<double>(),
                 b["by_state_dim"][i]["solve_mean_ms"].get<double>(), 1e-12);
   }

@@ -39,7 +39,7 @@ TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
   EXPECT_NEAR(c.residual_norm(0.0, vp.x0), std::sqrt(norm), 1e-5 * std::sqrt(norm));
 }
 
-/// F_U v from the stored linearisation equals central differences of F along v, on problems with
+/// With exact constraint curvature, F_U v from the stored linearisation equals central differences of F along v, on problems with
 /// inequalities and an uncontrolled agent (obstacle), a steering model (bicycle) and equality
 /// rows with their multipliers (lq_equality), at a random U away from the optimum.
 TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
@@ -48,6 +48,7 @@ TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
     Settings s = vp.settings;
     s.steps = 40;
     s.dt = 0.05;
+    s.constraint_curvature = ocp::ConstraintCurvature::kExact;
     const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
     CGMRES c(p, s);
     std::mt19937 rng(11);
