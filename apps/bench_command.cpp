@@ -34,6 +34,9 @@ struct BenchOptions {
   /// Repetitions of one residual evaluation F (forward + backward sweep) timed after the
   /// closed loop; the minimum is reported as eval_us (0: skip).
   int evals = 200;
+  /// The constraint rows' curvature in F_U (solver::Settings::constraint_curvature).
+  std::string curvature = "exact";
+  int threads = 1;  ///< solver::Settings::threads
 };
 
 struct Stats {
@@ -66,8 +69,9 @@ int run_bench(const BenchOptions& opt) {
   const ProblemFactory factory =
       opt.problem == "shape" ? default_problem_factory() : mpcb::apps::driving_problem_factory();
   nlohmann::json rows = nlohmann::json::array();
-  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %9s %11s %8s\n", "nx", "K", "kmax", "mean_us",
-              "p99_us", "max_us", "mean|F|", "max|F|", "fails", "eval_us", "ipopt_us", "ratio");
+  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %6s %6s %9s %11s %8s\n", "nx", "K", "kmax",
+              "mean_us", "p99_us", "max_us", "mean|F|", "max|F|", "fails", "evals", "prods", "eval_us",
+              "ipopt_us", "ratio");
   for (int nx : opt.dims) {
     const int agents = std::max(0, (nx - 8) / 4);
     const ScenarioProblem sp = factory(agents);
@@ -83,6 +87,9 @@ int run_bench(const BenchOptions& opt) {
       Settings s;
       s.steps = opt.steps;
       s.kmax = kmax;
+      s.constraint_curvature = opt.curvature == "exact" ? mpcb::ocp::ConstraintCurvature::kExact
+                                                        : mpcb::ocp::ConstraintCurvature::kGaussNewton;
+      s.threads = opt.threads;
       CGMRES solver(problem, s);
       solver.initialize(0.0, sp.x0);
       std::vector<double> x = sp.x0, z(static_cast<std::size_t>(problem.nz())),
@@ -91,8 +98,11 @@ int run_bench(const BenchOptions& opt) {
       times.reserve(static_cast<std::size_t>(opt.updates));
       residuals.reserve(static_cast<std::size_t>(opt.updates));
       int fails = 0;
+      double evaluations = 0.0, products = 0.0;
       for (int i = 0; i < opt.updates; ++i) {
         const UpdateReport r = solver.update(i * s.sampling_period, x);
+        evaluations += r.evaluations;
+        products += r.products;
         times.push_back(r.time_us);
         residuals.push_back(r.residual);
         fails += r.status == Status::kFailed ? 1 : 0;
@@ -108,9 +118,11 @@ int run_bench(const BenchOptions& opt) {
         if (!(us >= eval_us) && std::isfinite(norm)) eval_us = us;
       }
       const Stats t = stats(times), res = stats(residuals);
-      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %9.1f %11.0f %8.1f\n",
+      evaluations /= std::max(1, opt.updates);
+      products /= std::max(1, opt.updates);
+      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %6.2f %6.2f %9.1f %11.0f %8.1f\n",
                   problem.nx(), agents, kmax, t.mean, t.p99, t.max, res.mean, res.max, fails,
-                  eval_us, ipopt_us, ipopt_us / t.mean);
+                  evaluations, products, eval_us, ipopt_us, ipopt_us / t.mean);
       std::fflush(stdout);
       rows.push_back({{"nx", problem.nx()},
                       {"kmax", kmax},
@@ -120,6 +132,10 @@ int run_bench(const BenchOptions& opt) {
                       {"residual", res.mean},
                       {"residual_max", res.max},
                       {"failures", fails},
+                      {"evaluations", evaluations},
+                      {"products", products},
+                      {"curvature", opt.curvature},
+                      {"threads", opt.threads},
                       {"eval_us", eval_us},
                       {"ipopt_us", ipopt_us},
                       {"ipopt_ratio", ipopt_us / t.mean}});
@@ -146,6 +162,10 @@ void add_bench_command(CLI::App& app) {
                   "driving: KBM + LK + CS + PV x K (primitives); shape: the synthetic problem")
       ->check(CLI::IsMember({"driving", "shape"}));
   cmd->add_option("--evals", opt->evals, "repetitions of one F evaluation (min reported)");
+  cmd->add_option("--curvature", opt->curvature, "constraint curvature in F_U: gauss-newton or exact")
+      ->check(CLI::IsMember({"gauss-newton", "exact"}));
+  cmd->add_option("--threads", opt->threads, "threads of one evaluation (1 or 2)")
+      ->check(CLI::Range(1, 2));
   cmd->callback([opt] { set_exit_code(run_bench(*opt)); });
 }
 

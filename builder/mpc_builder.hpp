@@ -32,8 +32,8 @@ namespace mpcb::builder {
 /// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step), the restart (still
 /// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations) and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
-/// newton_kmax = 50 iterations; docs/tuning.md §6), and at most 8 evaluations per control cycle
-/// (the continuation step's 2 and about two Newton iterations; docs/solver.md).
+/// newton_kmax = 50 iterations; docs/tuning.md §6), and at most 12 evaluations per control cycle
+/// (the continuation step's 2, a recovery's two Newton iterations and a restart; docs/solver.md).
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
   s.recovery_residual = 10.0;
@@ -41,7 +41,7 @@ inline solver::Settings default_builder_solver_settings() {
   s.restart_residual = 1e4;
   s.restart_newton_iterations = 5;
   s.newton_forcing = 0.1;
-  s.evaluation_budget = 8;
+  s.evaluation_budget = 12;
   return s;
 }
 

@@ -2,6 +2,7 @@
 // the ego clear of it: PED and PV [x, y, vx, vy] at constant Frenet velocity, CV
 // [x, y, heading, speed] going straight in the world (ego_state.hpp).
 #include <array>
+#include <type_traits>
 
 #include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
@@ -101,13 +102,19 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
             const double d_safe = ego.radius + circle_radius(length, width, kOther) + q[imargin];
             const auto ct = cos(a[2]);
             const auto st = sin(a[2]);
+            // The other's circle centres once, not once per ego circle.
+            using Scalar = std::decay_t<decltype(a[3] + ch)>;
+            std::array<Scalar, kOther> ox, oy;
+            for (int j = 0; j < kOther; ++j) {
+              const double oj = circle_offset(length, kOther, j);
+              ox[static_cast<std::size_t>(j)] = a[3] + oj * ch;
+              oy[static_cast<std::size_t>(j)] = a[4] + oj * sh;
+            }
             for (int i = 0; i < kEgo; ++i) {
               const auto [ex, ey] = ego.centre(i, a[0], a[1], ct, st);
               for (int j = 0; j < kOther; ++j) {
-                const double oj = circle_offset(length, kOther, j);
-                const auto ox = a[3] + oj * ch;
-                const auto oy = a[4] + oj * sh;
-                y[i * kOther + j] = d_safe - distance(ex - ox, ey - oy);
+                y[i * kOther + j] = d_safe - distance(ex - ox[static_cast<std::size_t>(j)],
+                                                      ey - oy[static_cast<std::size_t>(j)]);
               }
             }
           }),

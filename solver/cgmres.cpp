@@ -55,7 +55,8 @@ void check_equalities_read_inputs(const ocp::Problem& p) {
 
 CGMRES::CGMRES(const ocp::Problem& problem, const Settings& settings)
     : settings_(settings),
-      barrier_((settings.validate(), settings.barrier_weight), settings.barrier_relaxation) {
+      barrier_((settings.validate(), settings.barrier_weight), settings.barrier_relaxation),
+      worker_(settings.threads == 2) {
   steps_ = settings_.steps;
   adopt(problem);
   if (!settings_.input_bounds.empty()) {
@@ -202,16 +203,21 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   // Stage gradients ∇(ℓ + Σψ) of all stages, each term over the whole horizon at once, in the
   // directions of inputs and controlled states only (no costate for the others); then the input
   // bounds and νᵀh stage by stage.
-  std::fill(grad_.begin(), grad_.begin() + static_cast<std::ptrdiff_t>(steps_) * nz_, 0.0);
   const auto qsize = static_cast<std::ptrdiff_t>(nzc_) * nzc_;
-  if (linearize) {
-    std::fill(q_.begin(), q_.begin() + steps_ * qsize, 0.0);
-    p.stage_hessians(steps_, Z, nz_, barrier_.slope_curvature(), grad_.data(), nz_, q_.data(),
-                     static_cast<int>(qsize), settings_.constraint_curvature);
-  } else {
-    p.stage_gradients(steps_, Z, nz_, barrier_.slope_only(), grad_.data(), nz_,
-                      ocp::Directions::kControlled);
-  }
+  // Stages [b, e) of the stage terms, on either thread (StageWorker): per-stage outputs only.
+  worker_.run(steps_, [&](int b, int e) {
+    const double* Zb = Z + static_cast<std::ptrdiff_t>(b) * nz_;
+    double* G = grad_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+    std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+    if (linearize) {
+      double* Q = q_.data() + b * qsize;
+      std::fill(Q, Q + (e - b) * qsize, 0.0);
+      p.stage_hessians(e - b, Zb, nz_, barrier_.slope_curvature(), G, nz_, Q,
+                       static_cast<int>(qsize), settings_.constraint_curvature);
+    } else {
+      p.stage_gradients(e - b, Zb, nz_, barrier_.slope_only(), G, nz_, ocp::Directions::kControlled);
+    }
+  });
   for (int k = 0; k < steps_; ++k) {
     const double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
     double* g = grad_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
@@ -243,16 +249,20 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   }
   if (!linearize) return;
   // The second-order part: λ_{k+1}ᵀ∇²f, the dense A_k and ∇²φ.
-  p.dynamics_hessians(steps_, Z, nz_, costate_.data(), nx_, q_.data(), static_cast<int>(qsize));
   const auto asize = static_cast<std::ptrdiff_t>(nxc_) * nzc_;
-  for (int k = 0; k < steps_; ++k) {
-    double* A = a_.data() + k * asize;
-    double* At = at_.data() + k * asize;
-    p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, A);
-    for (int i = 0; i < nxc_; ++i) {
-      for (int j = 0; j < nzc_; ++j) At[j * nxc_ + i] = A[i * nzc_ + j];
+  worker_.run(steps_, [&](int b, int e) {
+    p.dynamics_hessians(e - b, Z + static_cast<std::ptrdiff_t>(b) * nz_, nz_,
+                        costate_.data() + static_cast<std::ptrdiff_t>(b) * nx_, nx_,
+                        q_.data() + b * qsize, static_cast<int>(qsize));
+    for (int k = b; k < e; ++k) {
+      double* A = a_.data() + k * asize;
+      double* At = at_.data() + k * asize;
+      p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, A);
+      for (int i = 0; i < nxc_; ++i) {
+        for (int j = 0; j < nzc_; ++j) At[j * nxc_ + i] = A[i * nzc_ + j];
+      }
     }
-  }
+  });
   std::fill(q_terminal_.begin(), q_terminal_.begin() + qsize, 0.0);
   p.terminal_cost_hessian(Z + static_cast<std::ptrdiff_t>(steps_) * nz_, q_terminal_.data());
   linearized_dtau_ = dtau;

@@ -43,6 +43,7 @@
 #include "solver/gmres.hpp"
 #include "solver/relaxed_barrier.hpp"
 #include "solver/settings.hpp"
+#include "solver/stage_worker.hpp"
 
 namespace mpcb::solver {
 
@@ -92,6 +93,10 @@ class CGMRES {
   /// Keeps a reference to `problem` (it must outlive the solver or the next switch_problem()).
   /// Throws std::invalid_argument on bad settings or an equality row that reads no input.
   CGMRES(const ocp::Problem& problem, const Settings& settings);
+  /// Holds a reference to its problem and (with Settings::threads = 2) a thread working on its
+  /// buffers: neither copyable nor movable (hold it by pointer to pass it around).
+  CGMRES(const CGMRES&) = delete;
+  CGMRES& operator=(const CGMRES&) = delete;
 
   /// Newton-GMRES on F(U, x0, t) = 0 from the current U (zero at first) until
   /// ‖F‖ ≤ newton_tolerance or newton_max_iterations. Globalised: without equalities the merit is
@@ -189,6 +194,7 @@ class CGMRES {
   Settings settings_;
   RelaxedBarrier barrier_;
   Gmres gmres_;
+  StageWorker worker_;
 
   int steps_ = 0, nx_ = 0, nu_ = 0, nz_ = 0, nh_ = 0, nw_ = 0, n_ = 0, packed_ = 0;
   int nxc_ = 0, nzc_ = 0;  ///< controlled states; controlled states and inputs

@@ -29,10 +29,11 @@ struct Settings {
   /// h of the forward difference F_x ẋ + F_t ≈ (F(U, x + h ẋ, t + h) − F(U, x, t)) / h. (F_U v is
   /// exact: a product with the stored linearisation.)
   double difference_step = 1e-8;
-  /// The curvature of the inequality rows in F_U: Gauss–Newton (ψ'' ∇g∇gᵀ; positive
-  /// semidefinite, and the rows are differentiated once only) or exact (+ ψ' ∇²g). F itself, and
-  /// so the solution, is the same either way; only the continuation's and Newton's steps differ.
-  ocp::ConstraintCurvature constraint_curvature = ocp::ConstraintCurvature::kGaussNewton;
+  /// The curvature of the inequality rows in F_U: exact (ψ'' ∇g∇gᵀ + ψ' ∇²g) or Gauss–Newton
+  /// (without ψ' ∇²g: positive semidefinite, and the rows are differentiated once only, ≈ 30 %
+  /// faster at nx = 32). F itself, and so the solution, is the same either way; only the steps
+  /// differ. Gauss–Newton steps track a lane change beside traffic worse (docs/solver.md).
+  ocp::ConstraintCurvature constraint_curvature = ocp::ConstraintCurvature::kExact;
 
   // --- relaxed logarithmic barrier for g ≤ 0 -----------------------------------------------
   /// r of ψ(g) = −r ln(−g) (the weight of the barrier in the stage cost).
@@ -85,6 +86,11 @@ struct Settings {
   /// kmax + 1 per update and newton_kmax per Newton iteration. initialize() is not bounded:
   /// it is the cold start before the controller engages.
   int evaluation_budget = 0;
+
+  /// Threads of one evaluation: 1, or 2 (the stage terms of each half of the horizon on their
+  /// own core; results bit-identical to 1 thread). A batch run that already drives one drive
+  /// per core gains nothing from 2.
+  int threads = 1;
 
   // --- failure detection -------------------------------------------------------------------
   /// An update whose ‖F‖ is not finite or above this is a failure: the solver falls back to the

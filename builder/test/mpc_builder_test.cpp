@@ -127,5 +127,36 @@ TEST(MpcBuilder, BadObservationsAndTasksAreErrors) {
   EXPECT_EQ(b.step(o, t).status, solver::Status::kOk);
 }
 
+/// engage() is the first cycle's cold start done before the clock: a builder that engaged on
+/// the first observation then drives exactly as one whose first step() initialised itself, and
+/// no cycle after it evaluates more than the solver's budget.
+TEST(MpcBuilder, EngagedBuilderDrivesLikeOneInitialisedInItsFirstStepAndKeepsTheBudget) {
+  Observation o;
+  o.ego.v = 12.0;
+  o.ego.d = 0.4;
+  o.d_min = -1.75;
+  o.d_max = 5.25;
+  o.agents = {car(3, 25.0, 0.0, 9.0), car(4, -15.0, 3.5, 14.0)};
+  TaskCommand t;
+  t.v_ref = 14.0;
+  MpcBuilder engaged{MpcBuilderSettings{}}, plain{MpcBuilderSettings{}};
+  const solver::InitializeReport init = engaged.engage(o, t);
+  EXPECT_GT(init.newton_iterations, 0);
+  EXPECT_TRUE(init.converged);
+  const int budget = MpcBuilderSettings{}.solver.evaluation_budget;
+  ASSERT_GT(budget, 0);
+  Observation oe = o, op = o;
+  for (int k = 0; k < 300; ++k) {
+    const StepResult re = engaged.step(oe, t);
+    const StepResult rp = plain.step(op, t);
+    ASSERT_EQ(re.ddelta, rp.ddelta) << "cycle " << k;
+    ASSERT_EQ(re.da, rp.da) << "cycle " << k;
+    EXPECT_LE(re.evaluations, budget) << "cycle " << k;
+    EXPECT_GE(re.evaluations, 2) << "cycle " << k;
+    advance(engaged, oe, 0.01);
+    advance(plain, op, 0.01);
+  }
+}
+
 }  // namespace
 }  // namespace mpcb::builder

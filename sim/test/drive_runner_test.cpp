@@ -128,6 +128,46 @@ TEST(DriveRunner, ControllerFailuresAreSolverFailures) {
   EXPECT_NE(r.message.find("infeasible"), std::string::npos);
 }
 
+/// Records the order of engage() and step() calls and the time each one saw.
+class EngageRecorder : public Controller {
+ public:
+  void engage(const builder::Observation& o, const builder::TaskCommand&) override {
+    calls.push_back("engage@" + std::to_string(o.time));
+  }
+  ControlOutput step(const builder::Observation& o, const builder::TaskCommand&) override {
+    if (calls.size() < 3) calls.push_back("step@" + std::to_string(o.time));
+    return {};
+  }
+  std::vector<std::string> calls;
+};
+
+class EngageFails : public Controller {
+ public:
+  void engage(const builder::Observation&, const builder::TaskCommand&) override {
+    throw std::runtime_error("cannot converge");
+  }
+  ControlOutput step(const builder::Observation&, const builder::TaskCommand&) override {
+    ADD_FAILURE() << "stepped after a failed engage";
+    return {};
+  }
+};
+
+TEST(DriveRunner, ControllerEngagesOnceOnTheFirstObservationBeforeTheClockStarts) {
+  Scenario sc = without_agents(ScenarioKind::kSD);
+  EngageRecorder rec;
+  const DriveResult r = run_drive(sc, 0, rec);
+  ASSERT_GE(rec.calls.size(), 3u);
+  EXPECT_EQ(rec.calls[0], "engage@" + std::to_string(0.0));
+  EXPECT_EQ(rec.calls[1], "step@" + std::to_string(0.0));
+  EXPECT_NE(rec.calls[2].rfind("step@", 0), std::string::npos);
+  EXPECT_GE(r.engage_time, 0.0);
+  EngageFails fails;
+  const DriveResult f = run_drive(sc, 0, fails);
+  EXPECT_EQ(f.reason, "solver_failure");
+  EXPECT_NE(f.message.find("cannot converge"), std::string::npos);
+  EXPECT_EQ(f.cycles, 0);
+}
+
 TEST(DriveRunner, SameSeedSameDriveAndLogFormat) {
   Scenario sc = default_scenario(ScenarioKind::kOA);
   sc.oa();  // OA with its traffic, cut short

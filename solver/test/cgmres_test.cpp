@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "solver/discrete_cost.hpp"
@@ -39,7 +40,7 @@ TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
   EXPECT_NEAR(c.residual_norm(0.0, vp.x0), std::sqrt(norm), 1e-5 * std::sqrt(norm));
 }
 
-/// With exact constraint curvature, F_U v from the stored linearisation equals central differences of F along v, on problems with
+/// With exact constraint curvature (the default), F_U v from the stored linearisation equals central differences of F along v, on problems with
 /// inequalities and an uncontrolled agent (obstacle), a steering model (bicycle) and equality
 /// rows with their multipliers (lq_equality), at a random U away from the optimum.
 TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
@@ -72,6 +73,28 @@ TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
       EXPECT_NEAR(Jv[i], (Fp[i] - Fm[i]) / (2 * h), 1e-6 * scale) << vp.name << " entry " << i;
     }
   }
+}
+
+/// Settings::threads = 2 splits the stage terms of every evaluation between two threads: the
+/// cold start and 100 closed-loop updates give bit-identical plans to one thread.
+TEST(CGMRES, TwoThreadsGiveBitIdenticalPlans) {
+  const verify::VerifyProblem vp = verify::obstacle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
+  Settings one = vp.settings, two = vp.settings;
+  one.recovery_residual = two.recovery_residual = 10.0;
+  two.threads = 2;
+  CGMRES a(p, one), b(p, two);
+  a.initialize(0.0, vp.x0);
+  b.initialize(0.0, vp.x0);
+  std::vector<double> x = vp.x0;
+  for (int i = 0; i < 100; ++i) {
+    const UpdateReport ra = a.update(0.01 * i, x), rb = b.update(0.01 * i, x);
+    ASSERT_EQ(ra.residual, rb.residual) << "update " << i;
+    ASSERT_TRUE(std::equal(a.solution().begin(), a.solution().end(), b.solution().begin()))
+        << "update " << i;
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] = a.trajectory()[p.nz() + k];  // row 1
+  }
+  EXPECT_THROW(CGMRES(p, [&] { Settings s = one; s.threads = 3; return s; }()), std::invalid_argument);
 }
 
 TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {

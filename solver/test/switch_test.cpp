@@ -105,5 +105,49 @@ TEST(Switch, UpdateAllocatesNothing) {
   EXPECT_EQ(mpcb::testing::allocations() - a0, 0);
 }
 
+/// Settings::evaluation_budget: Newton iterations scheduled beyond it (a task change asks for
+/// more than fit) wait for the next updates, no update evaluates more than the budget, and the
+/// same scheduled work without a budget happens in one update that is well above it.
+TEST(EvaluationBudget, NoUpdateExceedsItAndNewtonIterationsThatDoNotFitCarryOver) {
+  const verify::VerifyProblem vp = verify::obstacle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
+  const auto run = [&](int budget, int& first_evaluations, bool& deferred_seen) {
+    Settings s = vp.settings;  // with the builder's recovery and inexact Newton steps
+    s.newton_forcing = 0.1;
+    s.recovery_residual = 10.0;
+    s.restart_residual = 1e4;
+    s.evaluation_budget = budget;
+    CGMRES c(p, s);
+    c.initialize(0.0, vp.x0);
+    for (double& u : c.solution()) u += 0.05;  // off the optimum, as after a task change
+    c.schedule_newton(8);
+    deferred_seen = false;
+    int last_deferred = 8;
+    double last_residual = 0.0;
+    for (int i = 0; i < 30; ++i) {
+      const UpdateReport r = c.update(0.01 * i, vp.x0);
+      if (i == 0) first_evaluations = r.evaluations;
+      if (budget > 0) EXPECT_LE(r.evaluations, budget) << "update " << i;
+      EXPECT_EQ(r.status, Status::kOk) << "update " << i << " budget " << budget << " residual " << r.residual << " evaluations " << r.evaluations << " newton " << r.newton_iterations;
+      EXPECT_LE(r.newton_deferred, last_deferred) << "update " << i;
+      deferred_seen = deferred_seen || r.newton_deferred > 0;
+      last_deferred = r.newton_deferred;
+      last_residual = r.residual;
+    }
+    EXPECT_EQ(last_deferred, 0);
+    return last_residual;
+  };
+  int bounded_first = 0, unbounded_first = 0;
+  bool bounded_deferred = false, unbounded_deferred = false;
+  const double bounded = run(12, bounded_first, bounded_deferred);
+  const double unbounded = run(0, unbounded_first, unbounded_deferred);
+  EXPECT_TRUE(bounded_deferred);
+  EXPECT_FALSE(unbounded_deferred);
+  EXPECT_GT(unbounded_first, 12);
+  // Both end tracking the optimum (the state is held, so the continuation has a moving target).
+  EXPECT_LT(bounded, 10.0);
+  EXPECT_LT(unbounded, 10.0);
+}
+
 }  // namespace
 }  // namespace mpcb::solver
