@@ -46,6 +46,9 @@ try {
     check(near(build[0], s.build_ms.mean, 0.05) && near(build[2], s.build_ms.max, 0.05), `${sc}: build time mean/max`);
     const solve = (await cell(sc, "solve_ms")).split("/").map(parseFloat);
     check(near(solve[0], s.solve_ms.mean, 0.05) && near(solve[2], s.solve_ms.max, 0.05), `${sc}: solve time mean/max`);
+    const work = (await cell(sc, "work_per_cycle")).split("/").map(parseFloat);
+    check(near(work[0], s.work_per_cycle.mean, 0.006) && work[1] === s.work_per_cycle.p99 && work[2] === s.work_per_cycle.max,
+      `${sc}: solver work per cycle mean/p99/max`);
     for (const f of s.failures) {
       const row = page.locator(`#failures-table tr[data-failure="${sc}_${f.seed}"]`);
       check((await row.count()) === 1, `${sc}: failure seed ${f.seed} listed`);

@@ -864,6 +864,7 @@ void write_fixture_results(const fs::path& dir, const FixtureOptions& options) {
                        {"build_ms", build.to_json()},
                        {"solve_ms", solve.to_json()},
                        {"cycle_ms", cycle.to_json()},
+                       {"work_per_cycle", {{"mean", 2.0 + 0.25 * successes / std::max(1, drives)}, {"p99", 7}, {"max", 12}}},
                        {"by_state_dim", by_state_dim},
                        {"saved_drives", saved}};
   }

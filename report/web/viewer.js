@@ -52,6 +52,8 @@
       ["Solve time mean / p99 / max [ms]", "solve_ms", (s) => `${ms(s.solve_ms.mean)} / ${ms(s.solve_ms.p99)} / ${ms(s.solve_ms.max)}`],
       ["Cycle time mean / p99 / max [ms]", "cycle_ms", (s) => `${ms(s.cycle_ms.mean)} / ${ms(s.cycle_ms.p99)} / ${ms(s.cycle_ms.max)}`,
         (s) => (s.cycle_ms.max > CONTROL_PERIOD_MS ? "bad" : "")],
+      ["Solver work per cycle mean / p99 / max [evaluations]", "work_per_cycle", (s) =>
+        s.work_per_cycle ? `${s.work_per_cycle.mean.toFixed(2)} / ${s.work_per_cycle.p99} / ${s.work_per_cycle.max}` : "–"],
       ["State dimension range", "nx_range", (s) => {
         const nx = s.by_state_dim.map((b) => b.nx);
         return nx.length ? `${Math.min(...nx)} – ${Math.max(...nx)}` : "–";
