@@ -57,6 +57,7 @@ struct DriveLog {
   bool success = false;
   std::string reason;
   double end_time = 0.0;
+  double engage_time = 0.0;  ///< [s] the controller's cold start, before the clock started
 };
 
 nlohmann::json to_json(const DriveLog& log);

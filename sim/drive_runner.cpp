@@ -138,6 +138,7 @@ DriveResult run_drive(const Scenario& sc, std::uint64_t seed, Controller& contro
     log.success = result.success;
     log.reason = result.reason;
     log.end_time = w.time;
+    log.engage_time = result.engage_time;
   }
   return result;
 }

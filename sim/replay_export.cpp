@@ -109,6 +109,7 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
           {"seed", log.seed},
           {"outcome", log.success ? std::string("success") : log.reason},
           {"frame_dt", every * log.control_period},
+          {"engage_ms", log.engage_time * 1e3},
           {"map", map_json(log, sc)},
           {"ego", {{"length", sc.ego_vehicle.length}, {"width", sc.ego_vehicle.width}}},
           {"agents", agents},

@@ -19,12 +19,15 @@
 /// reference solves.
 ///
 /// Continuation: instead of solving F = 0 at each time, U̇ is chosen so that dF/dt = −ζ F:
-///   F_U U̇ = −ζ F − F_x ẋ − F_t,
-/// with every product by forward differences of step h (x₁ = x + h ẋ, t₁ = t + h):
-///   F_U v ≈ (F(U + h v, x₁, t₁) − F(U, x₁, t₁)) / h,
-///   r₀ = ((1 − ζh) F(U, x, t) − F(U + h U̇_prev, x₁, t₁)) / h   (= b − F_U U̇_prev),
+///   F_U U̇ = −ζ F − F_x ẋ − F_t.
+/// The evaluation of F at (U, x, t) also linearises: it keeps per stage ∂f/∂z, the Hessian of
+/// H_k and ∂h/∂z (controlled coordinates), so that F_U v is two matrix sweeps, exact, with no
+/// term evaluated (jacobian_product). F_x ẋ + F_t is one forward difference of step h
+/// (x₁ = x + h ẋ, t₁ = t + h):
+///   r₀ = −ζ F − (F(U, x₁, t₁) − F(U, x, t)) / h − F_U U̇_prev,
 /// GMRES (k_max iterations) solves F_U d = r₀, U̇ ← U̇_prev + d, U ← U + Δt U̇. One update costs
-/// k_max + 3 evaluations of F.
+/// two evaluations (one linearising) and k_max + 1 products; Newton iterations (switches,
+/// recovery, restart) add theirs within Settings::evaluation_budget.
 ///
 /// Uncontrolled blocks (their dynamics read no input, e.g. constant-velocity agents) do not
 /// depend on U: they are propagated once per initial state (twice per update, for x and x₁) and
