@@ -33,6 +33,7 @@ if(MPCB_NATIVE)
 endif()
 if(MPCB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_definitions(MPCB_NO_FLATTEN)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -16,6 +16,15 @@
 #include "ocp/dual.hpp"
 #include "ocp/dual2.hpp"
 
+// flatten: the functor and the Dual arithmetic inline into one body, so the temporaries live in
+// registers instead of round trips through the stack. Sanitizer builds (MPCB_NO_FLATTEN) keep the
+// calls: forcing every AD body inline there costs minutes of compile time and buys nothing.
+#if defined(MPCB_NO_FLATTEN)
+#define MPCB_FLATTEN
+#else
+#define MPCB_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace mpcb::ocp {
 
 class Function {
@@ -109,9 +118,7 @@ class AutoDiffFunction final : public Function {
 
   void value(const double* a, const double* p, double* y) const override { f_(a, p, y); }
 
-  // flatten: the functor and the Dual arithmetic inline into one body, so the temporaries live in
-  // registers instead of round trips through the stack.
-  [[gnu::flatten]] void jacobian(const double* a, const double* p, double* y, double* jac) const override {
+  MPCB_FLATTEN void jacobian(const double* a, const double* p, double* y, double* jac) const override {
     Dual<K> ad[K];
     for (int i = 0; i < K; ++i) ad[i] = Dual<K>::variable(a[i], i);
     Dual<K> out[M];
@@ -153,7 +160,7 @@ class AutoDiffFunction final : public Function {
 
   /// The batch loop with Dual<S>: seeded arguments are variables, the others constants.
   template <int S>
-  [[gnu::flatten]] void seeded(int n, const double* a, const double* p, const int* seeds, double* y,
+  MPCB_FLATTEN void seeded(int n, const double* a, const double* p, const int* seeds, double* y,
                                double* jac) const {
     for (int k = 0; k < n; ++k) {
       const double* ak = a + k * K;
@@ -185,7 +192,7 @@ class AutoDiffFunction final : public Function {
 
   /// The batch loop with Dual2<S>: values, gradients and packed Hessians in the seeded directions.
   template <int S>
-  [[gnu::flatten]] void second_order(int n, const double* a, const double* p, const int* seeds,
+  MPCB_FLATTEN void second_order(int n, const double* a, const double* p, const int* seeds,
                                      double* y, double* jac, double* hess) const {
     constexpr int T = triangle_size(S);
     for (int k = 0; k < n; ++k) {
