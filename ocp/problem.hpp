@@ -239,6 +239,16 @@ class Problem {
   std::vector<Resolved> resolve(const std::vector<Term>& terms, const std::string& member_name,
                                 int member, int param_offset, int& row_offset, bool states_only);
   const int* args_of(const Resolved& r) const { return arg_index_.data() + r.arg_begin; }
+  /// Term r's arguments at stages k0 … k0 + m − 1 into a (m × num_args, stage major), the
+  /// scratch layout of the batched evaluations.
+  void gather_stages(const Resolved& r, int k0, int m, const double* Z, int z_stride, double* a) const {
+    const int K = r.num_args;
+    const int* idx = args_of(r);
+    for (int k = 0; k < m; ++k) {
+      const double* z = Z + static_cast<std::ptrdiff_t>(k0 + k) * z_stride;
+      for (int i = 0; i < K; ++i) a[k * K + i] = z[idx[i]];
+    }
+  }
   void gather(const Resolved& r, const double* z, double* a) const;
   static bool selected(const Resolved& r, Blocks which);
 
@@ -313,15 +323,11 @@ void Problem::batch_term(const Resolved& r, int n, const double* Z, int z_stride
   const int S = all ? K : r.num_seeds;
   const int* positions = all ? detail::kIota.data() : seed_position_.data() + r.seed_begin;
   const int* zidx = all ? args_of(r) : seed_index_.data() + r.seed_begin;
-  const int* idx = args_of(r);
   const double* p = parameters_.data() + r.param_offset;
   const int chunk = std::max(1, std::min(kChunk, kJacobian / std::max(1, M * S)));
   for (int k0 = 0; k0 < n; k0 += chunk) {
     const int m = std::min(chunk, n - k0);
-    for (int k = 0; k < m; ++k) {
-      const double* z = Z + static_cast<std::ptrdiff_t>(k0 + k) * z_stride;
-      for (int i = 0; i < K; ++i) a[k * K + i] = z[idx[i]];
-    }
+    gather_stages(r, k0, m, Z, z_stride, a);
     if (S == 0) {
       for (int k = 0; k < m; ++k) r.function->value(a + k * K, p, y + k * M);
       for (int k = 0; k < m; ++k) visit(k0 + k, y + k * M, static_cast<const double*>(nullptr), 0, zidx);
@@ -342,15 +348,11 @@ void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z,
   const int K = r.num_args, M = r.num_outputs, S = r.num_seeds, T = S * (S + 1) / 2;
   const int* positions = seed_position_.data() + r.seed_begin;
   const int* zidx = seed_index_.data() + r.seed_begin;
-  const int* idx = args_of(r);
   const double* p = parameters_.data() + r.param_offset;
   const int chunk = std::max(1, std::min({kChunk, kJacobian / std::max(1, M * S), kHessian / std::max(1, M * T)}));
   for (int k0 = 0; k0 < n; k0 += chunk) {
     const int m = std::min(chunk, n - k0);
-    for (int k = 0; k < m; ++k) {
-      const double* z = Z + static_cast<std::ptrdiff_t>(k0 + k) * z_stride;
-      for (int i = 0; i < K; ++i) a[k * K + i] = z[idx[i]];
-    }
+    gather_stages(r, k0, m, Z, z_stride, a);
     if (S == 0) {
       for (int k = 0; k < m; ++k) r.function->value(a + k * K, p, y + k * M);
       for (int k = 0; k < m; ++k) {

@@ -299,7 +299,7 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
     for (int i = 0; i < nu; ++i) dz[nxc + i] = vk[i];
     // By the columns of A_k (the rows of A_kᵀ): axpys of whole registers, no horizontal sums.
     const double* __restrict At = L.at + k * asize;
-    double t[kLocal > 1 ? kLocal : 1];
+    double t[kLocal];
     double* __restrict acc = W > 0 ? t : L.dq;
     for (int i = 0; i < nxc; ++i) acc[i] = 0.0;
     for (int j = 0; j < nzc; ++j) {
