@@ -5,7 +5,7 @@
 
 #include "apps/commands.hpp"
 #include "builder/composer.hpp"
-#include "builder/driving_pool.hpp"
+#include "builder/driving/driving_library.hpp"
 #include "primitives/config.hpp"
 #include "primitives/ego_state.hpp"
 
@@ -37,7 +37,7 @@ int run_compose(const ComposeOptions& o) {
   const primitives::Config config =
       o.config.empty() ? primitives::Config{} : primitives::load_config(o.config);
   builder::PrimitivePool pool;
-  builder::register_driving_primitives(pool, config);
+  builder::driving::register_types(pool, config);
   builder::Composer composer(pool, primitives::input_space(), config.horizon);
   const ocp::Problem& p = composer.compose(requests_for(o.types));
 

@@ -18,15 +18,6 @@ void require_finite(double v, const std::string& name) {
   }
 }
 
-enum class SafetyKind { kParallel, kCrossing, kPedestrian };
-
-int find_agent(const Observation& obs, int id) {
-  for (std::size_t i = 0; i < obs.agents.size(); ++i) {
-    if (obs.agents[i].id == id) return static_cast<int>(i);
-  }
-  return -1;
-}
-
 }  // namespace
 
 void AggregatorSettings::validate() const {
@@ -79,6 +70,17 @@ void validate(const Observation& o) {
       if (c.t_to < c.t_from) throw std::invalid_argument("[mpcb::builder] observation field " + m + "t_to is before t_from");
     }
   }
+  for (std::size_t i = 0; i < o.zones.size(); ++i) {
+    const RoadZone& z = o.zones[i];
+    const std::string n = "zones[" + std::to_string(i) + "] (id " + std::to_string(z.id) + ").";
+    require_finite(z.s_begin, n + "s_begin");
+    require_finite(z.s_end, n + "s_end");
+    require_finite(z.d_right, n + "d_right");
+    require_finite(z.d_left, n + "d_left");
+    require_finite(z.value, n + "value");
+    if (z.s_end < z.s_begin) throw std::invalid_argument("[mpcb::builder] observation field " + n + "s_end is before s_begin");
+    if (z.d_left < z.d_right) throw std::invalid_argument("[mpcb::builder] observation field " + n + "d_left is right of d_right");
+  }
   for (std::size_t i = 0; i < o.agents.size(); ++i) {
     const AgentObservation& a = o.agents[i];
     const std::string n = "agents[" + std::to_string(i) + "] (id " + std::to_string(a.id) + ").";
@@ -98,130 +100,39 @@ void validate(const Observation& o) {
   }
 }
 
-Aggregator::Aggregator(AggregatorSettings settings) : settings_(settings) { settings_.validate(); }
+Aggregator::Aggregator(const PrimitivePool& pool) : pool_(pool) {}
+
+void Aggregator::add_rule(std::unique_ptr<SelectionRule> rule) {
+  if (!rule) throw std::invalid_argument("[mpcb::builder::Aggregator::add_rule] the rule is null");
+  rules_.push_back(std::move(rule));
+}
+
+std::vector<std::string> Aggregator::rule_names() const {
+  std::vector<std::string> names;
+  for (const auto& r : rules_) names.push_back(r->name());
+  return names;
+}
+
+void Aggregator::reset() {
+  for (const auto& r : rules_) r->reset();
+}
 
 void Aggregator::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& out) {
-  out.requests.clear();
-  out.slots.clear();
-  auto add = [&](const char* type, int slot, const std::string& reads) {
-    out.requests.emplace_back();
-    PrimitiveRequest& r = out.requests.back();
-    r.type = type;
-    r.slot = slot;
-    r.reads_block = reads;
-  };
-
-  // Ego model by measured speed, with hysteresis.
-  const double v = obs.ego.v;
-  if (kinematic_ && v > settings_.kbm_max_speed + settings_.hysteresis) kinematic_ = false;
-  if (!kinematic_ && v <= settings_.kbm_max_speed - settings_.hysteresis) kinematic_ = true;
-  add(kinematic_ ? "KBM" : "DBM", -1, {});
-
-  // Safety candidates: within range, classified, nearest first; the lead always considered.
-  const int lead = task.longitudinal == LongitudinalTask::kAdaptiveCruise ? find_agent(obs, task.lead_id) : -1;
-  if (task.longitudinal == LongitudinalTask::kAdaptiveCruise && lead < 0) {
-    throw error("the task follows lead vehicle " + std::to_string(task.lead_id) + ", which is not observed");
-  }
-  if (lead >= 0 && obs.agents[static_cast<std::size_t>(lead)].kind != AgentKind::kVehicle) {
-    throw error("the task follows agent " + std::to_string(task.lead_id) + ", which is not a vehicle");
-  }
-  int avoided = -1;
-  if (task.lateral == LateralTask::kAvoid) {
-    avoided = find_agent(obs, task.avoid_id);
-    if (avoided < 0) throw error("the task avoids obstacle " + std::to_string(task.avoid_id) + ", which is not observed");
-  }
   if (!std::isfinite(task.d_ref) || !std::isfinite(task.v_ref) || !std::isfinite(task.gap) ||
       !std::isfinite(task.s_stop)) {
     throw error("a task command parameter is not finite");
   }
-
-  auto kind_of = [&](const AgentObservation& a) {
-    if (a.kind == AgentKind::kPedestrian) return SafetyKind::kPedestrian;
-    if (a.kind == AgentKind::kVehicle && std::cos(a.heading) < std::cos(settings_.crossing_heading)) {
-      return SafetyKind::kCrossing;
-    }
-    return SafetyKind::kParallel;
-  };
-  candidates_.clear();
-  for (std::size_t i = 0; i < obs.agents.size(); ++i) {
-    const AgentObservation& a = obs.agents[i];
-    if (static_cast<int>(i) == avoided) continue;  // the Avoid primitive handles it
-    const double dist = std::hypot(a.s - obs.ego.s, a.d - obs.ego.d);
-    if (static_cast<int>(i) == lead) {
-      candidates_.emplace_back(-1.0, static_cast<int>(i));  // first, whatever its distance
-    } else if (dist <= settings_.consider_distance) {
-      candidates_.emplace_back(dist, static_cast<int>(i));
-    }
-  }
-  std::sort(candidates_.begin(), candidates_.end());
-
-  // Slots per kind, nearest first, up to the caps.
-  int counts[3] = {0, 0, 0};
-  const int caps[3] = {settings_.max_parallel, settings_.max_crossing, settings_.max_pedestrians};
-  static const char* const kTypes[3] = {"PV", "CV", "PED"};
-  static const char* const kPrefixes[3] = {"pv/", "cv/", "ped/"};
-  std::string lead_block;
-  for (const auto& [dist, index] : candidates_) {
-    const AgentObservation& a = obs.agents[static_cast<std::size_t>(index)];
-    const int k = static_cast<int>(index == lead ? SafetyKind::kParallel : kind_of(a));
-    if (counts[k] >= caps[k] && index != lead) continue;
-    out.slots.emplace_back();
-    SlotAssignment& s = out.slots.back();
-    s.type = kTypes[k];
-    s.slot = counts[k];
-    s.block = kPrefixes[k];
-    s.block += std::to_string(counts[k]);
-    s.track_id = a.id;
-    s.observation_index = index;
-    if (index == lead) lead_block = s.block;
-    ++counts[k];
-  }
-
-  // Lateral task.
-  switch (task.lateral) {
-    case LateralTask::kLaneKeep:
-      merged_ = false;
-      add("LK", -1, {});
-      break;
-    case LateralTask::kAvoid:
-      merged_ = false;
-      add("Avoid", -1, {});
-      break;
-    case LateralTask::kLaneChange: {
-      // LC keeps its distance to the nearest considered vehicle in the target lane, if any;
-      // once the ego has merged, to the nearest one ahead of it (the PV circles alone would let
-      // it close up to ≈ 1.3 m behind a slower car).
-      if (merged_ && merged_d_ref_ != task.d_ref) merged_ = false;
-      if (!merged_ && std::abs(obs.ego.d - task.d_ref) <= settings_.lc_merged_offset) {
-        merged_ = true;
-        merged_d_ref_ = task.d_ref;
-      }
-      const SlotAssignment* target = nullptr;
-      double best = 1e300;
-      for (const SlotAssignment& s : out.slots) {
-        if (s.type != "PV") continue;
-        const AgentObservation& a = obs.agents[static_cast<std::size_t>(s.observation_index)];
-        if (merged_ && a.s <= obs.ego.s) continue;
-        const double dist = std::abs(a.s - obs.ego.s);
-        if (std::abs(a.d - task.d_ref) < 1.0 && dist < best) {
-          best = dist;
-          target = &s;
-        }
-      }
-      add("LC", -1, target ? target->block : std::string());
-      break;
-    }
-  }
-  // Longitudinal task.
-  switch (task.longitudinal) {
-    case LongitudinalTask::kConstantSpeed: add("CS", -1, {}); break;
-    case LongitudinalTask::kAdaptiveCruise: add("ACC", -1, lead_block); break;
-    case LongitudinalTask::kStop: add("Stop", -1, {}); break;
-  }
-  // Canonical order (PV, CV, PED, each by slot): sets of the same shape share one signature.
-  for (int k = 0; k < 3; ++k) {
-    for (const SlotAssignment& s : out.slots) {
-      if (s.type == kTypes[k]) add(kTypes[k], s.slot, {});
+  out.requests.clear();
+  for (const auto& rule : rules_) rule->select(obs, task, out);
+  // Composition order by category, stable within one (insertion sort: a dozen requests, mostly
+  // in order already, and no allocation).
+  auto rank = [&](const PrimitiveRequest& r) { return static_cast<int>(pool_.type(r.type).category()); };
+  for (std::size_t i = 1; i < out.requests.size(); ++i) {
+    const int ri = rank(out.requests[i]);
+    std::size_t j = i;
+    while (j > 0 && rank(out.requests[j - 1]) > ri) {
+      std::swap(out.requests[j - 1], out.requests[j]);
+      --j;
     }
   }
 }

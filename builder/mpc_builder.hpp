@@ -4,10 +4,14 @@
 ///   observation + task command → Aggregator → primitive set → Composer (⊕, cached) → problem O_t
 ///   → C/GMRES → input (δ̇, ȧ) and the predicted trajectory of every block.
 ///
-/// Per cycle it sets the parameters of the (possibly cached) problem from the observation and the
-/// task — references, observed agent headings and sizes, obstacle position, road bounds, the
-/// curvature of the reference line — and the initial state of every block. When the set changes
-/// shape the solver switches problems and keeps its solution (no restart from zero).
+/// Per cycle the binding of each primitive instance (builder/primitive_type.hpp) writes its
+/// parameters of the (possibly cached) problem from the observation and the task — references,
+/// observed agent headings and sizes, obstacle position, road bounds, the curvature of the
+/// reference line — and the initial state of the blocks it brings. When the set changes shape the
+/// solver switches problems and keeps its solution (no restart from zero).
+///
+/// The driving library (builder/driving/) is registered at construction; a user adds primitive
+/// types to pool() and their selection rules to aggregator() before the first cycle.
 
 #include <chrono>
 #include <map>
@@ -22,7 +26,6 @@
 #include "builder/primitive_pool.hpp"
 #include "builder/task_command.hpp"
 #include "primitives/config.hpp"
-#include "primitives/primitives.hpp"
 #include "solver/cgmres.hpp"
 #include "solver/settings.hpp"
 
@@ -89,9 +92,14 @@ struct StepResult {
 class MpcBuilder {
  public:
   explicit MpcBuilder(MpcBuilderSettings settings);
+  // The Aggregator and the Composer refer to the pool, the bindings to cached problems.
+  MpcBuilder(const MpcBuilder&) = delete;
+  MpcBuilder& operator=(const MpcBuilder&) = delete;
 
-  /// Register user primitives here before the first step.
+  /// Register user primitive types here before the first step …
   PrimitivePool& pool() { return pool_; }
+  /// … and the rules that select them.
+  Aggregator& aggregator() { return aggregator_; }
 
   /// The cold start, before the controller engages (a vehicle initialises its controller before
   /// it drives): composes the problem of the situation and converges C/GMRES on it by
@@ -108,32 +116,25 @@ class MpcBuilder {
   std::span<const double> trajectory() const;
   int stage_size() const;
   const ocp::Problem* problem() const { return problem_; }
-  /// Start a new drive: forget the warm start, the hysteresis and the yield (the cache stays).
+  /// Start a new drive: forget the warm start, what the rules and gap acceptance keep, and the
+  /// last task (composed problems stay cached: they hold no state of a drive).
   void reset();
 
  private:
-  /// Parameter indices of a composed problem, found once when it is first composed.
-  struct Handles {
-    primitives::CurvatureSlots curvature;
-    int y_ref = -1, y_min = -1, y_max = -1;
-    int v_ref = -1, d_acc = -1, lead_length = -1, x_stop = -1, x_o = -1, y_o = -1;
-    struct Agent { int heading = -1, length = -1, width = -1, radius = -1; };
-    std::vector<Agent> agents;  // in the order of the set's slots
-  };
-  Handles find_handles(const ocp::Problem& problem, const PrimitiveSet& set) const;
+  using Bindings = std::vector<std::unique_ptr<PrimitiveBinding>>;
   /// Selects, composes and parameterises the problem of the situation (the builder part of a
   /// cycle) and returns it; sets x0_ and the result's build fields.
   ocp::Problem& prepare(const Observation& observation, const TaskCommand& commanded);
-  void set_parameters(ocp::Problem& problem, const Handles& h, const Observation& obs,
-                      const TaskCommand& task);
-  void set_initial_state(const ocp::Problem& problem, const Observation& obs);
+  /// Writes every instance's parameters and the initial state of every block.
+  void write_cycle_inputs(ocp::Problem& problem, const Bindings& bindings, const Observation& obs,
+                          const TaskCommand& task);
 
   MpcBuilderSettings settings_;
   PrimitivePool pool_;
   Aggregator aggregator_;
   GapAcceptance gap_acceptance_;
   Composer composer_;
-  std::map<const ocp::Problem*, Handles> handles_;
+  std::map<const ocp::Problem*, Bindings> bindings_;  ///< per cached problem, one per member
   std::unique_ptr<solver::CGMRES> solver_;
   ocp::Problem* problem_ = nullptr;
   PrimitiveSet set_;

@@ -4,29 +4,15 @@
 /// the route planner chose: s is arc length along it, d the lateral offset (positive to the left),
 /// headings are relative to the line's tangent.
 
-#include <algorithm>
-#include <cstddef>
+#include <string>
 #include <vector>
+
+#include "primitives/curvature_profile.hpp"
 
 namespace mpcb::builder {
 
-/// Curvature of the reference line as a function of s: piecewise constant, κ = kappa[i] on
-/// [s_start[i], s_start[i+1]); the MPC's model smooths the steps. Empty means straight.
-struct CurvatureProfile {
-  std::vector<double> s_start;
-  std::vector<double> kappa;
-
-  /// Index of the segment in force at s (the first one before its start; 0 when empty).
-  std::size_t segment_at(double s) const {
-    std::size_t i = 0;
-    while (i + 1 < s_start.size() && s_start[i + 1] <= s) ++i;
-    return i;
-  }
-  /// κ(s), piecewise constant (0 when empty).
-  double kappa_at(double s) const {
-    return kappa.empty() ? 0.0 : kappa[std::min(segment_at(s), kappa.size() - 1)];
-  }
-};
+/// κ(s) of the reference line (primitives/curvature_profile.hpp).
+using CurvatureProfile = primitives::CurvatureProfile;
 
 /// Measured ego state; the same quantities as the ego block of the MPC (see primitives/ego_state.hpp).
 struct EgoObservation {
@@ -62,6 +48,16 @@ struct ConflictZone {
   std::vector<Occupancy> occupancy;
 };
 
+/// A stretch of road with a rule the library itself does not interpret (a speed limit, road
+/// works): the map's or perception's, for the user primitives and selection rules that do.
+struct RoadZone {
+  std::string kind;                      ///< chosen by whoever writes the rule: "speed_limit"
+  int id = 0;
+  double s_begin = 0.0, s_end = 0.0;     ///< along the reference line, s_begin ≤ s_end [m]
+  double d_right = -1e9, d_left = 1e9;   ///< lateral extent, d_right ≤ d_left [m]
+  double value = 0.0;                    ///< the zone's number: a speed limit [m/s], …
+};
+
 struct Observation {
   double time = 0.0;
   EgoObservation ego;
@@ -69,6 +65,7 @@ struct Observation {
   CurvatureProfile curvature;
   double d_min = -1.75, d_max = 1.75;  ///< lateral bounds of the drivable road around the line
   std::vector<ConflictZone> conflict_zones;  ///< ahead of or under the ego; empty where there are none
+  std::vector<RoadZone> zones;               ///< within sensor range; empty where there are none
 };
 
 }  // namespace mpcb::builder

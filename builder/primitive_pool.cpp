@@ -4,34 +4,39 @@
 
 namespace mpcb::builder {
 
-void PrimitivePool::add(const std::string& type, Factory factory) {
-  if (type.empty() || !factory) {
-    throw std::invalid_argument("[mpcb::builder::PrimitivePool::add] a type needs a name and a factory");
+void PrimitivePool::add(std::shared_ptr<const PrimitiveType> type) {
+  if (!type || type->name().empty()) {
+    throw std::invalid_argument("[mpcb::builder::PrimitivePool::add] a type needs a name");
   }
-  if (!factories_.emplace(type, std::move(factory)).second) {
-    throw std::invalid_argument("[mpcb::builder::PrimitivePool::add] primitive type '" + type +
+  const std::string name = type->name();
+  if (!types_.emplace(name, std::move(type)).second) {
+    throw std::invalid_argument("[mpcb::builder::PrimitivePool::add] primitive type '" + name +
                                 "' is registered already");
   }
 }
 
 std::vector<std::string> PrimitivePool::types() const {
   std::vector<std::string> names;
-  for (const auto& [name, factory] : factories_) names.push_back(name);
+  for (const auto& [name, type] : types_) names.push_back(name);
   return names;
 }
 
-ocp::Primitive PrimitivePool::make(const PrimitiveRequest& request) const {
-  const auto it = factories_.find(request.type);
-  if (it == factories_.end()) {
+const PrimitiveType& PrimitivePool::type(const std::string& name) const {
+  const auto it = types_.find(name);
+  if (it == types_.end()) {
     std::string known;
-    for (const auto& [name, factory] : factories_) known += (known.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("[mpcb::builder::PrimitivePool] unknown primitive '" + request.type +
+    for (const auto& [n, t] : types_) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("[mpcb::builder::PrimitivePool] unknown primitive '" + name +
                                 "'; the pool has: " + known);
   }
-  ocp::Primitive p = it->second(request);
+  return *it->second;
+}
+
+ocp::Primitive PrimitivePool::make(const PrimitiveRequest& request) const {
+  ocp::Primitive p = type(request.type).make(request);
   if (p.members().size() != 1 || p.members().front()->name != request.instance_name()) {
-    throw std::logic_error("[mpcb::builder::PrimitivePool] factory of '" + request.type +
-                           "' made '" + p.describe() + "', expected one primitive named '" +
+    throw std::logic_error("[mpcb::builder::PrimitivePool] type '" + request.type + "' made '" +
+                           p.describe() + "', expected one primitive named '" +
                            request.instance_name() + "'");
   }
   return p;

@@ -10,6 +10,19 @@ std::string PrimitiveRequest::instance_name() const {
   return type;
 }
 
+const PrimitiveRequest* PrimitiveSet::find_track(int track_id) const {
+  for (const PrimitiveRequest& r : requests) {
+    if (r.track_id == track_id && track_id >= 0) return &r;
+  }
+  return nullptr;
+}
+
+int PrimitiveSet::count(const std::string& type) const {
+  int n = 0;
+  for (const PrimitiveRequest& r : requests) n += r.type == type ? 1 : 0;
+  return n;
+}
+
 void PrimitiveSet::signature_into(std::string& out) const {
   out.clear();
   for (const PrimitiveRequest& r : requests) {

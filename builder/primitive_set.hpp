@@ -3,9 +3,9 @@
 /// each safety primitive stands for.
 ///
 /// Agent blocks are named by kind and *slot* ("pv/0", "pv/1", "ped/0"), not by track id: the
-/// Aggregator fills slots nearest first, so a set of the same shape ({DBM, LC, CS, PV×3}) is the
-/// same problem whatever the track ids, and the Composer can reuse it without allocating. The
-/// slot → track mapping travels beside the set.
+/// rules fill slots nearest first, so a set of the same shape ({DBM, LC, CS, PV×3}) is the same
+/// problem whatever the track ids, and the Composer can reuse it without allocating. The agent a
+/// request stands for travels in the request but is not part of the shape.
 
 #include <string>
 #include <vector>
@@ -16,26 +16,27 @@ namespace mpcb::builder {
 /// brings (safety primitives) and the block of another agent it reads (ACC's lead, LC's target).
 struct PrimitiveRequest {
   std::string type;
-  int slot = -1;            ///< safety primitives: the slot of the agent they bring
+  int slot = -1;            ///< primitives of an agent or a zone: the slot of the block they bring
   std::string reads_block;  ///< ACC / LC: the block of the vehicle they refer to, or empty
+
+  // Not part of the shape: which observed thing the instance stands for this cycle.
+  std::string block;        ///< the block it brings for that agent ("pv/0"), or empty
+  int agent = -1;           ///< index into Observation::agents, or −1
+  int track_id = -1;        ///< the agent's id, or −1
 
   /// The instance name in the composed problem: "KBM", "PV(0)", "ACC".
   std::string instance_name() const;
-  bool operator==(const PrimitiveRequest&) const = default;
-};
-
-/// An agent assigned to a slot.
-struct SlotAssignment {
-  std::string type;    ///< safety primitive type: "PV", "CV" or "PED"
-  int slot = 0;        ///< slot number within the type
-  std::string block;   ///< the block it brings: "pv/0"
-  int track_id = -1;   ///< id of the observed agent
-  int observation_index = -1;  ///< index into Observation::agents
 };
 
 struct PrimitiveSet {
-  std::vector<PrimitiveRequest> requests;  ///< in composition order: ego, lateral, longitudinal, safety
-  std::vector<SlotAssignment> slots;
+  /// In composition order: ego dynamics, lateral, longitudinal, safety, user (the Aggregator
+  /// orders them by their type's category; within one category, in the order the rules added them).
+  std::vector<PrimitiveRequest> requests;
+
+  /// The request standing for the observed agent with this track id, or nullptr.
+  const PrimitiveRequest* find_track(int track_id) const;
+  /// How many requests of this type the set holds (the next free slot of a slot type).
+  int count(const std::string& type) const;
 
   /// The shape of the set, the Composer's cache key: "DBM LC>pv/1 CS PV(0) PV(1) PV(2)".
   std::string signature() const;

@@ -1,4 +1,5 @@
 // The curvature block of a primitive's parameters, and writing a CurvatureProfile into it.
+#include <array>
 #include <stdexcept>
 
 #include "primitives/detail/math.hpp"
@@ -44,8 +45,7 @@ CurvatureSlots curvature_slots(const ocp::Problem& problem) {
   return slots;
 }
 
-bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
-                   const builder::CurvatureProfile& profile, double s_from) {
+bool write_curvature(double* p, const CurvatureProfile& profile, double s_from) {
   const std::size_t n = profile.s_start.size();
   if (profile.kappa.size() != n) {
     throw std::invalid_argument(
@@ -60,23 +60,33 @@ bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
   }
   const std::size_t first = profile.segment_at(s_from);
   const std::size_t count = n == 0 ? 0 : std::min<std::size_t>(n - first, kMaxCurvatureSegments);
-
-  const auto params = problem.parameters();
-  for (int k = 0; k < slots.count; ++k) {
-    double* p = params.data() + slots.offsets[static_cast<std::size_t>(k)];
-    double last_kappa = 0.0, last_s = 0.0;
-    for (int i = 0; i < kMaxCurvatureSegments; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      if (ui < count) {
-        last_kappa = profile.kappa[first + ui];
-        last_s = profile.s_start[first + ui];
-      }
-      // Unused segments repeat the last one: no step, nothing to evaluate.
-      p[kCurvatureValues + i] = last_kappa;
-      if (i > 0) p[kCurvatureStarts + i - 1] = last_s;
+  double last_kappa = 0.0, last_s = 0.0;
+  for (int i = 0; i < kMaxCurvatureSegments; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (ui < count) {
+      last_kappa = profile.kappa[first + ui];
+      last_s = profile.s_start[first + ui];
     }
+    // Unused segments repeat the last one: no step, nothing to evaluate.
+    p[kCurvatureValues + i] = last_kappa;
+    if (i > 0) p[kCurvatureStarts + i - 1] = last_s;
   }
   return n == 0 || n - first <= static_cast<std::size_t>(kMaxCurvatureSegments);
+}
+
+bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
+                   const CurvatureProfile& profile, double s_from) {
+  bool all_fit = true;
+  const auto params = problem.parameters();
+  for (int k = 0; k < slots.count; ++k) {
+    all_fit = write_curvature(params.data() + slots.offsets[static_cast<std::size_t>(k)], profile, s_from) && all_fit;
+  }
+  // An empty slot list still checks the profile.
+  if (slots.count == 0) {
+    std::array<double, kCurvatureParameters> scratch{};
+    all_fit = write_curvature(scratch.data(), profile, s_from);
+  }
+  return all_fit;
 }
 
 }  // namespace mpcb::primitives

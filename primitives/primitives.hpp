@@ -14,9 +14,9 @@
 #include <optional>
 #include <string>
 
-#include "builder/observation.hpp"
 #include "ocp/problem.hpp"
 #include "primitives/config.hpp"
+#include "primitives/curvature_profile.hpp"
 #include "primitives/ego_state.hpp"
 
 namespace mpcb::primitives {
@@ -99,8 +99,11 @@ CurvatureSlots curvature_slots(const ocp::Problem& problem);
 /// infinity). Throws std::invalid_argument if s_start and kappa differ in size or s_start does
 /// not increase. Allocates nothing.
 bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
-                   const builder::CurvatureProfile& profile,
+                   const CurvatureProfile& profile,
                    double s_from = -std::numeric_limits<double>::infinity());
+/// The same into one curvature block: `block` starts at its "kappa_width" parameter.
+bool write_curvature(double* block, const CurvatureProfile& profile,
+                     double s_from = -std::numeric_limits<double>::infinity());
 
 /// Adds the curvature block (kCurvatureParameters parameters, a straight line, smoothing width
 /// from the configuration) to a primitive and returns the index of its first parameter. For user

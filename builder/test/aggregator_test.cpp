@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "builder/aggregator.hpp"
+#include "builder/driving/driving_library.hpp"
 
 namespace mpcb::builder {
 namespace {
@@ -32,6 +33,27 @@ Observation at_speed(double v) {
   return o;
 }
 
+/// The Aggregator with the driving library's types and rules.
+struct DrivingAggregator {
+  explicit DrivingAggregator(const AggregatorSettings& settings = {}) {
+    driving::register_types(pool, primitives::Config{});
+    driving::register_rules(aggregator, settings);
+  }
+  void select(const Observation& o, const TaskCommand& t, PrimitiveSet& set) { aggregator.select(o, t, set); }
+  void reset() { aggregator.reset(); }
+  PrimitivePool pool;
+  Aggregator aggregator{pool};
+};
+
+/// (block, track id) of the requests that stand for an agent, in set order.
+std::vector<std::pair<std::string, int>> agent_blocks(const PrimitiveSet& set) {
+  std::vector<std::pair<std::string, int>> out;
+  for (const auto& r : set.requests) {
+    if (r.agent >= 0) out.emplace_back(r.block, r.track_id);
+  }
+  return out;
+}
+
 std::vector<std::string> types(const PrimitiveSet& set) {
   std::vector<std::string> t;
   for (const auto& r : set.requests) t.push_back(r.instance_name());
@@ -39,7 +61,7 @@ std::vector<std::string> types(const PrimitiveSet& set) {
 }
 
 TEST(Aggregator, SpeedPicksTheEgoModelWithHysteresis) {
-  Aggregator agg(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.25});
+  DrivingAggregator agg(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.25});
   PrimitiveSet set;
   const TaskCommand task;
   const auto model = [&](double v) {
@@ -53,7 +75,7 @@ TEST(Aggregator, SpeedPicksTheEgoModelWithHysteresis) {
   EXPECT_EQ(model(4.9), "DBM");  // inside the band: stays
   EXPECT_EQ(model(4.7), "KBM");
 
-  Aggregator sharp(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.0});
+  DrivingAggregator sharp(AggregatorSettings{.kbm_max_speed = 5.0, .hysteresis = 0.0});
   sharp.select(at_speed(5.0), task, set);
   EXPECT_EQ(set.requests.front().type, "KBM");  // paper: KBM at ≤ 5.0 m/s
   sharp.select(at_speed(5.01), task, set);
@@ -61,7 +83,7 @@ TEST(Aggregator, SpeedPicksTheEgoModelWithHysteresis) {
 }
 
 TEST(Aggregator, LaneChangeKeepsToTheVehicleAheadOnceMergedUntilTheTaskChanges) {
-  Aggregator agg(AggregatorSettings{.lc_merged_offset = 0.5});
+  DrivingAggregator agg(AggregatorSettings{.lc_merged_offset = 0.5});
   PrimitiveSet set;
   Observation o = at_speed(15.0);
   o.agents = {vehicle(4, -8.0, 3.5), vehicle(5, -20.0, 7.0),  // behind, in lanes 1 and 2
@@ -90,7 +112,7 @@ TEST(Aggregator, LaneChangeKeepsToTheVehicleAheadOnceMergedUntilTheTaskChanges) 
 }
 
 TEST(Aggregator, TaskCommandPicksLateralAndLongitudinal) {
-  Aggregator agg;
+  DrivingAggregator agg;
   PrimitiveSet set;
   Observation o = at_speed(10.0);
   o.agents = {vehicle(7, 30.0, 0.0), vehicle(3, 10.0, 3.5)};
@@ -108,7 +130,7 @@ TEST(Aggregator, TaskCommandPicksLateralAndLongitudinal) {
   agg.select(o, t, set);
   EXPECT_EQ(types(set)[2], "ACC");  // the lead takes the first slot
   EXPECT_EQ(set.requests[2].reads_block, "pv/0");
-  EXPECT_EQ(set.slots[0].track_id, 7);
+  EXPECT_EQ(set.find_track(7)->block, "pv/0");
 
   t.lateral = LateralTask::kLaneChange;
   t.d_ref = 3.5;
@@ -117,18 +139,18 @@ TEST(Aggregator, TaskCommandPicksLateralAndLongitudinal) {
   EXPECT_EQ(types(set)[1], "LC");  // vehicle 3 (nearest) is in the target lane
   EXPECT_EQ(set.requests[1].reads_block, "pv/0");
   EXPECT_EQ(set.signature(), "DBM LC>pv/0 CS PV(0) PV(1) PV(2)");
-  EXPECT_EQ(set.slots[0].track_id, 3);
+  EXPECT_EQ(set.find_track(3)->block, "pv/0");
 
   t.lateral = LateralTask::kAvoid;
   t.avoid_id = 9;
   t.longitudinal = LongitudinalTask::kStop;
   agg.select(o, t, set);
   EXPECT_EQ(types(set), (std::vector<std::string>{"DBM", "Avoid", "Stop", "PV(0)", "PV(1)"}));
-  for (const auto& s : set.slots) EXPECT_NE(s.track_id, 9);  // the avoided obstacle is Avoid's
+  EXPECT_EQ(set.find_track(9), nullptr);  // the avoided obstacle is Avoid's
 }
 
 TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
-  Aggregator agg(AggregatorSettings{.consider_distance = 50.0, .max_parallel = 2, .max_crossing = 1,
+  DrivingAggregator agg(AggregatorSettings{.consider_distance = 50.0, .max_parallel = 2, .max_crossing = 1,
                                     .max_pedestrians = 2});
   Observation o = at_speed(8.0);
   o.agents = {vehicle(1, 40.0, 0.0),  vehicle(2, 10.0, 0.0),        vehicle(3, 20.0, 3.5),
@@ -137,11 +159,9 @@ TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
               pedestrian(7, 30.0, 2.0), pedestrian(8, 5.0, 2.0), pedestrian(9, 20.0, 2.0)};
   PrimitiveSet set;
   agg.select(o, TaskCommand{}, set);
-  std::vector<std::pair<std::string, int>> slots;
-  for (const auto& s : set.slots) slots.emplace_back(s.block, s.track_id);
   const std::vector<std::pair<std::string, int>> expected{
-      {"ped/0", 8}, {"pv/0", 2}, {"cv/0", 6}, {"ped/1", 9}, {"pv/1", 3}};
-  EXPECT_EQ(slots, expected);  // slots are filled nearest first
+      {"pv/0", 2}, {"pv/1", 3}, {"cv/0", 6}, {"ped/0", 8}, {"ped/1", 9}};
+  EXPECT_EQ(agent_blocks(set), expected);  // slots are filled nearest first
   // The set lists safety primitives in canonical order, whatever the distances.
   EXPECT_EQ(set.signature(), "DBM LK CS PV(0) PV(1) CV(0) PED(0) PED(1)");
   EXPECT_EQ(set.summary(), "{DBM, LK, CS, PV×2, CV, PED×2}");
@@ -153,7 +173,7 @@ TEST(Aggregator, SafetyPrimitivesNearestFirstWithCaps) {
 }
 
 TEST(Aggregator, TaskNamingAnUnobservedAgentIsAnError) {
-  Aggregator agg;
+  DrivingAggregator agg;
   PrimitiveSet set;
   TaskCommand t;
   t.longitudinal = LongitudinalTask::kAdaptiveCruise;
@@ -206,13 +226,13 @@ TEST(AggregatorSettings, EveryBadFieldIsNamed) {
   };
   for (const auto& [settings, field] : cases) {
     try {
-      Aggregator a(settings);
+      DrivingAggregator a(settings);
       ADD_FAILURE() << field << " was accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
   }
-  EXPECT_NO_THROW(Aggregator{AggregatorSettings{}});
+  EXPECT_NO_THROW(DrivingAggregator{AggregatorSettings{}});
 }
 
 }  // namespace

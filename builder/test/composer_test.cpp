@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "builder/composer.hpp"
 #include "ocp/test/test_primitives.hpp"
 
@@ -10,12 +12,28 @@ using ocp::Category;
 using ocp::make_function;
 using ocp::square;
 
+/// A type made from a function, with a binding that writes nothing (the Composer never binds).
+class TestType final : public PrimitiveType {
+ public:
+  using Maker = std::function<ocp::Primitive(const PrimitiveRequest&)>;
+  TestType(std::string name, Maker maker) : PrimitiveType(std::move(name), Category::kUser), maker_(std::move(maker)) {}
+  ocp::Primitive make(const PrimitiveRequest& r) const override { return maker_(r); }
+  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem&, int) const override { return nullptr; }
+
+ private:
+  Maker maker_;
+};
+
+void add(PrimitivePool& pool, const std::string& name, TestType::Maker maker) {
+  pool.add(std::make_shared<TestType>(name, std::move(maker)));
+}
+
 /// A pool of the ocp test primitives under builder type names.
 PrimitivePool test_pool() {
   PrimitivePool pool;
-  pool.add("VEH", [](const PrimitiveRequest& r) { return ocp::testing::vehicle(r.instance_name()); });
-  pool.add("TRK", [](const PrimitiveRequest& r) { return ocp::testing::tracker(r.instance_name()); });
-  pool.add("AG", [](const PrimitiveRequest& r) {
+  add(pool, "VEH", [](const PrimitiveRequest& r) { return ocp::testing::vehicle(r.instance_name()); });
+  add(pool, "TRK", [](const PrimitiveRequest& r) { return ocp::testing::tracker(r.instance_name()); });
+  add(pool, "AG", [](const PrimitiveRequest& r) {
     const std::string block = "ag/" + std::to_string(r.slot);
     ocp::Primitive p(r.instance_name(), Category::kSafety);
     p.add_block(block, {"x", "y"}, make_function<2, 2>([](const auto* a, const double*, auto* y) {
@@ -32,10 +50,18 @@ PrimitivePool test_pool() {
   return pool;
 }
 
+PrimitiveRequest request(std::string type, int slot = -1, std::string reads = "") {
+  PrimitiveRequest r;
+  r.type = std::move(type);
+  r.slot = slot;
+  r.reads_block = std::move(reads);
+  return r;
+}
+
 PrimitiveSet set_with_agents(int n) {
   PrimitiveSet s;
-  s.requests = {{"VEH", -1, ""}, {"TRK", -1, ""}};
-  for (int i = 0; i < n; ++i) s.requests.push_back({"AG", i, ""});
+  s.requests = {request("VEH"), request("TRK")};
+  for (int i = 0; i < n; ++i) s.requests.push_back(request("AG", i));
   return s;
 }
 
@@ -62,7 +88,7 @@ TEST(Composer, UnknownPrimitiveNamesTheTypeAndThePool) {
   const PrimitivePool pool = test_pool();
   Composer composer(pool, ocp::testing::two_inputs(), ocp::Horizon{});
   PrimitiveSet s = set_with_agents(0);
-  s.requests.push_back({"Teleport", -1, ""});
+  s.requests.push_back(request("Teleport"));
   try {
     composer.compose(s);
     FAIL() << "no error";
@@ -78,25 +104,26 @@ TEST(Composer, IncompatibleSetIsRefused) {
   const PrimitivePool pool = test_pool();
   Composer composer(pool, ocp::testing::two_inputs(), ocp::Horizon{});
   PrimitiveSet s = set_with_agents(1);
-  s.requests.push_back({"TRK", -1, "x"});  // a second lateral primitive
+  s.requests.push_back(request("TRK", -1, "x"));  // a second lateral primitive
   EXPECT_THROW(composer.compose(s), std::invalid_argument);
   PrimitiveSet no_vehicle;
-  no_vehicle.requests = {{"TRK", -1, ""}};  // reads block 'car' which nobody brings
+  no_vehicle.requests = {request("TRK")};  // reads block 'car' which nobody brings
   EXPECT_THROW(composer.compose(no_vehicle), std::invalid_argument);
 }
 
 TEST(PrimitivePool, DuplicateRegistrationIsRefused) {
   PrimitivePool pool = test_pool();
-  EXPECT_THROW(pool.add("VEH", [](const PrimitiveRequest&) { return ocp::Primitive{}; }),
+  EXPECT_THROW(add(pool, "VEH", [](const PrimitiveRequest&) { return ocp::Primitive{}; }),
                std::invalid_argument);
+  EXPECT_THROW(pool.add(nullptr), std::invalid_argument);
   EXPECT_TRUE(pool.contains("AG"));
   EXPECT_FALSE(pool.contains("PV"));
 }
 
 TEST(PrimitivePool, FactoryMustNameItsPrimitiveAfterTheRequest) {
   PrimitivePool pool;
-  pool.add("X", [](const PrimitiveRequest&) { return ocp::Primitive("wrong", Category::kUser); });
-  EXPECT_THROW((void)pool.make({"X", -1, ""}), std::logic_error);
+  add(pool, "X", [](const PrimitiveRequest&) { return ocp::Primitive("wrong", Category::kUser); });
+  EXPECT_THROW((void)pool.make(request("X")), std::logic_error);
 }
 
 }  // namespace

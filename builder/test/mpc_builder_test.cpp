@@ -7,6 +7,7 @@
 
 #include "builder/mpc_builder.hpp"
 #include "builder/test/test_agents.hpp"
+#include "primitives/ego_state.hpp"
 
 namespace mpcb::builder {
 namespace {
@@ -155,6 +156,78 @@ TEST(MpcBuilder, EngagedBuilderDrivesLikeOneInitialisedInItsFirstStepAndKeepsThe
     EXPECT_GE(re.evaluations, 2) << "cycle " << k;
     advance(engaged, oe, 0.01);
     advance(plain, op, 0.01);
+  }
+}
+
+/// A cached problem is reused while the agents' distance order changes; every instance's
+/// parameters and block follow its own agent (a pedestrian's radius is half its width, a
+/// crossing vehicle's length its own), whichever kind is nearer this cycle.
+TEST(MpcBuilder, ParametersOfACachedProblemFollowEachInstancesOwnAgent) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  Observation o;
+  o.ego.v = 6.0;
+  AgentObservation walker = car(5, 12.0, 2.5, 0.0);
+  walker.kind = AgentKind::kPedestrian;
+  walker.length = walker.width = 0.8;
+  AgentObservation crossing = car(9, 20.0, 6.0, 0.0);
+  crossing.heading = -1.5;
+  crossing.vd = -8.0;
+  crossing.length = 5.2;
+  crossing.width = 2.0;
+  TaskCommand t;
+  t.v_ref = 6.0;
+  for (const double crossing_s : {20.0, 8.0}) {  // the pedestrian nearer, then the vehicle
+    crossing.s = crossing_s;
+    o.agents = {walker, crossing};
+    const StepResult& r = b.step(o, t);
+    ASSERT_EQ(r.set_summary, "{DBM, LK, CS, CV, PED}");
+    const ocp::Problem& p = *b.problem();
+    EXPECT_EQ(p.parameters()[static_cast<std::size_t>(p.parameter_index("PED(0).radius"))], 0.4);
+    EXPECT_EQ(p.parameters()[static_cast<std::size_t>(p.parameter_index("CV(0).length"))], 5.2);
+    EXPECT_EQ(p.parameters()[static_cast<std::size_t>(p.parameter_index("CV(0).width"))], 2.0);
+    for (const PredictedBlock& pb : r.blocks) {
+      if (pb.block == "ped/0") {
+        EXPECT_EQ(pb.track_id, 5);
+      }
+      if (pb.block == "cv/0") {
+        EXPECT_EQ(pb.track_id, 9);
+      }
+    }
+    EXPECT_EQ(b.trajectory()[static_cast<std::size_t>(p.index_of("cv/0.x"))], crossing_s);
+  }
+}
+
+/// reset() starts a new drive: a builder that drove one drive and was reset drives the next
+/// exactly like a fresh builder.
+TEST(MpcBuilder, ResetBuilderDrivesLikeAFreshOne) {
+  Observation start;
+  start.ego.v = 12.0;
+  start.d_min = -1.75;
+  start.d_max = 5.25;
+  start.agents = {car(3, 25.0, 0.0, 9.0), car(4, -15.0, 3.5, 14.0)};
+  TaskCommand lane_change;
+  lane_change.lateral = LateralTask::kLaneChange;
+  lane_change.d_ref = 3.5;
+  lane_change.v_ref = 14.0;
+  MpcBuilder used{MpcBuilderSettings{}}, fresh{MpcBuilderSettings{}};
+  Observation o = start;
+  TaskCommand slow;
+  slow.v_ref = 4.0;  // through the KBM/DBM switch: the ego-model rule keeps state
+  for (int k = 0; k < 300; ++k) {
+    used.step(o, k < 150 ? lane_change : slow);
+    advance(used, o, 0.01);
+  }
+  used.reset();
+  Observation ou = start, of = start;
+  for (int k = 0; k < 300; ++k) {
+    const StepResult ru = used.step(ou, lane_change);
+    const StepResult rf = fresh.step(of, lane_change);
+    ASSERT_EQ(ru.ddelta, rf.ddelta) << "cycle " << k;
+    ASSERT_EQ(ru.da, rf.da) << "cycle " << k;
+    ASSERT_EQ(ru.signature, rf.signature) << "cycle " << k;
+    ASSERT_EQ(ru.waiting_for_gap, rf.waiting_for_gap) << "cycle " << k;
+    advance(used, ou, 0.01);
+    advance(fresh, of, 0.01);
   }
 }
 

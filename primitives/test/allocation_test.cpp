@@ -14,7 +14,7 @@ TEST(Allocation, CurvatureUpdateAndEvaluationAllocateNothing) {
                         make_pv(cfg, 2) + make_cv(cfg, 3) + make_ped(cfg, 4),
                     input_space(), cfg.horizon);
   const CurvatureSlots slots = curvature_slots(prob);
-  const builder::CurvatureProfile profile{{0.0, 30.0, 38.0}, {0.0, -0.19, 0.0}};
+  const CurvatureProfile profile{{0.0, 30.0, 38.0}, {0.0, -0.19, 0.0}};
   std::vector<double> z(static_cast<std::size_t>(prob.nz()), 0.5), f(static_cast<std::size_t>(prob.nx())),
       grad(z.size()), g(static_cast<std::size_t>(prob.ng())),
       jac(static_cast<std::size_t>(prob.ng() * prob.nz())), lambda(f.size(), 1.0);

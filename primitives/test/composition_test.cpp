@@ -154,7 +154,7 @@ TEST(Curvature, ProfileIsWrittenIntoEveryMemberAndSmoothedAtSteps) {
   const CurvatureSlots slots = curvature_slots(s.problem);
   ASSERT_EQ(slots.count, 2);
   EXPECT_EQ(model_kappa(s, 50.0), 0.0);  // straight by default
-  const builder::CurvatureProfile profile{{0.0, 20.0, 28.25}, {0.0, -0.19, 0.0}};
+  const CurvatureProfile profile{{0.0, 20.0, 28.25}, {0.0, -0.19, 0.0}};
   EXPECT_TRUE(set_curvature(s.problem, slots, profile));
   EXPECT_NEAR(model_kappa(s, 10.0), 0.0, 1e-6);
   EXPECT_NEAR(model_kappa(s, 24.0), -0.19, 2e-4);
@@ -172,7 +172,7 @@ TEST(Curvature, SegmentsBehindAreSkippedAndTooManyAreReported) {
   const Config cfg;
   Stage s(make_kbm(cfg), cfg);
   const CurvatureSlots slots = curvature_slots(s.problem);
-  builder::CurvatureProfile many;
+  CurvatureProfile many;
   for (int i = 0; i < 12; ++i) {
     many.s_start.push_back(10.0 * i);
     many.kappa.push_back(0.01 * i);

@@ -25,7 +25,7 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
   const Config cfg;
   Stage s(GetParam().make(cfg), cfg);
   // A curved line: steps at s = 15, 25, 32 (inside the sampled x range).
-  const builder::CurvatureProfile profile{{0.0, 15.0, 25.0, 32.0}, {0.0, 0.08, -0.05, 0.02}};
+  const CurvatureProfile profile{{0.0, 15.0, 25.0, 32.0}, {0.0, 0.08, -0.05, 0.02}};
   set_curvature(s.problem, curvature_slots(s.problem), profile);
   const ocp::Problem& prob = s.problem;
   std::mt19937 rng(7);

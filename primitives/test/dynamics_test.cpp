@@ -25,7 +25,7 @@ TEST(EgoModels, SharedRowsAreIdentical) {
   Stage k(make_kbm(cfg), cfg), d(make_dbm(cfg), cfg);
   testing::set_driving_state(k);
   d.z = k.z;
-  const builder::CurvatureProfile profile{{0.0, 15.0}, {0.0, 0.05}};
+  const CurvatureProfile profile{{0.0, 15.0}, {0.0, 0.05}};
   set_curvature(k.problem, curvature_slots(k.problem), profile);
   set_curvature(d.problem, curvature_slots(d.problem), profile);
   const Vec fk = k.f(), fd = d.f();

@@ -42,7 +42,7 @@ class Samples {
 };
 
 void set_constant_curvature(Stage& s, double kappa) {
-  builder::CurvatureProfile profile{{0.0}, {kappa}};
+  CurvatureProfile profile{{0.0}, {kappa}};
   set_curvature(s.problem, curvature_slots(s.problem), profile);
 }
 

@@ -1,0 +1,125 @@
+#include "builder/driving/lateral_task.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "builder/driving/reference_line.hpp"
+#include "primitives/primitives.hpp"
+
+namespace mpcb::builder::driving {
+
+namespace {
+
+class LateralBinding final : public PrimitiveBinding {
+ public:
+  LateralBinding(const ocp::Problem& p, int member, double road_margin)
+      : curvature_(p, member),
+        road_margin_(road_margin),
+        y_min_(parameter_index(p, member, "y_min")),
+        y_max_(parameter_index(p, member, "y_max")),
+        y_ref_(find_parameter_index(p, member, "y_ref")),
+        x_o_(find_parameter_index(p, member, "x_o")),
+        y_o_(find_parameter_index(p, member, "y_o")) {}
+
+  void write_parameters(const CycleInputs& in, std::span<double> q) const override {
+    const Observation& obs = in.observation;
+    curvature_.write(obs, q);
+    // y_min / y_max are the road edges less road_margin: the lateral rows bound the footprint's
+    // corners (primitives/lateral.cpp), which at θ = 0 keeps the centre half a width inside them.
+    q[static_cast<std::size_t>(y_min_)] = obs.d_min + road_margin_;
+    q[static_cast<std::size_t>(y_max_)] = obs.d_max - road_margin_;
+    if (y_ref_ >= 0) q[static_cast<std::size_t>(y_ref_)] = in.task.d_ref;
+    if (x_o_ >= 0) {
+      for (const AgentObservation& a : obs.agents) {
+        if (a.id != in.task.avoid_id) continue;
+        q[static_cast<std::size_t>(x_o_)] = a.s;
+        if (y_o_ >= 0) q[static_cast<std::size_t>(y_o_)] = a.d;
+      }
+    }
+  }
+
+ private:
+  CurvatureWriter curvature_;
+  double road_margin_;
+  int y_min_, y_max_, y_ref_, x_o_, y_o_;
+};
+
+class LateralType final : public PrimitiveType {
+ public:
+  LateralType(const char* name, const primitives::Config& config)
+      : PrimitiveType(name, ocp::Category::kLateral), config_(config) {}
+
+  ocp::Primitive make(const PrimitiveRequest& r) const override {
+    namespace p = primitives;
+    if (name() == p::kLk) return p::make_lk(config_, 0.0);
+    if (name() == p::kAvoid) return p::make_avoid(config_, 0.0, 0.0);
+    return p::make_lc(config_, 0.0, r.reads_block.empty() ? std::nullopt : std::optional<std::string>(r.reads_block));
+  }
+  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
+    return std::make_unique<LateralBinding>(p, member, config_.limits.road_margin);
+  }
+
+ private:
+  primitives::Config config_;
+};
+
+std::invalid_argument error(const std::string& what) {
+  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
+}
+
+}  // namespace
+
+void register_lateral_types(PrimitivePool& pool, const primitives::Config& config) {
+  for (const char* name : {primitives::kLk, primitives::kAvoid, primitives::kLc}) {
+    pool.add(std::make_shared<LateralType>(name, config));
+  }
+}
+
+void LateralTaskRule::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& set) {
+  const char* type = primitives::kLk;
+  std::string target_block;
+  switch (task.lateral) {
+    case LateralTask::kLaneKeep:
+      merged_ = false;
+      break;
+    case LateralTask::kAvoid: {
+      merged_ = false;
+      type = primitives::kAvoid;
+      bool observed = false;
+      for (const AgentObservation& a : obs.agents) observed = observed || a.id == task.avoid_id;
+      if (!observed) throw error("the task avoids obstacle " + std::to_string(task.avoid_id) + ", which is not observed");
+      break;
+    }
+    case LateralTask::kLaneChange: {
+      type = primitives::kLc;
+      // LC keeps its distance to the nearest considered vehicle in the target lane, if any;
+      // once the ego has merged, to the nearest one ahead of it (the PV circles alone would let
+      // it close up to ≈ 1.3 m behind a slower car).
+      if (merged_ && merged_d_ref_ != task.d_ref) merged_ = false;
+      if (!merged_ && std::abs(obs.ego.d - task.d_ref) <= merged_offset_) {
+        merged_ = true;
+        merged_d_ref_ = task.d_ref;
+      }
+      const PrimitiveRequest* target = nullptr;
+      double best = 1e300;
+      for (const PrimitiveRequest& r : set.requests) {
+        if (r.type != primitives::kPv || r.agent < 0) continue;
+        const AgentObservation& a = obs.agents[static_cast<std::size_t>(r.agent)];
+        if (merged_ && a.s <= obs.ego.s) continue;
+        const double dist = std::abs(a.s - obs.ego.s);
+        if (std::abs(a.d - task.d_ref) < 1.0 && dist < best) {
+          best = dist;
+          target = &r;
+        }
+      }
+      if (target) target_block = target->block;
+      break;
+    }
+  }
+  set.requests.emplace_back();
+  set.requests.back().type = type;
+  set.requests.back().reads_block = std::move(target_block);
+}
+
+}  // namespace mpcb::builder::driving

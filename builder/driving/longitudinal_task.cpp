@@ -1,0 +1,103 @@
+#include "builder/driving/longitudinal_task.hpp"
+
+#include <stdexcept>
+
+#include "primitives/primitives.hpp"
+
+namespace mpcb::builder::driving {
+
+namespace {
+
+/// Parameter `name` of the member, written from the task every cycle (or −1: none).
+class LongitudinalBinding final : public PrimitiveBinding {
+ public:
+  LongitudinalBinding(const ocp::Problem& p, int member)
+      : v_ref_(find_parameter_index(p, member, "v_ref")),
+        d_acc_(find_parameter_index(p, member, "d_acc")),
+        lead_length_(find_parameter_index(p, member, "lead_length")),
+        x_stop_(find_parameter_index(p, member, "x_stop")) {}
+
+  void write_parameters(const CycleInputs& in, std::span<double> q) const override {
+    if (v_ref_ >= 0) q[static_cast<std::size_t>(v_ref_)] = in.task.v_ref;
+    if (d_acc_ >= 0) q[static_cast<std::size_t>(d_acc_)] = in.task.gap;
+    if (x_stop_ >= 0) q[static_cast<std::size_t>(x_stop_)] = in.task.s_stop;
+    if (lead_length_ >= 0) {
+      for (const AgentObservation& a : in.observation.agents) {
+        if (a.id == in.task.lead_id) q[static_cast<std::size_t>(lead_length_)] = a.length;
+      }
+    }
+  }
+
+ private:
+  int v_ref_, d_acc_, lead_length_, x_stop_;
+};
+
+/// The slot number of an agent block "pv/3" → 3.
+int slot_of(const std::string& block, const char* kind) {
+  const std::string prefix = std::string(kind) + "/";
+  if (block.rfind(prefix, 0) != 0) {
+    throw std::invalid_argument("[mpcb::builder] block '" + block + "' is not a '" + prefix + "…' block");
+  }
+  return std::stoi(block.substr(prefix.size()));
+}
+
+class LongitudinalType final : public PrimitiveType {
+ public:
+  LongitudinalType(const char* name, const primitives::Config& config)
+      : PrimitiveType(name, ocp::Category::kLongitudinal), config_(config) {}
+
+  ocp::Primitive make(const PrimitiveRequest& r) const override {
+    namespace p = primitives;
+    if (name() == p::kCs) return p::make_cs(config_, 0.0);
+    if (name() == p::kStop) return p::make_stop(config_, 0.0);
+    return p::make_acc(config_, slot_of(r.reads_block, p::kPvBlock));
+  }
+  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
+    return std::make_unique<LongitudinalBinding>(p, member);
+  }
+
+ private:
+  primitives::Config config_;
+};
+
+std::invalid_argument error(const std::string& what) {
+  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
+}
+
+}  // namespace
+
+void register_longitudinal_types(PrimitivePool& pool, const primitives::Config& config) {
+  for (const char* name : {primitives::kCs, primitives::kAcc, primitives::kStop}) {
+    pool.add(std::make_shared<LongitudinalType>(name, config));
+  }
+}
+
+void LongitudinalTaskRule::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& set) {
+  const char* type = primitives::kCs;
+  std::string lead_block;
+  switch (task.longitudinal) {
+    case LongitudinalTask::kConstantSpeed: break;
+    case LongitudinalTask::kStop: type = primitives::kStop; break;
+    case LongitudinalTask::kAdaptiveCruise: {
+      type = primitives::kAcc;
+      const AgentObservation* lead = nullptr;
+      for (const AgentObservation& a : obs.agents) lead = a.id == task.lead_id ? &a : lead;
+      if (!lead) throw error("the task follows lead vehicle " + std::to_string(task.lead_id) + ", which is not observed");
+      if (lead->kind != AgentKind::kVehicle) {
+        throw error("the task follows agent " + std::to_string(task.lead_id) + ", which is not a vehicle");
+      }
+      const PrimitiveRequest* r = set.find_track(task.lead_id);
+      if (!r || r->block.empty()) {
+        throw error("the task follows lead vehicle " + std::to_string(task.lead_id) +
+                    ", which no rule before the longitudinal task gave a block");
+      }
+      lead_block = r->block;
+      break;
+    }
+  }
+  set.requests.emplace_back();
+  set.requests.back().type = type;
+  set.requests.back().reads_block = std::move(lead_block);
+}
+
+}  // namespace mpcb::builder::driving

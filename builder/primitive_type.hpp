@@ -1,0 +1,73 @@
+#pragma once
+/// A primitive type: everything the Builder knows about one kind of primitive. It makes the
+/// atomic primitive for a request (its {X, f, J, g, h}), and binds to each composed problem it is
+/// part of: once, when the problem is first composed, the binding finds its parameters; every
+/// cycle it writes them, and the initial state of the blocks it brings, from the observation and
+/// the task command. The eleven primitives of Table I are types like any a user writes
+/// (builder/driving/), registered in the Pool the same way.
+
+#include <memory>
+#include <span>
+#include <string>
+
+#include "builder/observation.hpp"
+#include "builder/primitive_set.hpp"
+#include "builder/task_command.hpp"
+#include "ocp/primitive.hpp"
+#include "ocp/problem.hpp"
+
+namespace mpcb::builder {
+
+/// What a binding reads in a cycle.
+struct CycleInputs {
+  const Observation& observation;
+  const TaskCommand& task;          ///< as the Aggregator saw it (after gap acceptance)
+  const PrimitiveRequest& request;  ///< this cycle's request of the instance (its agent may change)
+};
+
+/// One instance of a type in one composed problem.
+class PrimitiveBinding {
+ public:
+  virtual ~PrimitiveBinding() = default;
+  /// Writes the instance's parameters for this cycle into the problem's parameter vector.
+  virtual void write_parameters(const CycleInputs& in, std::span<double> parameters) const = 0;
+  /// Writes the initial state of the blocks the instance brings into x0 (the problem's layout).
+  /// Types that bring no block keep this default.
+  virtual void write_initial_state(const CycleInputs& /*in*/, std::span<double> /*x0*/) const {}
+};
+
+class PrimitiveType {
+ public:
+  PrimitiveType(std::string name, ocp::Category category)
+      : name_(std::move(name)), category_(category) {}
+  virtual ~PrimitiveType() = default;
+  PrimitiveType(const PrimitiveType&) = delete;
+  PrimitiveType& operator=(const PrimitiveType&) = delete;
+
+  /// The type name requests use ("PV", "SpeedZone").
+  const std::string& name() const { return name_; }
+  /// Where its instances go in the composition order (and the ⊕ rule of at most one ego model,
+  /// one lateral and one longitudinal primitive).
+  ocp::Category category() const { return category_; }
+
+  /// The atomic primitive for a request, named request.instance_name().
+  virtual ocp::Primitive make(const PrimitiveRequest& request) const = 0;
+  /// The binding of the instance that is member `member` of `problem` (made by make()).
+  virtual std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& problem, int member) const = 0;
+
+ private:
+  std::string name_;
+  ocp::Category category_;
+};
+
+/// Look-ups for bindings, once per composed problem.
+/// The index in problem.parameters() of parameter `name` of member `member`; throws
+/// std::logic_error naming the instance and the parameter if it has none of that name.
+int parameter_index(const ocp::Problem& problem, int member, const std::string& name);
+/// The same, or −1 when the member has no such parameter.
+int find_parameter_index(const ocp::Problem& problem, int member, const std::string& name);
+/// The offset in x of block `block`, which member `member` must bring; throws std::logic_error
+/// otherwise.
+int block_offset(const ocp::Problem& problem, int member, const std::string& block);
+
+}  // namespace mpcb::builder
