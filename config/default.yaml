@@ -10,7 +10,7 @@ horizon:
   steps: 300            # N, number of Euler steps (integer ≥ 1)
   dt: 0.01              # Δτ, step length [s] (> 0)
 
-# Ego vehicle (SCENARIOS.md, "Ego vehicle"). The ego state's (x, y) is its centre of gravity.
+# Ego vehicle (docs/scenarios.md, "Common rules"). The ego state's (x, y) is its centre of gravity.
 vehicle:
   length: 4.5           # bumper to bumper [m]
   width: 1.8            # [m]
@@ -24,7 +24,8 @@ vehicle:
   cornering_stiffness_front: 80000.0  # C_f [N/rad] (DBM, linear tyres)
   cornering_stiffness_rear: 80000.0   # C_r [N/rad]
 
-# Limits (SCENARIOS.md physical limits). Defaults of the parameters of the same names.
+# Limits (the ego's physical limits, docs/scenarios.md, "Common rules"). Defaults of the
+# parameters of the same names.
 limits:
   delta_min: -0.6       # δ_min [rad]: LK, Avoid, LC constraint δ_min − δ ≤ 0
   delta_max: 0.6        # δ_max [rad]: δ − δ_max ≤ 0

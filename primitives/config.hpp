@@ -15,7 +15,7 @@
 
 namespace mpcb::primitives {
 
-/// SCENARIOS.md, "Ego vehicle".
+/// The ego vehicle of docs/scenarios.md, "Common rules".
 struct VehicleConfig {
   double length = 4.5, width = 1.8;
   double wheelbase = 2.7, l_f = 1.2, l_r = 1.5;       ///< l_f + l_r = wheelbase

@@ -1,10 +1,11 @@
-# AL: adaptive cruise control, then lane change (SCENARIOS.md). Copy and change freely; every key
-# is optional and defaults to the value shown. Ranges [min, max] are drawn uniformly per drive.
+# AL: adaptive cruise control, then lane change (docs/scenarios.md, "AL"). Copy and change
+# freely; every key is optional and defaults to the value shown. Ranges [min, max] are drawn
+# uniformly per drive.
 # Layout: straight road along +X from X = 0, lanes numbered from the left (lane 0 is the north one).
 scenario: AL
 name: AL
 
-# --- Common to every scenario (SCENARIOS.md, "Common rules") --------------------------------
+# --- Common to every scenario (docs/scenarios.md, "Common rules") -----------------------------
 simulation:
   control_period: 0.01        # [s] the MPC Builder runs at 100 Hz
   plant_step: 0.001           # [s] RK4 step of the ego plant; must divide control_period

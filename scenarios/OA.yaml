@@ -1,11 +1,12 @@
-# OA: obstacle avoidance among parallel traffic (SCENARIOS.md). Copy and change freely; every key
-# is optional and defaults to the value shown. Ranges [min, max] are drawn uniformly per drive.
+# OA: obstacle avoidance among parallel traffic (docs/scenarios.md, "OA"). Copy and change
+# freely; every key is optional and defaults to the value shown. Ranges [min, max] are drawn
+# uniformly per drive.
 # Layout: straight road along +X from X = 0, lanes numbered from the left (lane 0 is the north one).
 # Distances "ahead" are between the ego centre and the agent centre along the road.
 scenario: OA
 name: OA
 
-# --- Common to every scenario (SCENARIOS.md, "Common rules") --------------------------------
+# --- Common to every scenario (docs/scenarios.md, "Common rules") -----------------------------
 simulation:
   control_period: 0.01        # [s] the MPC Builder runs at 100 Hz
   plant_step: 0.001           # [s] RK4 step of the ego plant; must divide control_period

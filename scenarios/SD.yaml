@@ -1,10 +1,11 @@
-# SD: shared road with pedestrians, stop at a stop line (SCENARIOS.md). Copy and change freely;
-# every key is optional and defaults to the value shown. Ranges [min, max] are drawn uniformly.
+# SD: shared road with pedestrians, stop at a stop line (docs/scenarios.md, "SD"). Copy and
+# change freely; every key is optional and defaults to the value shown. Ranges [min, max] are
+# drawn uniformly.
 # Layout: straight single carriageway along +X from X = 0, centre line Y = 0.
 scenario: SD
 name: SD
 
-# --- Common to every scenario (SCENARIOS.md, "Common rules") --------------------------------
+# --- Common to every scenario (docs/scenarios.md, "Common rules") -----------------------------
 simulation:
   control_period: 0.01        # [s] the MPC Builder runs at 100 Hz
   plant_step: 0.001           # [s] RK4 step of the ego plant; must divide control_period

@@ -1,13 +1,13 @@
-# TI: unsignalised right turn with crossing vehicles and pedestrians (SCENARIOS.md), left-hand
-# traffic. Copy and change freely; every key is optional and defaults to the value shown.
-# Ranges [min, max] are drawn uniformly per drive.
+# TI: unsignalised right turn with crossing vehicles and pedestrians (docs/scenarios.md, "TI"),
+# left-hand traffic. Copy and change freely; every key is optional and defaults to the value
+# shown. Ranges [min, max] are drawn uniformly per drive.
 # Layout: junction box centred at the origin; the ego drives north in the west lane of the south
 # arm, turns right, and leaves east in the north lane of the east arm. Crossing vehicles drive
 # south through the junction in the east lane of the north/south road.
 scenario: TI
 name: TI
 
-# --- Common to every scenario (SCENARIOS.md, "Common rules") --------------------------------
+# --- Common to every scenario (docs/scenarios.md, "Common rules") -----------------------------
 simulation:
   control_period: 0.01        # [s] the MPC Builder runs at 100 Hz
   plant_step: 0.001           # [s] RK4 step of the ego plant; must divide control_period

@@ -1,5 +1,5 @@
 #pragma once
-/// The behaviour layer: per scenario, the task-command script of SCENARIOS.md, producing the
+/// The behaviour layer: per scenario, the task-command script of docs/scenarios.md, producing the
 /// builder::TaskCommand of each control cycle from the world state. Lateral offsets (d_ref) and
 /// arc lengths (s_stop) are in the Frenet frame of the ego's reference path.
 ///  - AL: t < switch_time: lane keep lane 0 + ACC on the nearest vehicle ahead in the ego's lane

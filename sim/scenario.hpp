@@ -1,9 +1,10 @@
 #pragma once
-/// The four benchmark scenarios of SCENARIOS.md as plain structs. Every default below is the
-/// number SCENARIOS.md fixes (or, where it is silent, the choice documented in
-/// docs/simulator.md); scenarios/*.yaml repeat them key by key. Distances "ahead"/"behind" are
-/// between the centres of the ego and the agent along the road unless the key says gap (bumper
-/// to bumper).
+/// The four benchmark scenarios of docs/scenarios.md as plain structs. Every default below is a
+/// number of that document (the specification's, or where it leaves a choice, the one listed in
+/// its "Interpretations" section); scenarios/*.yaml repeat them key by key. Distances
+/// "ahead"/"behind" are between the centres of the ego and the agent along the road unless the
+/// key says otherwise: a gap is bumper to bumper, AL's target_rear_offset rear bumper to rear
+/// bumper, TI's ego_front_gap the ego's front bumper to the junction box.
 
 #include <cstdint>
 #include <string>
@@ -152,7 +153,7 @@ struct Scenario {
   const SdSettings& sd() const { return std::get<SdSettings>(settings); }
 };
 
-/// The scenario with every default of SCENARIOS.md.
+/// The scenario with every default of docs/scenarios.md.
 Scenario default_scenario(ScenarioKind kind);
 
 }  // namespace mpcb::sim

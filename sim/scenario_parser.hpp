@@ -1,6 +1,7 @@
 #pragma once
 /// Reading scenario files (YAML, see scenarios/*.yaml and docs/simulator.md for the keys).
-/// Every key is optional and defaults to SCENARIOS.md, except `scenario` (AL, OA, TI or SD).
+/// Every key is optional and defaults to the values of docs/scenarios.md (sim/scenario.hpp),
+/// except `scenario` (AL, OA, TI or SD).
 /// Unknown keys, wrong types and out-of-range values are errors: ScenarioError, whose message is
 /// "<file>:<line>:<column>: <dotted.key>: <what is wrong>".
 

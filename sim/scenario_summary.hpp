@@ -1,5 +1,5 @@
 #pragma once
-/// What a run reports per scenario (SCENARIOS.md, "What a run reports"): drives, successes,
+/// What a run reports per scenario (docs/scenarios.md, "What a run reports"): drives, successes,
 /// failures with seed and reason, primitives used, distinct primitive sets, and per-cycle timings
 /// overall and per state dimension. Summaries of shards merge into the summary of the whole run.
 

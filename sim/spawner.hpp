@@ -1,6 +1,6 @@
 #pragma once
 /// Spawning the initial world of a drive from a scenario and a seed, bit for bit reproducibly
-/// (sim/random.hpp). The draws follow SCENARIOS.md in the order the groups are listed there;
+/// (sim/random.hpp). The draws follow docs/scenarios.md, "Spawn order of the random draws";
 /// each agent is drawn again (up to spawn.max_attempts times) until it satisfies the spawn
 /// sanity rules against the ego and every agent placed before it:
 ///  - its footprint overlaps neither the ego's nor another agent's at t = 0;

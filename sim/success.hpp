@@ -1,5 +1,5 @@
 #pragma once
-/// End conditions and success rules of SCENARIOS.md as functions of the world state.
+/// End conditions and success rules of docs/scenarios.md as functions of the world state.
 ///
 /// A drive fails, and ends at once, when the ego's footprint overlaps an agent's
 /// ("collision:<kind>/<id>", the first in agent order) or leaves the drivable area ("off_road");

@@ -1,6 +1,6 @@
 #pragma once
 /// Fixture results for the report: a results DIR in the documented format (docs/results-format.md)
-/// with plausible drives of the four scenarios (AL, OA, TI, SD of SCENARIOS.md).
+/// with plausible drives of the four scenarios (AL, OA, TI, SD of docs/scenarios.md).
 ///
 /// This is *not* the simulator: the ego follows a scripted speed and lateral-offset law along its
 /// reference path (yielding, following, lane change, avoidance, stopping), the agents move at
