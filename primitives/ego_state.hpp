@@ -59,8 +59,8 @@ inline std::string var(int i) { return std::string(ocp::kInputBlock) + "." + kNa
 /// U = {ddelta, da}.
 inline ocp::InputSpace input_space() { return ocp::InputSpace{{"ddelta", "da"}}; }
 
-/// Agent blocks "pv/<id>", "cv/<id>", "ped/<id>": [x, y, vx, vy] in the Frenet frame, constant
-/// velocity.
+/// Agent blocks "pv/<id>" and "ped/<id>": [x, y, vx, vy] in the Frenet frame, constant velocity.
+/// (agent::block also names the "cv/<id>" blocks, whose layout is that of namespace crossing.)
 namespace agent {
 inline constexpr int kX = 0, kY = 1, kVx = 2, kVy = 3;
 inline constexpr int kSize = 4;

@@ -5,9 +5,12 @@
 /// ocp::Problem through the parameter names listed here ("<primitive name>.<parameter>", e.g.
 /// "LK.y_ref", "PV(7).heading"). The math, as implemented, is in docs/primitives.md.
 ///
-/// Blocks: KBM and DBM bring "ego" (primitives/ego_state.hpp); PED, PV, CV bring "ped/<id>",
-/// "pv/<id>", "cv/<id>" = [x, y, vx, vy] with constant velocity. ACC reads "pv/<lead>", LC reads
-/// its target vehicle's block: compose them with the PV primitive of that vehicle.
+/// Blocks: KBM and DBM bring "ego" (primitives/ego_state.hpp); PED and PV bring "ped/<id>",
+/// "pv/<id>" = [x, y, vx, vy] with constant Frenet velocity (namespace agent); CV brings
+/// "cv/<id>" = [x, y, heading, speed], a vehicle going straight at constant speed in the world
+/// (namespace crossing; its dynamics read κ(s), so CV carries the curvature parameters). ACC
+/// reads "pv/<lead>", LC reads its target vehicle's block: compose them with the PV primitive of
+/// that vehicle.
 
 #include <array>
 #include <limits>
@@ -79,8 +82,9 @@ ocp::Primitive make_stop(const Config& config, double x_stop);
 ocp::Primitive make_ped(const Config& config, int id);
 /// Parallel vehicle <id>: brings "pv/<id>". Parameters: heading, length, width, margin.
 ocp::Primitive make_pv(const Config& config, int id);
-/// Crossing vehicle <id>: brings "cv/<id>". Parameters: heading, length, width, margin, q_speed,
-/// speed_range, speed_width.
+/// Crossing vehicle <id>: brings "cv/<id>". Parameters: length, width, margin, q_speed,
+/// speed_range, speed_width, and the curvature block; no heading parameter (the heading is a
+/// state of the block).
 ocp::Primitive make_cv(const Config& config, int id);
 
 // --- reference line curvature ---------------------------------------------------------------
