@@ -1,11 +1,12 @@
 #pragma once
-/// Runs many drives of many scenarios on every core and summarises them per scenario.
+/// Runs many drives of many scenarios on `jobs` threads (the calling one included) and
+/// summarises them per scenario.
 ///
-/// Drive i (0 ≤ i < drives) of a scenario uses seed base_seed + i. A shard k of n runs the drives
-/// i with i·n / drives == k… precisely the contiguous range [k·drives/n, (k+1)·drives/n), so the
-/// shards of a run partition it and their summaries merge (`mpcb merge`) into the summary of the
-/// whole run. Each worker thread owns its controller; results are gathered in drive order, so the
-/// summary does not depend on the number of threads (timings aside).
+/// Drive i (0 ≤ i < drives) of a scenario uses seed base_seed + i. Shard k of n runs the
+/// contiguous range of drives [⌊k·drives/n⌋, ⌊(k+1)·drives/n⌋), so the shards of a run partition
+/// it and their summaries merge (`mpcb merge`) into the summary of the whole run. Every drive gets
+/// a fresh controller from the factory; results are gathered in drive order, so the summary does
+/// not depend on the number of threads (timings aside).
 
 #include <cstdint>
 #include <filesystem>
@@ -53,8 +54,11 @@ struct BatchResult {
 /// The drive indices [first, last) of a shard. Throws std::invalid_argument on a bad shard.
 std::pair<int, int> shard_range(int drives, int shard, int shards);
 
-/// Throws std::invalid_argument for bad options; exceptions of a drive end that drive as
-/// "solver_failure" (as the drive runner does), never the batch.
+/// Throws std::invalid_argument for bad options. A std::exception the controller throws (in
+/// engage or step) is that drive's "solver_failure": the drive runner catches it. Any other exception of a drive
+/// (SpawnError, a replay that cannot be written, the controller factory, …) ends the batch: the
+/// other workers stop after their current drive, nothing is summarised, and run_batch rethrows
+/// the first such exception.
 BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions& options,
                       const ControllerFactory& make_controller, const ProgressCallback& progress = {});
 

@@ -4,7 +4,9 @@
 /// δ_cmd = δ + δ̇·T, a_cmd = a + ȧ·T to the plant and integrate it (RK4, plant_step), checking
 /// the end conditions after every plant step (sim/success.hpp). The drive ends with success or
 /// with one of "collision:<kind>/<id>", "off_road", "timeout", "solver_failure" (the controller
-/// threw, returned ControlStatus::kFailed, or returned or caused a NaN/Inf).
+/// threw a std::exception in engage or step, returned ControlStatus::kFailed, or returned or
+/// caused a NaN/Inf). Other exceptions (SpawnError from spawning the world, anything not derived
+/// from std::exception) propagate to the caller.
 
 #include <cstdint>
 #include <string>
