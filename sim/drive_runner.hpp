@@ -5,8 +5,9 @@
 /// the end conditions after every plant step (sim/success.hpp). The drive ends with success or
 /// with one of "collision:<kind>/<id>", "off_road", "timeout", "solver_failure" (the controller
 /// threw a std::exception in engage or step, returned ControlStatus::kFailed, or returned or
-/// caused a NaN/Inf). Other exceptions (SpawnError from spawning the world, anything not derived
-/// from std::exception) propagate to the caller.
+/// caused a NaN/Inf). Every other exception propagates to the caller: SpawnError from spawning
+/// the world, those of the observation, the task script or the plant, and whatever the controller
+/// throws that is not a std::exception.
 
 #include <cstdint>
 #include <string>
