@@ -19,7 +19,7 @@ class ResultsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One failure of Table II: the seed of the drive and why it failed ("collision:pv/3").
+/// One failure of Table II: the seed of the drive and why it failed ("collision:vehicle/3").
 struct Failure {
   long long seed = 0;
   std::string reason;

@@ -5,9 +5,9 @@
 ///
 /// A solver failure (non-finite or exploding residual) is not the end of the drive by itself:
 /// the solver then applies its documented fallback (the previous solution shifted by one stage)
-/// and the cycle is reported as not converged. Only when it fails for `max_failed_cycles`
-/// consecutive cycles, or the input it returns is not finite, is the cycle a failure (the drive
-/// ends with "solver_failure").
+/// and the cycle is reported as not converged. Only when it fails for more than
+/// `max_failed_cycles` consecutive cycles, or the input it returns is not finite, is the cycle a
+/// failure (the drive ends with "solver_failure").
 
 #include "builder/mpc_builder.hpp"
 #include "sim/controller.hpp"

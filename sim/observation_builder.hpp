@@ -7,7 +7,10 @@
 ///    first (ties by id), as Frenet position of the centre, Frenet velocity (ṡ, ḋ; see
 ///    sim/frenet.hpp), heading relative to the path and footprint;
 ///  - curvature: the reference path's piecewise-constant κ(s) (exact: lines and arcs);
-///  - d_min, d_max: the road surface's lateral bounds around the path at the ego's s.
+///  - d_min, d_max: the road surface's lateral bounds around the path at the ego's s;
+///  - conflict zones (TI): every conflict area of the map the ego has not left, with the span of
+///    ego positions where its footprint overlaps it and the agents' predicted occupancy
+///    (sim/conflict_zone.hpp; simulation.occupancy_* of the scenario).
 
 #include "builder/observation.hpp"
 #include "sim/scenario.hpp"

@@ -18,7 +18,7 @@ namespace mpcb::sim {
 
 struct DriveFailure {
   std::uint64_t seed = 0;
-  std::string reason;  ///< collision:<agent>, off_road, timeout, solver_failure
+  std::string reason;  ///< collision:<kind>/<id>, off_road, timeout, solver_failure
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
