@@ -1,5 +1,5 @@
 #pragma once
-/// What a run reports per scenario (SCENARIOS.md, "What a run reports"): drives, successes,
+/// What a run reports per scenario (docs/scenarios.md, "What a run reports"): drives, successes,
 /// failures with seed and reason, primitives used, distinct primitive sets, and per-cycle timings
 /// overall and per state dimension. Summaries of shards merge into the summary of the whole run.
 
@@ -18,7 +18,7 @@ namespace mpcb::sim {
 
 struct DriveFailure {
   std::uint64_t seed = 0;
-  std::string reason;  ///< collision:<agent>, off_road, timeout, solver_failure
+  std::string reason;  ///< collision:<kind>/<id>, off_road, timeout, solver_failure
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
