@@ -100,6 +100,7 @@ class MpcBuilder {
   PrimitivePool& pool() { return pool_; }
   /// … and the rules that select them.
   Aggregator& aggregator() { return aggregator_; }
+  const MpcBuilderSettings& settings() const { return settings_; }
 
   /// The cold start, before the controller engages (a vehicle initialises its controller before
   /// it drives): composes the problem of the situation and converges C/GMRES on it by

@@ -23,6 +23,7 @@ struct PrimitiveRequest {
   std::string block;        ///< the block it brings for that agent ("pv/0"), or empty
   int agent = -1;           ///< index into Observation::agents, or −1
   int track_id = -1;        ///< the agent's id, or −1
+  int zone = -1;            ///< index into Observation::zones, or −1
 
   /// The instance name in the composed problem: "KBM", "PV(0)", "ACC".
   std::string instance_name() const;

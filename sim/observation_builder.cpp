@@ -52,6 +52,10 @@ builder::Observation observe(const Scenario& sc, const World& w) {
   obs.conflict_zones = predict_conflict_zones(
       w.road->conflict_areas, w,
       {sim.observation_radius, sim.occupancy_horizon, sim.occupancy_step, sim.occupancy_margin});
+  const double radius = sc.simulation.observation_radius;
+  for (const builder::RoadZone& z : sc.zones) {
+    if (z.s_end >= pr.s - radius && z.s_begin <= pr.s + radius) obs.zones.push_back(z);
+  }
   return obs;
 }
 

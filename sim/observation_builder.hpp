@@ -10,7 +10,9 @@
 ///  - d_min, d_max: the road surface's lateral bounds around the path at the ego's s;
 ///  - conflict zones (TI): every conflict area of the map the ego has not left, with the span of
 ///    ego positions where its footprint overlaps it and the agents' predicted occupancy
-///    (sim/conflict_zone.hpp; simulation.occupancy_* of the scenario).
+///    (sim/conflict_zone.hpp; simulation.occupancy_* of the scenario);
+///  - zones: the scenario's road zones that overlap [s − observation_radius, s + observation_radius]
+///    around the ego's s, as the scenario file places them.
 
 #include "builder/observation.hpp"
 #include "sim/scenario.hpp"

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <string>
 #include <variant>
+#include <vector>
 
+#include "builder/observation.hpp"
 #include "sim/plant.hpp"
 
 namespace mpcb::sim {
@@ -145,6 +147,10 @@ struct Scenario {
   AgentDimensions agents;
   SpawnSettings spawn;
   std::variant<AlSettings, OaSettings, TiSettings, SdSettings> settings;
+  /// Zones along the ego's reference line (s, d of that line) that the simulator itself does not
+  /// interpret: the observation carries those within observation_radius, for user primitives
+  /// and their rules (a speed limit, road works). The four benchmark scenarios have none.
+  std::vector<builder::RoadZone> zones;
 
   double time_limit() const;
   const AlSettings& al() const { return std::get<AlSettings>(settings); }

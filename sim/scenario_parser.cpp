@@ -101,6 +101,20 @@ class Section {
     out = r;
   }
 
+  /// A sequence of mappings under `key`, each read by `read(element)` (absent: nothing).
+  template <class Read>
+  void sequence(const char* key, Read read) {
+    known_.insert(key);
+    if (!present(key)) return;
+    const YAML::Node n = node_[key];
+    if (!n.IsSequence()) fail(key, "expected a list");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      Section element(n[i], file_, full(key) + "[" + std::to_string(i) + "]", n[i].Mark());
+      read(element);
+      element.finish();
+    }
+  }
+
   void text(const char* key, std::string& out) {
     known_.insert(key);
     if (!present(key)) return;
@@ -212,6 +226,26 @@ void read_common(Section& top, Scenario& sc) {
     s.integer("max_attempts", sc.spawn.max_attempts, 1, 100000000);
     s.finish();
   }
+  sc.zones.clear();
+  top.sequence("zones", [&](Section& s) {
+    builder::RoadZone z;
+    z.id = static_cast<int>(sc.zones.size());
+    s.text("kind", z.kind);
+    if (z.kind.empty()) s.fail("kind", "a zone needs a kind");
+    s.integer("id", z.id, 0, 1000000000);
+    s.number("s_begin", z.s_begin, -kInf, kInf);
+    s.number("s_end", z.s_end, -kInf, kInf);
+    s.number("d_right", z.d_right, -kInf, kInf);
+    s.number("d_left", z.d_left, -kInf, kInf);
+    s.number("value", z.value, -kInf, kInf);
+    if (!s.present("s_begin") || !s.present("s_end")) s.fail("s_end", "a zone needs s_begin and s_end");
+    if (z.s_end < z.s_begin) s.fail("s_end", "must not be less than s_begin");
+    if (z.d_left < z.d_right) s.fail("d_left", "must not be less than d_right");
+    for (const builder::RoadZone& other : sc.zones) {
+      if (other.id == z.id) s.fail("id", "zone id " + std::to_string(z.id) + " is used twice");
+    }
+    sc.zones.push_back(z);
+  });
 }
 
 /// The `road` and `ego` sections of the straight multi-lane scenarios (AL, OA).

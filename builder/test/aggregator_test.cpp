@@ -211,6 +211,24 @@ TEST(Observation, NonFiniteValuesAreNamed) {
   o.ego.v = 1.0;
   o.agents.push_back(o.agents[0]);
   EXPECT_THROW(validate(o), std::invalid_argument);  // id twice
+  o.agents.pop_back();
+  RoadZone z;
+  z.kind = "speed_limit";
+  z.id = 4;
+  z.s_begin = 10.0;
+  z.s_end = 20.0;
+  o.zones = {z};
+  EXPECT_NO_THROW(validate(o));
+  o.zones[0].value = std::nan("");
+  try {
+    validate(o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("zones[0] (id 4).value"), std::string::npos) << e.what();
+  }
+  o.zones[0].value = 1.0;
+  o.zones[0].s_end = 5.0;
+  EXPECT_THROW(validate(o), std::invalid_argument);  // ends before it begins
 }
 
 TEST(AggregatorSettings, EveryBadFieldIsNamed) {

@@ -47,6 +47,31 @@ TEST(ScenarioParser, UnknownKeyNamesFileLineAndKey) {
   EXPECT_NE(top.find("t.yaml:2:1: roads: unknown key"), std::string::npos) << top;
 }
 
+TEST(ScenarioParser, ZonesAreReadAndTheirErrorsNamed) {
+  const Scenario s = parse_scenario(
+      "scenario: SD\nzones:\n  - kind: speed_limit\n    s_begin: 40\n    s_end: 90\n    value: 2.5\n"
+      "  - kind: road_works\n    id: 7\n    s_begin: 100\n    s_end: 110\n    d_left: 1.0\n");
+  ASSERT_EQ(s.zones.size(), 2u);
+  EXPECT_EQ(s.zones[0].kind, "speed_limit");
+  EXPECT_EQ(s.zones[0].id, 0);
+  EXPECT_EQ(s.zones[0].value, 2.5);
+  EXPECT_EQ(s.zones[1].id, 7);
+  EXPECT_EQ(s.zones[1].d_left, 1.0);
+  EXPECT_TRUE(parse_scenario("scenario: SD\n").zones.empty());
+  const std::string backwards = error_of("scenario: SD\nzones:\n  - kind: x\n    s_begin: 9\n    s_end: 3\n");
+  EXPECT_NE(backwards.find("t.yaml:5:12: zones[0].s_end: must not be less than s_begin"), std::string::npos) << backwards;
+  const std::string unknown = error_of("scenario: SD\nzones:\n  - kind: x\n    s_begin: 1\n    s_end: 3\n    speed: 2\n");
+  EXPECT_NE(unknown.find("t.yaml:6:5: zones[0].speed: unknown key"), std::string::npos) << unknown;
+  EXPECT_NE(error_of("scenario: SD\nzones:\n  - s_begin: 1\n    s_end: 3\n").find("zones[0].kind: a zone needs a kind"),
+            std::string::npos);
+  EXPECT_NE(error_of("scenario: SD\nzones:\n  - kind: x\n    s_end: 3\n").find("a zone needs s_begin and s_end"),
+            std::string::npos);
+  EXPECT_NE(error_of("scenario: SD\nzones: 5\n").find("zones: expected a list"), std::string::npos);
+  const std::string twice = error_of(
+      "scenario: SD\nzones:\n  - {kind: x, s_begin: 1, s_end: 2}\n  - {kind: y, id: 0, s_begin: 1, s_end: 2}\n");
+  EXPECT_NE(twice.find("zone id 0 is used twice"), std::string::npos) << twice;
+}
+
 TEST(ScenarioParser, WrongTypesAreNamed) {
   const std::string e = error_of("scenario: AL\nroad:\n  lanes: two\n");
   EXPECT_NE(e.find("t.yaml:3:10: road.lanes: expected an integer, got 'two'"), std::string::npos) << e;
