@@ -50,6 +50,7 @@ enable_testing()
 include(GoogleTest)
 
 # One library per layer of the architecture; each depends only on the ones above it.
+add_subdirectory(config_io)
 add_subdirectory(ocp)
 add_subdirectory(solver)
 add_subdirectory(primitives)

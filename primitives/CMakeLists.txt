@@ -1,7 +1,7 @@
 # The eleven primitives of Table I, and their configuration (config/default.yaml).
 add_library(mpcb_primitives config.cpp curvature.cpp ego_dynamics.cpp lateral.cpp longitudinal.cpp
                             safety.cpp)
-target_link_libraries(mpcb_primitives PUBLIC mpcb_ocp PRIVATE yaml-cpp)
+target_link_libraries(mpcb_primitives PUBLIC mpcb_ocp mpcb_config_io)
 
 add_executable(primitives_tests test/config_test.cpp test/formula_test.cpp
                                 test/derivative_test.cpp test/composition_test.cpp

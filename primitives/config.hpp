@@ -3,15 +3,22 @@
 /// limits and safety distances of every primitive. A plain struct whose defaults are exactly
 /// config/default.yaml (a test keeps the two equal); every key is documented there.
 ///
-/// Loading is strict: every key of the file must be known, have the right type and a valid value,
-/// and every key must be present (a configuration is a complete copy of default.yaml, changed).
-/// Any violation throws std::invalid_argument "<file>:<line>:<column>: key '<a.b.c>': <what>".
+/// Loading is strict (config_io/strict_yaml.hpp): every key of the primitives' sections must be
+/// known, have the right type and a valid value, and every key must be present (a configuration is
+/// a complete copy of default.yaml, changed). Any violation throws std::invalid_argument
+/// "<file>:<line>:<column>: key '<a.b.c>': <what>". The file holds the sections of other parts too
+/// (solver, aggregator, …); the whole file, and the set of its sections, is read by
+/// sim::load_configuration (sim/configuration.hpp).
 
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "ocp/problem.hpp"
+
+namespace mpcb::config_io {
+class Fields;
+}
 
 namespace mpcb::primitives {
 
@@ -162,8 +169,13 @@ struct Config {
   bool operator==(const Config& o) const;
 };
 
-/// Reads a configuration file (see config/default.yaml). Throws std::invalid_argument naming the
-/// file, line and key on any error.
+/// The primitives' top-level sections of the configuration (horizon, vehicle, limits,
+/// reference_line, footprint, cost, primitives) and their checks, for reading and listing.
+void describe(config_io::Fields& fields, Config& config);
+
+/// Reads the primitives' sections of a configuration file (see config/default.yaml); other
+/// top-level sections are not read nor checked here. Throws std::invalid_argument naming the file,
+/// line and key on any error.
 Config load_config(const std::string& path);
 /// The same from YAML text; `source` names it in messages.
 Config parse_config(const std::string& yaml_text, const std::string& source);

@@ -6,30 +6,19 @@
 #include <fstream>
 #include <sstream>
 
+#include "config_io/strict_yaml.hpp"
+#include "config_io/test/text_edit.hpp"
 #include "primitives/config.hpp"
 
 namespace mpcb::primitives {
 namespace {
 
-std::string default_text() {
-  std::ifstream in(MPCB_DEFAULT_CONFIG);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using config_io::testing::expect_contains;
 
-/// The default file with the first occurrence of `from` (after `after`) replaced by `to`; `line`
-/// receives the 1-based line of the replacement.
-std::string edited(const std::string& from, const std::string& to, int& line,
-                   const std::string& after = "") {
-  std::string text = default_text();
-  const std::size_t start = after.empty() ? 0 : text.find(after);
-  EXPECT_NE(start, std::string::npos) << after;
-  const std::size_t pos = text.find(from, start);
-  EXPECT_NE(pos, std::string::npos) << from;
-  line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
-  text.replace(pos, from.size(), to);
-  return text;
+std::string default_text() { return config_io::testing::file_text(MPCB_DEFAULT_CONFIG); }
+
+std::string edited(const std::string& from, const std::string& to, int& line, const std::string& after = "") {
+  return config_io::testing::edited(default_text(), from, to, line, after);
 }
 
 std::string error_of(const std::string& text, const std::string& source = "test.yaml") {
@@ -39,10 +28,6 @@ std::string error_of(const std::string& text, const std::string& source = "test.
     return e.what();
   }
   return "<no exception>";
-}
-
-void expect_contains(const std::string& msg, const std::string& part) {
-  EXPECT_NE(msg.find(part), std::string::npos) << "'" << part << "' not in: " << msg;
 }
 
 TEST(Config, DefaultFileEqualsTheStructDefaults) {
@@ -55,6 +40,15 @@ TEST(Config, DefaultFileEqualsTheStructDefaults) {
   EXPECT_EQ(file.vehicle.cornering_stiffness_front, 80000.0);
   EXPECT_EQ(file.footprint.ego_circles, 3);
   EXPECT_EQ(file.cv.speed.range, 20.0);
+  // Every key, compared as the shortest text of its value (equal text ⇔ equal double).
+  Config a = file, b = code;
+  const auto listed = [](Config& c) { return config_io::entries([&](config_io::Fields& f) { describe(f, c); }); };
+  const auto from_file = listed(a), from_code = listed(b);
+  ASSERT_EQ(from_file.size(), from_code.size());
+  for (std::size_t i = 0; i < from_file.size(); ++i) {
+    EXPECT_EQ(from_file[i].key, from_code[i].key);
+    EXPECT_EQ(config_io::to_text(from_file[i].value), config_io::to_text(from_code[i].value)) << from_file[i].key;
+  }
 }
 
 TEST(Config, ChangedValueIsRead) {
@@ -81,9 +75,11 @@ TEST(Config, UnknownPrimitiveNamesFileLineAndKey) {
   expect_contains(msg, "known: kbm, dbm, lk, avoid, lc, cs, acc, stop, ped, pv, cv");
 }
 
-TEST(Config, UnknownTopLevelSection) {
-  const std::string msg = error_of(default_text() + "solver:\n  zeta: 100\n");
-  expect_contains(msg, "unknown key 'solver' in the top level");
+TEST(Config, OtherPartsSectionsAreNotReadHere) {
+  // The solver's, the Aggregator's, … sections belong to sim::load_configuration, which checks
+  // the set of sections; the primitives' reader reads its own and leaves the others.
+  const Config c = parse_config(default_text() + "elsewhere:\n  zeta: 100\n", "x.yaml");
+  EXPECT_TRUE(c == Config{});
 }
 
 TEST(Config, WrongTypeNamesLineAndKey) {
