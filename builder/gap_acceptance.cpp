@@ -53,6 +53,10 @@ void GapAcceptance::reset() {
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
   effective_ = task;
+  if (!settings_.enabled) {
+    yielding_ = waiting_ = false;
+    return effective_;
+  }
   lane_change(obs, task);
   zones(obs, effective_);
   return effective_;

@@ -48,6 +48,9 @@ struct LaneChangeGapSettings {
 };
 
 struct GapAcceptanceSettings {
+  /// false: apply() passes the task command through unchanged (both rules off, as in the paper's
+  /// set-up, where the MPC alone decides when to turn and to change lanes).
+  bool enabled = true;
   ZoneGapSettings zones;
   LaneChangeGapSettings lane_change;
   /// While waiting, a gap must pass with its times and distances × (1 + release_extra) before
@@ -63,7 +66,8 @@ class GapAcceptance {
   /// `cg_to_front` and `ego_length` [m]: the Stop line is the front bumper's; gaps are bumper gaps.
   GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length);
 
-  /// The task to compose this cycle: `task`, or the task rewritten by a rule.
+  /// The task to compose this cycle: `task`, or the task rewritten by a rule (never when the
+  /// settings are not `enabled`).
   const TaskCommand& apply(const Observation& observation, const TaskCommand& task);
 
   /// The conflict-zone rule replaced the longitudinal task by Stop this cycle.

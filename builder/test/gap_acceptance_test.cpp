@@ -110,6 +110,23 @@ TEST_F(OneZone, AStopTaskAndADisabledRuleArePassedThrough) {
   EXPECT_EQ(disabled.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+GapAcceptanceSettings switched_off() {
+  GapAcceptanceSettings off;
+  off.enabled = false;
+  return off;
+}
+
+TEST_F(OneZone, SwitchedOffPassesTheTaskWhereItWouldYield) {
+  occupy(3.0, 3.5);
+  ASSERT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);  // on: it yields
+  GapAcceptance off(switched_off(), kFront, 4.5);
+  const TaskCommand& t = off.apply(obs, task);
+  EXPECT_FALSE(off.yielding());
+  EXPECT_EQ(t.longitudinal, task.longitudinal);
+  EXPECT_EQ(t.v_ref, task.v_ref);
+  EXPECT_EQ(t.lateral, task.lateral);
+}
+
 // The ego in lane 0 (d = 0) at 20 m/s after a lane keep there; a lane change to d = −3.5 at
 // 22 m/s. Over the 3 s merge (2 m/s², at most +3 m/s) it averages 20 + min(2, 3) = 22 m/s.
 struct LaneChange : ::testing::Test {
@@ -145,6 +162,19 @@ TEST_F(LaneChange, ACarAlongsideKeepsTheLaneAndFollowsTheVehicleAhead) {
   EXPECT_DOUBLE_EQ(t.gap, 20.0);
   obs.agents = {car(1, 101.0, -3.5, 20.0)};
   EXPECT_EQ(gap.apply(obs, change).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
+TEST_F(LaneChange, SwitchedOffChangesLaneBesideACar) {
+  obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 130.0, 0.0, 15.0)};
+  ASSERT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));  // on: it keeps its lane
+  GapAcceptance off(switched_off(), kFront, 4.5);
+  off.apply(obs, keep);
+  const TaskCommand& t = off.apply(obs, change);
+  EXPECT_FALSE(off.waiting_for_gap());
+  EXPECT_EQ(t.lateral, LateralTask::kLaneChange);
+  EXPECT_DOUBLE_EQ(t.d_ref, -3.5);
+  EXPECT_EQ(t.longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_DOUBLE_EQ(t.v_ref, 22.0);
 }
 
 TEST_F(LaneChange, GapsCountTheClosingSpeedOverTheMerge) {
