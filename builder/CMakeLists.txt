@@ -1,7 +1,7 @@
 add_library(mpcb_builder primitive_set.cpp primitive_pool.cpp aggregator.cpp composer.cpp
-                         driving_pool.cpp gap_acceptance.cpp mpc_builder.cpp)
+                         driving_pool.cpp gap_acceptance.cpp mpc_builder.cpp config.cpp)
 target_include_directories(mpcb_builder PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_builder PUBLIC mpcb_ocp mpcb_primitives mpcb_solver)
+target_link_libraries(mpcb_builder PUBLIC mpcb_ocp mpcb_primitives mpcb_solver mpcb_config_io)
 
 add_executable(builder_tests test/aggregator_test.cpp test/composer_test.cpp test/gap_acceptance_test.cpp
                              test/mpc_builder_test.cpp test/observation_test.cpp)

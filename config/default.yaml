@@ -1,9 +1,14 @@
-# mpc-builder: configuration of the MPC primitives (library part `primitives`).
+# mpc-builder: configuration of the MPC controller: the primitives (weights, limits, horizon;
+# library part `primitives`), the C/GMRES solver, the Aggregator, gap acceptance, the builder and
+# the controller. `mpcb run --config FILE` and `mpcb compose --config FILE` read it; without
+# --config the built-in defaults apply, which equal this file (a test keeps the two equal).
 #
-# Every key below is required and no other key is allowed: copy this file and change values.
-# Errors name the file, the line and the key. Units are SI. The math of each primitive, and how
-# each value enters it, is in docs/primitives.md. Weights Q_* multiply squared terms of Table I
-# ("{‖e‖²}_Q" = Σ q_i e_i²); all must be ≥ 0.
+# Every key below is required and no other key (nor section) is allowed: copy this file and change
+# values. Errors name the file, the line and the key. `mpcb run --set key=value` (repeatable,
+# dotted key: --set gap_acceptance.enabled=false) changes one value of the loaded file before it
+# is checked. Units are SI. The math of each primitive, and how each value enters it, is in
+# docs/primitives.md. Weights Q_* multiply squared terms of Table I ("{‖e‖²}_Q" = Σ q_i e_i²); all
+# must be ≥ 0.
 
 # Prediction horizon (paper: N = 300, Δτ = 0.01 s, so 3 s ahead).
 horizon:
@@ -123,3 +128,79 @@ primitives:
       q: 0.5
       range: 20.0
       width: 4.0
+
+# C/GMRES solver (solver/settings.hpp, docs/solver.md). Its N and Δτ are horizon.steps and
+# horizon.dt; its input bounds |δ̇| ≤ limits.ddelta_max, |ȧ| ≤ limits.jerk_max.
+solver:
+  horizon_growth: 0.0   # α of the growing horizon T(t) = T_f (1 − e^{−α t}) [1/s]; 0: T_f from the start (≥ 0)
+  zeta: 100.0           # ζ of the stabilised continuation dF/dt = −ζ F [1/s] (> 0)
+  sampling_period: 0.01 # Δt of one update, U ← U + Δt U̇ [s] (> 0)
+  kmax: 10              # GMRES iterations per update (integer ≥ 1)
+  difference_step: 1.0e-8  # h of the forward difference of F_x ẋ + F_t (> 0, below 1e-2)
+  constraint_curvature: exact  # curvature of the g rows in F_U: exact (ψ'' ∇g∇gᵀ + ψ' ∇²g) or
+                        #   gauss-newton (without ψ' ∇²g: ≈ 30 % faster, tracks worse); F is the same
+  barrier_weight: 0.01  # r of the barrier ψ(g) = −r ln(−g) (> 0)
+  barrier_relaxation: 0.01  # δ: below −g = δ the barrier continues as a quadratic (> 0)
+  newton_tolerance: 1.0e-8  # Newton-GMRES stops at ‖F‖ ≤ this (2-norm over all stages) (> 0)
+  newton_max_iterations: 50 # Newton iterations of the cold start at most (integer ≥ 0)
+  newton_kmax: 50       # Krylov dimension of one Newton step (integer ≥ 1)
+  newton_forcing: 0.1   # η of the inexact Newton steps while running, ‖F_U d + F‖ ≤ η ‖F‖, in (0, 1)
+  switch_newton_iterations: 2   # Newton iterations after a problem switch (integer ≥ 0)
+  recovery_residual: 10.0       # an update starting above this ‖F‖ first runs ... (0: never)
+  recovery_newton_iterations: 2 #   ... this many Newton iterations (integer ≥ 0)
+  restart_residual: 10000.0     # still above this ‖F‖ after the recovery: restart from the cheapest
+                                #   of itself, the shifted previous plan and zero inputs (0: never)
+  restart_newton_iterations: 5  #   ... and this many Newton iterations from there (integer ≥ 0)
+  evaluation_budget: 12 # evaluations of the terms in one update at most, Newton iterations
+                        #   included (integer; 0: unbounded, else ≥ 2)
+  threads: 1            # threads of one evaluation: 1 or 2 (results bit-identical)
+  failure_residual: 1.0e6   # ‖F‖ above this (or not finite) is a failed update (> 0)
+
+# Aggregator (builder/aggregator.hpp): the rules that pick the primitive set each cycle.
+aggregator:
+  kbm_max_speed: 5.0    # KBM at or below this speed, DBM above (paper) [m/s] (≥ 0)
+  hysteresis: 0.25      # half-width of the switching band around kbm_max_speed [m/s] (≥ 0, ≤ kbm_max_speed)
+  consider_distance: 60.0  # agents farther from the ego are left out [m] (> 0)
+  max_parallel: 8       # PV primitives at most, nearest first (integer ≥ 0)
+  max_crossing: 3       # CV primitives at most (integer ≥ 0)
+  max_pedestrians: 3    # PED primitives at most (integer ≥ 0)
+  crossing_heading: 0.6 # a vehicle heading farther than this from the reference line's is a CV [rad] (in (0, π/2))
+  lc_merged_offset: 1.0 # the lane change has merged once the ego centre is this close to the
+                        #   target lane's centre: LC's distance row then keeps to the vehicle ahead [m] (≥ 0)
+
+# Gap acceptance (builder/gap_acceptance.hpp): rewrites the task command before the Aggregator,
+# deciding *when* the ego may enter others' space (the MPC decides how).
+gap_acceptance:
+  enabled: true         # false: the task command passes unchanged (the paper's set-up: the MPC
+                        #   alone decides when to turn and to change lanes)
+  release_extra: 0.3    # a waiting ego goes when a gap passes with its times and distances
+                        #   × (1 + release_extra): no toggling at the margin (≥ 0)
+  zones:                # Stop before a conflict zone (junction's crossed lane, crosswalk) until it can pass
+    enabled: true
+    go_acceleration: 1.0    # assumed acceleration towards v_ref when going [m/s²] (> 0)
+    time_before: 1.0        # a zone must be free this long before the ego enters [s] (≥ 0)
+    time_after: 1.5         # ... and this long after it has left [s] (≥ 0)
+    max_deceleration: 3.0   # yield only if the ego can stop at this deceleration or less [m/s²] (> 0)
+    stop_margin: 0.5        # the ego centre waits this far before the zone's entry [m] (≥ 0)
+    join_gap: 1.0           # zones closer than this along the line form one [m] (≥ 0)
+  lane_change:          # keep the lane (and follow its lead) until the target lane has a gap
+    enabled: true
+    merge_time: 3.0         # the ego is assumed to need this to reach the target lane [s] (> 0)
+    merge_acceleration: 2.0 # towards v_ref meanwhile (the speed it merges at) [m/s²] (≥ 0)
+    min_gap: 3.0            # bumper gap left at the end of the merge [m] (≥ 0), plus
+    time_gap_ahead: 0.3     #   this × the ego's speed to the vehicle ahead [s] (≥ 0)
+    time_gap_behind: 0.3    #   this × the follower's speed to the vehicle behind [s] (≥ 0)
+    lane_half_width: 1.75   # a vehicle this close to a lane centre is in the lane [m] (> 0)
+    follow_gap: 20.0        # ACC's target gap to the vehicle ahead while waiting [m] (> 0)
+    started_offset: 0.5     # this far from its lane's centre the ego is committed to the change [m] (≥ 0)
+
+# MPC Builder (builder/mpc_builder.hpp).
+builder:
+  task_change_newton_iterations: 2  # Newton iterations when the task changes a reference (d_ref,
+                                    #   v_ref, gap, s_stop) or its kind on the same problem (integer ≥ 0)
+
+# The MPC Builder as the simulator's controller (sim/mpc_controller.hpp).
+controller:
+  max_failed_cycles: 10 # consecutive failed solver updates tolerated before the drive ends with
+                        #   solver_failure (integer ≥ 0; 10 = 0.1 s at 100 Hz)
+  prediction_stride: 10 # stages between the predicted points returned for the replay (integer ≥ 1)

@@ -29,7 +29,7 @@ target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 # The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
-add_library(mpcb_sim_mpc mpc_controller.cpp)
+add_library(mpcb_sim_mpc mpc_controller.cpp configuration.cpp)
 target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
@@ -49,3 +49,10 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(sim_tests)
+
+# The whole configuration file (sim/configuration.hpp).
+add_executable(sim_configuration_tests test/configuration_test.cpp)
+target_link_libraries(sim_configuration_tests PRIVATE mpcb_sim_mpc GTest::gtest_main)
+target_compile_definitions(sim_configuration_tests PRIVATE
+                           MPCB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/default.yaml")
+gtest_discover_tests(sim_configuration_tests)
