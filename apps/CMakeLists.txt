@@ -38,3 +38,19 @@ foreach(drive "AL;0" "OA;0" "TI;2" "SD;2")
   set_tests_properties(mpcb.run_${scenario}_seed_${seed} PROPERTIES LABELS closed_loop
                        PASS_REGULAR_EXPRESSION "\n${scenario} +1 +1 +100.0 %")
 endforeach()
+
+# The configuration on the command line: an unknown --set key is refused with the keys known there;
+# shards run with different configurations are not merged (no drive needed: --drives 0).
+set(config_test_dir ${CMAKE_BINARY_DIR}/config_test)
+add_test(NAME mpcb.run_rejects_unknown_set_key
+         COMMAND mpcb run --drives 0 --set gap_acceptance.enable=false --out ${config_test_dir}/unknown)
+set_tests_properties(mpcb.run_rejects_unknown_set_key PROPERTIES PASS_REGULAR_EXPRESSION
+  "mpcb: .*--set gap_acceptance.enable=false: key 'gap_acceptance.enable' is unknown \\(known in 'gap_acceptance': enabled,")
+add_test(NAME mpcb.merge_setup_default COMMAND mpcb run --scenario SD --drives 0 --out ${config_test_dir}/default)
+add_test(NAME mpcb.merge_setup_zeta
+         COMMAND mpcb run --scenario SD --drives 0 --set solver.zeta=50 --out ${config_test_dir}/zeta)
+set_tests_properties(mpcb.merge_setup_default mpcb.merge_setup_zeta PROPERTIES FIXTURES_SETUP merge_setups)
+add_test(NAME mpcb.merge_rejects_other_configuration
+         COMMAND mpcb merge ${config_test_dir}/merged ${config_test_dir}/default ${config_test_dir}/zeta)
+set_tests_properties(mpcb.merge_rejects_other_configuration PROPERTIES FIXTURES_REQUIRED merge_setups
+  PASS_REGULAR_EXPRESSION "mpcb: .*zeta: configuration hash [0-9a-f]+ differs from [0-9a-f]+ of .*default \\(differing keys: solver.zeta\\)")

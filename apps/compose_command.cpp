@@ -8,6 +8,7 @@
 #include "builder/driving_pool.hpp"
 #include "primitives/config.hpp"
 #include "primitives/ego_state.hpp"
+#include "sim/configuration.hpp"
 
 namespace mpcb::apps {
 
@@ -34,8 +35,7 @@ builder::PrimitiveSet requests_for(const std::vector<std::string>& types) {
 }
 
 int run_compose(const ComposeOptions& o) {
-  const primitives::Config config =
-      o.config.empty() ? primitives::Config{} : primitives::load_config(o.config);
+  const primitives::Config config = sim::load_configuration(o.config).builder.primitives;
   builder::PrimitivePool pool;
   builder::register_driving_primitives(pool, config);
   builder::Composer composer(pool, primitives::input_space(), config.horizon);
@@ -90,7 +90,7 @@ void add_compose_command(CLI::App& app) {
   auto o = std::make_shared<ComposeOptions>();
   CLI::App* cmd = app.add_subcommand("compose", "Compose primitives (e.g. KBM LK CS PED) and print the problem");
   cmd->add_option("primitives", o->types, "primitive types, in composition order")->required();
-  cmd->add_option("--config", o->config, "configuration file (default: built-in defaults = config/default.yaml)");
+  cmd->add_option("--config", o->config, "configuration file, its primitive sections used (default: built-in defaults = config/default.yaml)");
   cmd->callback([o] { set_exit_code(run_compose(*o)); });
 }
 

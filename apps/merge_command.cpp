@@ -3,6 +3,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/summary_file.hpp"
+#include "report/results.hpp"
 
 namespace mpcb::apps {
 
@@ -22,9 +23,21 @@ int merge(const MergeOptions& o) {
       all.machine = s.machine;
       all.base_seed = s.base_seed;
       all.drives_per_scenario = s.drives_per_scenario;
+      all.configuration = s.configuration;
+      all.configuration_hash = s.configuration_hash;
       first = false;
     } else if (s.base_seed != all.base_seed || s.drives_per_scenario != all.drives_per_scenario) {
       throw std::invalid_argument(dir + ": base seed or drives per scenario differ from " + o.dirs.front() +
+                                  "; these are not shards of one run");
+    } else if (s.configuration_hash != all.configuration_hash) {
+      const auto text = [](const std::string& h) { return h.empty() ? std::string("(not recorded)") : h; };
+      std::string keys;
+      for (const std::string& k : report::configuration_differences(all.configuration, s.configuration)) {
+        keys += (keys.empty() ? "" : ", ") + k;
+      }
+      throw std::invalid_argument(dir + ": configuration hash " + text(s.configuration_hash) + " differs from " +
+                                  text(all.configuration_hash) + " of " + o.dirs.front() +
+                                  (keys.empty() ? std::string() : " (differing keys: " + keys + ")") +
                                   "; these are not shards of one run");
     }
     for (const std::string& shard : s.shards) {

@@ -7,8 +7,8 @@
 
 #include "apps/commands.hpp"
 #include "apps/summary_file.hpp"
-#include "primitives/config.hpp"
 #include "sim/batch_runner.hpp"
+#include "sim/configuration.hpp"
 #include "sim/mpc_controller.hpp"
 #include "sim/scenario_parser.hpp"
 
@@ -25,6 +25,7 @@ struct RunOptions {
   std::string out = "results";
   std::string shard = "0/1";
   std::string config;
+  std::vector<std::string> sets;
   bool save_all = false;
 };
 
@@ -56,8 +57,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 int run(const RunOptions& o) {
   const std::vector<sim::Scenario> scenarios = scenarios_of(o);
   const auto [shard, shards] = parse_shard(o.shard);
-  sim::MpcControllerSettings settings;
-  if (!o.config.empty()) settings.builder.primitives = primitives::load_config(o.config);
+  const sim::MpcControllerSettings settings = sim::load_configuration(o.config, o.sets);
 
   sim::BatchOptions b;
   b.drives = o.drives;
@@ -80,12 +80,16 @@ int run(const RunOptions& o) {
   };
   std::cerr << "mpcb run: " << scenarios.size() << " scenario(s), drives " << shard_range_text(o.drives, shard, shards)
             << " of " << o.drives << " each, seed " << o.seed << ", " << o.jobs << " job(s)\n";
+  RunSummary s;
+  set_configuration(s, sim::configuration_entries(settings));
+  std::cerr << "  configuration " << settings.builder.primitives.source;
+  for (const std::string& a : o.sets) std::cerr << ", --set " << a;
+  std::cerr << " (hash " << s.configuration_hash << ")\n";
   const sim::BatchResult r = sim::run_batch(
       scenarios, b,
       [&settings] { return std::make_unique<sim::MpcController>(settings); }, progress);
   if (tty) std::cerr << "\n";
 
-  RunSummary s;
   s.machine = machine_description();
   s.base_seed = o.seed;
   s.drives_per_scenario = o.drives;
@@ -114,7 +118,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "worker threads")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "results directory")->capture_default_str();
   cmd->add_option("--shard", o->shard, "run shard i of n of the drives (merge shards with mpcb merge)")->capture_default_str();
-  cmd->add_option("--config", o->config, "primitive configuration (default: config/default.yaml's values)");
+  cmd->add_option("--config", o->config, "configuration file (default: the built-in values, = config/default.yaml)");
+  cmd->add_option("--set", o->sets, "KEY=VALUE: override one value of the configuration (dotted key, repeatable), "
+                                    "e.g. --set gap_acceptance.enabled=false")
+      ->allow_extra_args(false);
   cmd->add_flag("--save-all", o->save_all, "write the replay of every drive (default: failures and one success)");
   cmd->callback([o] { set_exit_code(run(*o)); });
 }

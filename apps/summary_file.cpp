@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,20 @@ std::string machine_description() {
   return std::string(host) + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
 }
 
+void set_configuration(RunSummary& s, const std::vector<config_io::Entry>& entries) {
+  nlohmann::json root = nlohmann::json::object();
+  for (const config_io::Entry& e : entries) {
+    nlohmann::json* at = &root;
+    std::size_t from = 0;
+    for (std::size_t dot; (dot = e.key.find('.', from)) != std::string::npos; from = dot + 1) {
+      at = &(*at)[e.key.substr(from, dot - from)];
+    }
+    std::visit([&](const auto& v) { (*at)[e.key.substr(from)] = v; }, e.value);
+  }
+  s.configuration = std::move(root);
+  s.configuration_hash = config_io::configuration_hash(entries);
+}
+
 void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
   nlohmann::json scenarios = nlohmann::json::object();
   for (const auto& [name, summary] : s.scenarios) {
@@ -25,13 +40,17 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
     j["saved_drives"] = it == s.saved_drives.end() ? std::vector<std::string>{} : it->second;
     scenarios[name] = j;
   }
-  const nlohmann::json j = {{"format", "mpcb-summary/1"},
-                            {"machine", s.machine},
-                            {"build", "Release"},
-                            {"base_seed", s.base_seed},
-                            {"drives_per_scenario", s.drives_per_scenario},
-                            {"shards", s.shards},
-                            {"scenarios", scenarios}};
+  nlohmann::json j = {{"format", "mpcb-summary/1"},
+                      {"machine", s.machine},
+                      {"build", "Release"},
+                      {"base_seed", s.base_seed},
+                      {"drives_per_scenario", s.drives_per_scenario},
+                      {"shards", s.shards},
+                      {"scenarios", scenarios}};
+  if (!s.configuration_hash.empty()) {
+    j["configuration_hash"] = s.configuration_hash;
+    j["configuration"] = s.configuration;
+  }
   std::filesystem::create_directories(dir);
   std::ofstream f(dir / "summary.json");
   if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
@@ -52,6 +71,11 @@ RunSummary read_summary(const std::filesystem::path& dir) {
     s.base_seed = j.at("base_seed").get<std::uint64_t>();
     s.drives_per_scenario = j.at("drives_per_scenario").get<int>();
     s.shards = j.at("shards").get<std::vector<std::string>>();
+    if (j.contains("configuration_hash")) {  // absent in summaries written before it was recorded
+      s.configuration_hash = j.at("configuration_hash").get<std::string>();
+      s.configuration = j.at("configuration");
+      if (!s.configuration.is_object()) throw std::invalid_argument("configuration: expected an object");
+    }
     for (const auto& [name, sj] : j.at("scenarios").items()) {
       s.scenarios[name] = sim::ScenarioSummary::from_json(sj);
       s.saved_drives[name] = sj.at("saved_drives").get<std::vector<std::string>>();
@@ -65,6 +89,7 @@ RunSummary read_summary(const std::filesystem::path& dir) {
 std::string table(const RunSummary& s) {
   std::ostringstream o;
   o << std::fixed;
+  o << "configuration " << (s.configuration_hash.empty() ? std::string("not recorded") : s.configuration_hash) << "\n";
   o << "scenario  drives  success  rate     primitives  MPC sets  build ms mean / max   solve ms mean / p99 / max\n";
   for (const auto& [name, r] : s.scenarios) {
     o << std::left << std::setw(10) << name << std::right << std::setw(6) << r.drives() << std::setw(9)

@@ -3,9 +3,11 @@
 // let shards merge, plus what the run was.
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "config_io/strict_yaml.hpp"
 #include "sim/scenario_summary.hpp"
 
 namespace mpcb::apps {
@@ -17,7 +19,15 @@ struct RunSummary {
   std::vector<std::string> shards;  ///< "i/n" of every shard merged in
   std::map<std::string, sim::ScenarioSummary> scenarios;
   std::map<std::string, std::vector<std::string>> saved_drives;
+  /// The effective configuration, every value, as an object mirroring the YAML file (null when a
+  /// summary written before it was recorded is read), and its hash (config_io::configuration_hash;
+  /// empty: not recorded).
+  nlohmann::json configuration;
+  std::string configuration_hash;
 };
+
+/// Records `entries` (sim::configuration_entries) as the summary's configuration and its hash.
+void set_configuration(RunSummary& summary, const std::vector<config_io::Entry>& entries);
 
 /// A line naming this machine: host name and core count.
 std::string machine_description();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -149,6 +150,10 @@ Summary load_summary(const fs::path& results_dir) {
   out.json = read_json(file, name);
   const Checker c(name);
   if (!out.json.is_object()) c.fail("", std::string("expected an object, got ") + type_name(out.json));
+  if (out.json.contains("configuration_hash")) {  // absent in summaries older than the record
+    out.configuration_hash = c.string(out.json, "", "configuration_hash");
+    c.object(out.json, "", "configuration");
+  }
   const json& scenarios = c.object(out.json, "", "scenarios");
   if (scenarios.empty()) c.fail("scenarios", "no scenario in the run");
   for (const auto& [key, sc] : scenarios.items()) {
@@ -188,6 +193,45 @@ Summary load_summary(const fs::path& results_dir) {
     out.scenarios.push_back(std::move(s));
   }
   return out;
+}
+
+namespace {
+void flatten(const json& j, const std::string& path, std::map<std::string, std::string>& out) {
+  if (j.is_object()) {
+    for (const auto& [k, v] : j.items()) flatten(v, path.empty() ? k : path + "." + k, out);
+  } else {
+    out[path] = j.dump();
+  }
+}
+}  // namespace
+
+std::vector<std::string> configuration_differences(const json& a, const json& b) {
+  std::map<std::string, std::string> fa, fb;
+  if (a.is_object()) flatten(a, "", fa);
+  if (b.is_object()) flatten(b, "", fb);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : fa) {
+    const auto it = fb.find(k);
+    if (it == fb.end() || it->second != v) keys.push_back(k);
+  }
+  for (const auto& [k, v] : fb) {
+    if (!fa.count(k)) keys.push_back(k);
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+json configuration_value(const json& configuration, const std::string& key) {
+  const json* at = &configuration;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', from);
+    const std::string part = key.substr(from, dot - from);
+    if (!at->is_object() || !at->contains(part)) return nullptr;
+    at = &(*at)[part];
+    if (dot == std::string::npos) return *at;
+    from = dot + 1;
+  }
 }
 
 json load_drive(const fs::path& file, const std::string& display_name) {

@@ -39,7 +39,16 @@ struct ScenarioSummary {
 struct Summary {
   nlohmann::json json;                     ///< the whole document, as read
   std::vector<ScenarioSummary> scenarios;  ///< in the document's key order
+  /// The hash of the run's effective configuration (`json["configuration"]`); empty in summaries
+  /// written before the configuration was recorded.
+  std::string configuration_hash;
 };
+
+/// Dotted keys whose values differ between two recorded configurations (objects mirroring the
+/// YAML file; a key present in one only counts), in byte order. Not an object: no keys.
+std::vector<std::string> configuration_differences(const nlohmann::json& a, const nlohmann::json& b);
+/// The value at a dotted key of a configuration object (null when absent).
+nlohmann::json configuration_value(const nlohmann::json& configuration, const std::string& key);
 
 /// Reads and validates DIR/summary.json.
 Summary load_summary(const std::filesystem::path& results_dir);
