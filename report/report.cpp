@@ -169,11 +169,35 @@ ReportInfo write_report(const fs::path& results_dir, const fs::path& out_html, c
     info.drive_ids.push_back(r.id);
   }
 
-  const json data = {{"title", options.title},
-                     {"generated", utc_now()},
-                     {"results_dir", fs::absolute(results_dir).lexically_normal().string()},
-                     {"summary", summary.json},
-                     {"drives", std::move(drives)}};
+  json data = {{"title", options.title},
+               {"generated", utc_now()},
+               {"results_dir", fs::absolute(results_dir).lexically_normal().string()},
+               {"label", options.label},
+               {"summary", summary.json},
+               {"drives", std::move(drives)}};
+  info.configuration_hash = summary.configuration_hash;
+  if (!options.baseline.empty()) {
+    const Summary base = load_summary(options.baseline);
+    const json& ours_config = summary.json.contains("configuration") ? summary.json["configuration"] : json();
+    const json& base_config = base.json.contains("configuration") ? base.json["configuration"] : json();
+    info.baseline_label = options.baseline_label;
+    if (info.baseline_label.empty()) {
+      info.baseline_label = configuration_value(base_config, "gap_acceptance.enabled") == json(false)
+                                ? "paper's set-up (gap acceptance off)"
+                                : "baseline";
+    }
+    info.baseline_configuration_hash = base.configuration_hash;
+    json differences = json::array();
+    for (const std::string& key : configuration_differences(ours_config, base_config)) {
+      differences.push_back({{"key", key},
+                             {"ours", configuration_value(ours_config, key)},
+                             {"baseline", configuration_value(base_config, key)}});
+    }
+    data["baseline"] = {{"label", info.baseline_label},
+                        {"results_dir", fs::absolute(options.baseline).lexically_normal().string()},
+                        {"summary", base.json},
+                        {"differences", std::move(differences)}};
+  }
 
   html = fill_template(html,
                        {{"{{TITLE}}", html_escape(options.title)},

@@ -23,6 +23,15 @@ struct ReportOptions {
   std::filesystem::path web_dir;
   /// Shown as the page's title and heading.
   std::string title = "mpc-builder report";
+  /// A second results DIR (same scenarios and seeds, another configuration) whose success rates
+  /// form a row of their own above the run's in the table "Success rate by set-up"; the keys in
+  /// which the two configurations differ are listed below it. Empty: the run's row only.
+  std::filesystem::path baseline;
+  /// The baseline's row label. Empty: "paper's set-up (gap acceptance off)" when the baseline's
+  /// configuration has gap_acceptance.enabled = false, else "baseline".
+  std::string baseline_label;
+  /// The run's row label.
+  std::string label = "ours";
 };
 
 /// What write_report wrote.
@@ -30,6 +39,9 @@ struct ReportInfo {
   std::filesystem::path html;
   std::vector<std::string> drive_ids;  ///< the drives embedded for the replay
   std::uintmax_t bytes = 0;
+  std::string configuration_hash;           ///< of the run (empty: not recorded)
+  std::string baseline_label;               ///< empty without a baseline
+  std::string baseline_configuration_hash;
 };
 
 /// Reads DIR/summary.json and the chosen drive logs, validates them (ResultsError names the file

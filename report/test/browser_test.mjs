@@ -1,5 +1,5 @@
 // Browser test of the report (ctest: report_browser). Usage:
-//   node report/test/browser_test.mjs RESULTS_DIR REPORT_HTML SCREENSHOT_PNG
+//   node report/test/browser_test.mjs RESULTS_DIR REPORT_HTML SCREENSHOT_PNG [BASELINE_DIR]
 // Opens REPORT_HTML (made from RESULTS_DIR by `mpcb report`) in headless Chromium and checks that
 // the table holds the numbers of RESULTS_DIR/summary.json, that the timing figure holds its state
 // dimensions, that the replay plays, that moving the slider changes the scene and the read-out to
@@ -8,7 +8,7 @@ import fs from "node:fs";
 import path from "node:path";
 import { launchBrowser, openReport } from "./browser.mjs";
 
-const [resultsDir, htmlFile, shotFile] = process.argv.slice(2);
+const [resultsDir, htmlFile, shotFile, baselineDir] = process.argv.slice(2);
 if (!resultsDir || !htmlFile || !shotFile) {
   console.error("usage: node browser_test.mjs RESULTS_DIR REPORT_HTML SCREENSHOT_PNG");
   process.exit(2);
@@ -32,6 +32,31 @@ const errors = [];
 const { context, close } = await launchBrowser();
 try {
   const page = await openReport(context, htmlFile, errors);
+
+  // ---- The header names the configuration; the set-up table holds each set-up's success rates.
+  const meta = await page.locator("#meta").innerText();
+  const hashOf = (s) => s.configuration_hash ?? "not recorded";
+  check(meta.includes(`configuration ${hashOf(summary)}`), `header shows configuration ${hashOf(summary)}`);
+  const setups = [["ours", "ours", summary]];
+  if (baselineDir) {
+    const base = JSON.parse(fs.readFileSync(path.join(baselineDir, "summary.json"), "utf8"));
+    setups.unshift(["baseline", "paper's set-up (gap acceptance off)", base]);
+    check(base.configuration.gap_acceptance.enabled === false, "the baseline ran with gap acceptance off");
+    const diff = await page.locator("#setups-differences").innerText();
+    check(diff.includes("gap_acceptance.enabled"), `the differences name gap_acceptance.enabled (${diff})`);
+  }
+  const rowIds = await page.locator("#setups-table tr[data-setup]").evaluateAll((rows) => rows.map((r) => r.dataset.setup));
+  check(JSON.stringify(rowIds) === JSON.stringify(setups.map(([id]) => id)), `set-up rows ${rowIds}`);
+  for (const [id, label, s] of setups) {
+    const row = page.locator(`#setups-table tr[data-setup="${id}"]`);
+    check((await row.locator("td[data-field=label]").innerText()) === label, `set-up row label ${label}`);
+    check((await row.locator("td[data-field=configuration_hash]").innerText()) === hashOf(s), `${label}: configuration hash`);
+    for (const [sc, r] of Object.entries(s.scenarios)) {
+      const text = await row.locator(`td[data-sc="${sc}"]`).innerText();
+      check(near(parseFloat(text), 100 * r.success_rate, 0.0006) && text.includes(`(${r.successes}/${r.drives})`),
+        `${label}: ${sc} success rate ${text}`);
+    }
+  }
 
   // ---- Table II holds the run's numbers.
   const cell = (sc, field) => page.locator(`#table-ii td[data-sc="${sc}"][data-field="${field}"]`).innerText();

@@ -148,6 +148,52 @@ TEST_F(ReportTest, malformedDriveLogNamesFileAndField) {
   expect_error({"AL_0.json", "cannot open"});
 }
 
+TEST_F(ReportTest, baselineRowAndConfigurationDifferencesAreEmbedded) {
+  // Two runs of the same drives, the baseline with gap acceptance off.
+  const json ours_config = {{"gap_acceptance", {{"enabled", true}, {"release_extra", 0.3}}}, {"solver", {{"zeta", 100.0}}}};
+  json base_config = ours_config;
+  base_config["gap_acceptance"]["enabled"] = false;
+  const fs::path base = dir_ / "paper-setup";
+  fixture::FixtureOptions o;
+  o.drives_per_scenario = 4;
+  fixture::write_fixture_results(base, o);
+  json s = json::parse(slurp(dir_ / "summary.json"));
+  s["configuration_hash"] = "00000000000000aa";
+  s["configuration"] = ours_config;
+  dump(dir_ / "summary.json", s);
+  json b = json::parse(slurp(base / "summary.json"));
+  b["configuration_hash"] = "00000000000000bb";
+  b["configuration"] = base_config;
+  b["scenarios"]["AL"]["successes"] = 1;
+  dump(base / "summary.json", b);
+
+  EXPECT_EQ(configuration_differences(ours_config, base_config), std::vector<std::string>{"gap_acceptance.enabled"});
+  EXPECT_EQ(configuration_value(base_config, "gap_acceptance.enabled"), json(false));
+  EXPECT_TRUE(configuration_value(base_config, "gap_acceptance.nothing").is_null());
+
+  ReportOptions options;
+  options.baseline = base;
+  const ReportInfo info = write_report(dir_, dir_ / "report.html", options);
+  EXPECT_EQ(info.configuration_hash, "00000000000000aa");
+  EXPECT_EQ(info.baseline_configuration_hash, "00000000000000bb");
+  EXPECT_EQ(info.baseline_label, "paper's set-up (gap acceptance off)");
+  const std::string html = slurp(info.html);
+  EXPECT_NE(html.find(R"("differences":[{"baseline":false,"key":"gap_acceptance.enabled","ours":true}])"), std::string::npos);
+  EXPECT_NE(html.find(R"x("label":"paper's set-up (gap acceptance off)")x"), std::string::npos);
+
+  // A baseline that is not the paper's set-up is not labelled so.
+  b["configuration"] = ours_config;
+  dump(base / "summary.json", b);
+  EXPECT_EQ(write_report(dir_, dir_ / "report.html", options).baseline_label, "baseline");
+  options.baseline_label = "old solver";
+  EXPECT_EQ(write_report(dir_, dir_ / "report.html", options).baseline_label, "old solver");
+
+  // A recorded hash needs its configuration.
+  s.erase("configuration");
+  dump(dir_ / "summary.json", s);
+  expect_error({"summary.json", "configuration", "missing field"});
+}
+
 TEST_F(ReportTest, missingFrontEndSaysRunNpmCi) {
   ReportOptions o;
   o.web_dir = dir_ / "web";

@@ -35,7 +35,8 @@
   $("title").textContent = data.title;
   $("meta").textContent =
     `Results DIR ${data.results_dir} · machine: ${summary.machine ?? "?"} · build: ${summary.build ?? "?"}` +
-    ` · base seed ${summary.base_seed ?? "?"} · report written ${data.generated}`;
+    ` · base seed ${summary.base_seed ?? "?"} · configuration ${summary.configuration_hash ?? "not recorded"}` +
+    ` · report written ${data.generated}`;
   $("footer").textContent = "mpc-builder · report written by `mpcb report` · plotting by plotly.js (bundled)";
 
   function buildTable() {
@@ -101,6 +102,41 @@
       ]));
     }
     $("failures").appendChild(ft);
+  }
+
+  // One row per set-up (the baseline's, then the run's), one column per scenario of either: the
+  // success rate with successes / drives; below, the configuration keys in which they differ.
+  function buildSetups() {
+    const rows = [];
+    if (data.baseline) rows.push(["baseline", data.baseline.label, data.baseline.summary]);
+    rows.push(["ours", data.label ?? "ours", summary]);
+    const names = [...new Set(rows.flatMap(([, , s]) => Object.keys(s.scenarios)))]
+      .sort((a, b) => rank(a) - rank(b) || a.localeCompare(b));
+    const table = el("table", { id: "setups-table" });
+    table.appendChild(el("tr", {}, [el("th", { class: "rowhead", text: "Set-up" }),
+      ...names.map((n) => el("th", { text: n })), el("th", { text: "Configuration" })]));
+    for (const [id, label, s] of rows) {
+      const tr = el("tr", { "data-setup": id }, [el("td", { class: "rowhead", text: label, "data-field": "label" })]);
+      for (const n of names) {
+        const sc = s.scenarios[n];
+        tr.appendChild(el("td", { "data-sc": n, "data-field": "success_rate", class: sc ? (sc.success_rate >= 0.9 ? "ok" : sc.success_rate < 0.8 ? "bad" : "") : "",
+          text: sc ? `${pct(sc.success_rate)} % (${sc.successes}/${sc.drives})` : "–" }));
+      }
+      tr.appendChild(el("td", { class: "mono", "data-field": "configuration_hash", text: s.configuration_hash ?? "not recorded" }));
+      table.appendChild(tr);
+    }
+    $("setups").appendChild(table);
+    if (!data.baseline) {
+      $("setups").appendChild(el("p", { class: "note", text: "One set-up: `mpcb report DIR --baseline OTHER_DIR` adds a row (make run adds the paper's set-up, gap acceptance off)." }));
+      return;
+    }
+    const diff = data.baseline.differences;
+    $("setups").appendChild(el("p", { class: "note", id: "setups-differences",
+      text: diff.length
+        ? `The configurations differ in ${diff.map((d) => `${d.key} (${show(d.baseline)} in "${data.baseline.label}", ${show(d.ours)} in "${data.label ?? "ours"}")`).join(", ")}. ` +
+          `Baseline results: ${data.baseline.results_dir}.`
+        : `The configurations are the same (or not recorded). Baseline results: ${data.baseline.results_dir}.` }));
+    function show(v) { return v === null || v === undefined ? "absent" : JSON.stringify(v); }
   }
 
   // ------------------------------------------------------------------ computation time figure
@@ -586,6 +622,7 @@
   }
 
   // ------------------------------------------------------------------ start
+  buildSetups();
   buildTable();
   const ts = $("timing-scenario");
   ts.appendChild(el("option", { value: "all", text: "all scenarios" }));
