@@ -11,10 +11,14 @@ build: setup
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job.
+# The main job, in two set-ups on the same drives (100 per scenario, seeds 0-99): ours
+# (config/default.yaml: gap acceptance on) in results/, and the paper's set-up, gap acceptance off
+# (the MPC alone decides when to turn and to change lanes), in results/paper-setup/. The report
+# shows both rows; the paper's Table II compares with the paper's set-up row.
 run: build
 	$(BUILD)/bin/mpcb run --out results
-	$(BUILD)/bin/mpcb report results --out results/report.html
+	$(BUILD)/bin/mpcb run --set gap_acceptance.enabled=false --out results/paper-setup
+	$(BUILD)/bin/mpcb report results --baseline results/paper-setup --out results/report.html
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
