@@ -1,11 +1,11 @@
 # The bench problem of driving primitives: here, since mpcb_solver must not depend on
 # mpcb_primitives.
 add_library(mpcb_driving_bench driving_bench_problem.cpp)
-target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver)
+target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver_reference)
 
 add_executable(mpcb mpcb.cpp run_command.cpp merge_command.cpp summary_file.cpp compose_command.cpp
                     verify_command.cpp bench_command.cpp report_command.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver mpcb_driving_bench mpcb_report
+target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's

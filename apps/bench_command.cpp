@@ -2,7 +2,7 @@
 // dimension and k_max, in closed loop on the problem's own dynamics, with the IPOPT solve time of
 // the same problem beside it. The problem is KBM ⊕ LK ⊕ CS ⊕ PV×K from the driving primitives
 // (apps/driving_bench_problem.hpp); `--problem shape` selects the synthetic problem of
-// solver/bench_problem.hpp instead.
+// solver/reference/bench_problem.hpp instead.
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "apps/driving_bench_problem.hpp"
-#include "solver/bench_problem.hpp"
+#include "solver/reference/bench_problem.hpp"
 #include "solver/cgmres.hpp"
-#include "solver/ipopt_reference.hpp"
+#include "solver/reference/ipopt_reference.hpp"
 
 namespace {
 
@@ -75,7 +75,7 @@ int run_bench(const BenchOptions& opt) {
   for (int nx : opt.dims) {
     const int agents = std::max(0, (nx - 8) / 4);
     const ScenarioProblem sp = factory(agents);
-    const mpcb::ocp::Problem problem(sp.primitive, sp.inputs, {opt.steps, 0.01}, sp.rules);
+    const mpcb::ocp::Problem problem(sp.primitive, sp.inputs, {opt.steps, 0.01});
     double ipopt_us = std::nan("");
     if (opt.ipopt) {
       ReferenceSettings rs;

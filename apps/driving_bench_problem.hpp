@@ -2,9 +2,9 @@
 /// The problem factory of `mpcb bench` built from the driving primitives of Table I
 /// (primitives/): KBM ⊕ LK ⊕ CS ⊕ PV(0) ⊕ … ⊕ PV(K−1), nx = 8 + 4K, so the bench measures what
 /// the closed loop runs. It lives in apps/ because mpcb_solver does not depend on mpcb_primitives
-/// (solver/bench_problem.hpp keeps the synthetic factories of the solver's own tests).
+/// (solver/reference/bench_problem.hpp keeps the synthetic factories of the solver's own tests).
 
-#include "solver/bench_problem.hpp"
+#include "solver/reference/bench_problem.hpp"
 
 namespace mpcb::apps {
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "solver/verify/verify.hpp"
+#include "solver/reference/verify.hpp"
 
 namespace {
 

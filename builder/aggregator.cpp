@@ -124,9 +124,9 @@ void Aggregator::select(const Observation& obs, const TaskCommand& task, Primiti
   }
   out.requests.clear();
   for (const auto& rule : rules_) rule->select(obs, task, out);
-  // Composition order by category, stable within one (insertion sort: a dozen requests, mostly
+  // Composition order by role, stable within one (insertion sort: a dozen requests, mostly
   // in order already, and no allocation).
-  auto rank = [&](const PrimitiveRequest& r) { return static_cast<int>(pool_.type(r.type).category()); };
+  auto rank = [&](const PrimitiveRequest& r) { return static_cast<int>(pool_.type(r.type).role()); };
   for (std::size_t i = 1; i < out.requests.size(); ++i) {
     const int ri = rank(out.requests[i]);
     std::size_t j = i;

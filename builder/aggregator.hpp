@@ -1,7 +1,7 @@
 #pragma once
 /// The Aggregator (paper, "Aggregator"): selects the primitive set of this cycle by rules. It
 /// runs the registered selection rules (builder/selection_rule.hpp) in order, then orders the
-/// requests by their type's category — ego dynamics, lateral, longitudinal, safety, user — so
+/// requests by their type's role — ego model, lateral, longitudinal, safety, user — so
 /// that sets of the same shape share one signature. The driving library's rules
 /// (builder/driving/) are:
 ///  - ego model: the measured speed picks KBM at ≤ kbm_max_speed, DBM above, with a hysteresis

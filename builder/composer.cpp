@@ -2,9 +2,8 @@
 
 namespace mpcb::builder {
 
-Composer::Composer(const PrimitivePool& pool, ocp::InputSpace inputs, ocp::Horizon horizon,
-                   ocp::CompositionRules rules)
-    : pool_(pool), inputs_(std::move(inputs)), horizon_(horizon), rules_(rules) {
+Composer::Composer(const PrimitivePool& pool, ocp::InputSpace inputs, ocp::Horizon horizon)
+    : pool_(pool), inputs_(std::move(inputs)), horizon_(horizon) {
   key_.reserve(256);
 }
 
@@ -17,7 +16,7 @@ ocp::Problem& Composer::compose(const PrimitiveSet& set, bool* built) {
   // O_t = {U, ((P_1 ⊕ P_2) ⊕ P_3) ⊕ …}
   ocp::Primitive composed;
   for (const PrimitiveRequest& r : set.requests) composed = composed + pool_.make(r);
-  auto problem = std::make_unique<ocp::Problem>(composed, inputs_, horizon_, rules_);
+  auto problem = std::make_unique<ocp::Problem>(composed, inputs_, horizon_);
   if (built) *built = true;
   return *cache_.emplace(key_, std::move(problem)).first->second;
 }

@@ -14,8 +14,11 @@ namespace mpcb::builder {
 
 class Composer {
  public:
-  Composer(const PrimitivePool& pool, ocp::InputSpace inputs, ocp::Horizon horizon,
-           ocp::CompositionRules rules = {});
+  /// Types come from `pool`, which must outlive the Composer.
+  Composer(const PrimitivePool& pool, ocp::InputSpace inputs, ocp::Horizon horizon);
+  // Problems hold their solver's references: they neither move nor copy with a Composer.
+  Composer(const Composer&) = delete;
+  Composer& operator=(const Composer&) = delete;
 
   /// The problem of `set`. `built` (optional) tells whether it was composed now or came from the
   /// cache. Throws std::invalid_argument (unknown primitive, incompatible set) with the names.
@@ -27,7 +30,6 @@ class Composer {
   const PrimitivePool& pool_;
   ocp::InputSpace inputs_;
   ocp::Horizon horizon_;
-  ocp::CompositionRules rules_;
   std::map<std::string, std::unique_ptr<ocp::Problem>, std::less<>> cache_;
   std::string key_;  // reused signature buffer
 };

@@ -30,8 +30,8 @@ struct PrimitiveRequest {
 };
 
 struct PrimitiveSet {
-  /// In composition order: ego dynamics, lateral, longitudinal, safety, user (the Aggregator
-  /// orders them by their type's category; within one category, in the order the rules added them).
+  /// In composition order: ego model, lateral, longitudinal, safety, user (the Aggregator
+  /// orders them by their type's role; within one role, in the order the rules added them).
   std::vector<PrimitiveRequest> requests;
 
   /// The request standing for the observed agent with this track id, or nullptr.

@@ -36,19 +36,22 @@ class PrimitiveBinding {
   virtual void write_initial_state(const CycleInputs& /*in*/, std::span<double> /*x0*/) const {}
 };
 
+/// What an instance is to the driving problem; the Aggregator composes the requests in this
+/// order (stable within one role), so that sets of the same shape share one signature.
+enum class Role { kEgoModel, kLateral, kLongitudinal, kSafety, kUser };
+
 class PrimitiveType {
  public:
-  PrimitiveType(std::string name, ocp::Category category)
-      : name_(std::move(name)), category_(category) {}
+  PrimitiveType(std::string name, Role role) : name_(std::move(name)), role_(role) {}
   virtual ~PrimitiveType() = default;
   PrimitiveType(const PrimitiveType&) = delete;
   PrimitiveType& operator=(const PrimitiveType&) = delete;
 
   /// The type name requests use ("PV", "SpeedZone").
   const std::string& name() const { return name_; }
-  /// Where its instances go in the composition order (and the ⊕ rule of at most one ego model,
-  /// one lateral and one longitudinal primitive).
-  ocp::Category category() const { return category_; }
+  /// Where its instances go in the composition order. (That a set holds one ego model and at
+  /// most one lateral and one longitudinal task is the primitives' exclusive groups' rule.)
+  Role role() const { return role_; }
 
   /// The atomic primitive for a request, named request.instance_name().
   virtual ocp::Primitive make(const PrimitiveRequest& request) const = 0;
@@ -57,7 +60,7 @@ class PrimitiveType {
 
  private:
   std::string name_;
-  ocp::Category category_;
+  Role role_;
 };
 
 /// Look-ups for bindings, once per composed problem.

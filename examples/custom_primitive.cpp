@@ -20,7 +20,7 @@ namespace prim = mpcb::primitives;
 
 /// The user's primitive: no state block of its own, reads the ego block by name.
 ocp::Primitive make_comfort(double q_ay, double ay_max) {
-  ocp::Primitive p("Comfort", ocp::Category::kUser);
+  ocp::Primitive p("Comfort");
   const int iq = p.add_parameter("q_ay", q_ay);
   const int imax = p.add_parameter("ay_max", ay_max);
   // One generic lambda serves double (values) and ocp::Dual<K> (exact derivatives).

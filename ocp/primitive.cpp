@@ -5,17 +5,6 @@
 
 namespace mpcb::ocp {
 
-const char* to_string(Category c) {
-  switch (c) {
-    case Category::kEgoDynamics: return "ego dynamics";
-    case Category::kLateral: return "lateral";
-    case Category::kLongitudinal: return "longitudinal";
-    case Category::kSafety: return "safety";
-    case Category::kUser: return "user";
-  }
-  return "?";
-}
-
 namespace {
 int total_outputs(const std::vector<Term>& terms) {
   int n = 0;
@@ -45,11 +34,11 @@ void check_term(const std::string& primitive, const std::string& kind, const Ter
 int PrimitiveDefinition::num_inequalities() const { return total_outputs(inequalities); }
 int PrimitiveDefinition::num_equalities() const { return total_outputs(equalities); }
 
-Primitive::Primitive(std::string name, Category category) {
+Primitive::Primitive(std::string name, std::string exclusive_group) {
   if (name.empty()) throw std::invalid_argument("[mpcb::ocp::Primitive] a primitive needs a name");
   auto def = std::make_shared<PrimitiveDefinition>();
   def->name = std::move(name);
-  def->category = category;
+  def->exclusive_group = std::move(exclusive_group);
   members_.push_back(std::move(def));
 }
 

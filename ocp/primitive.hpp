@@ -20,10 +20,6 @@
 
 namespace mpcb::ocp {
 
-/// The paper's classification; the driving rule allows at most one of each of the first three.
-enum class Category { kEgoDynamics, kLateral, kLongitudinal, kSafety, kUser };
-const char* to_string(Category c);
-
 /// The name of the block that holds the inputs: term arguments "u.<input name>".
 inline constexpr const char* kInputBlock = "u";
 
@@ -44,7 +40,9 @@ struct StateBlock {
 /// The description of one atomic primitive. Immutable once it is part of a composition.
 struct PrimitiveDefinition {
   std::string name;
-  Category category = Category::kUser;
+  /// A composition holds at most one member of each non-empty group (the driving library's
+  /// groups: its ego models, its lateral and its longitudinal tasks). Empty: no limit.
+  std::string exclusive_group;
   std::vector<StateBlock> blocks;
   std::vector<Term> stage_costs;
   std::vector<Term> terminal_costs;
@@ -62,7 +60,7 @@ class Primitive {
   /// The empty primitive ∅.
   Primitive() = default;
   /// A new atomic primitive without elements; fill it with the add_* functions.
-  Primitive(std::string name, Category category);
+  explicit Primitive(std::string name, std::string exclusive_group = {});
 
   /// Adds a parameter (reference, weight, observed value) and returns its index in the `p`
   /// array every term of this primitive receives. Values change per cycle on the Problem.

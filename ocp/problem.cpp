@@ -30,30 +30,31 @@ void check_inputs_and_horizon(const InputSpace& inputs, const Horizon& horizon) 
   }
 }
 
-void check_categories(const Primitive& composed) {
-  const Category exclusive[] = {Category::kEgoDynamics, Category::kLateral,
-                                Category::kLongitudinal};
-  for (Category c : exclusive) {
-    std::vector<std::string> names;
-    for (const auto& m : composed.members()) {
-      if (m->category == c) names.push_back(m->name);
+void check_exclusive_groups(const Primitive& composed) {
+  const auto& members = composed.members();
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const std::string& group = members[i]->exclusive_group;
+    if (group.empty()) continue;
+    std::string list;
+    int count = 0;
+    bool first = true;
+    for (std::size_t j = 0; j < members.size(); ++j) {
+      if (members[j]->exclusive_group != group) continue;
+      first = first && j >= i;  // report each group once, at its first member
+      list += (count++ == 0 ? "'" : ", '") + members[j]->name + "'";
     }
-    if (names.size() > 1) {
-      std::string list;
-      for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
-      throw close_error(std::string("more than one ") + to_string(c) + " primitive in " +
-                        composed.describe() + ": " + list);
+    if (count > 1 && first) {
+      throw close_error("more than one " + group + " primitive in " + composed.describe() + ": " + list);
     }
   }
 }
 
 }  // namespace
 
-Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
-                 CompositionRules rules)
+Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon)
     : primitive_(composed), inputs_(std::move(inputs)), horizon_(horizon) {
   check_inputs_and_horizon(inputs_, horizon_);
-  if (rules.driving_categories) check_categories(composed);
+  check_exclusive_groups(composed);
   nu_ = static_cast<int>(inputs_.names.size());
 
   // X = X_1 × X_2 × …, in member order.
@@ -70,7 +71,7 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
   for (const auto& def : members) {
     MemberLayout ml;
     ml.name = def->name;
-    ml.category = def->category;
+    ml.exclusive_group = def->exclusive_group;
     ml.parameter_offset = static_cast<int>(parameters_.size());
     ml.num_parameters = static_cast<int>(def->parameter_names.size());
     for (std::size_t i = 0; i < def->parameter_names.size(); ++i) {

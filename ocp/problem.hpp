@@ -33,13 +33,6 @@ struct Horizon {
   double dt = 0.01;
 };
 
-/// Composition rules checked when closing.
-struct CompositionRules {
-  /// The paper's classification: at most one ego-dynamics, one lateral and one longitudinal
-  /// primitive. Switch off for problems that are not driving problems.
-  bool driving_categories = true;
-};
-
 /// Which blocks an evaluation covers. A block is *controlled* when its dynamics read an input or
 /// a controlled block; the trajectory of an uncontrolled block (an agent with constant velocity)
 /// does not depend on U, so a solver propagates it once per update and needs no costate for it.
@@ -67,7 +60,7 @@ struct BlockLayout {
 /// Where each member primitive's elements sit in the composed problem.
 struct MemberLayout {
   std::string name;
-  Category category = Category::kUser;
+  std::string exclusive_group;
   int parameter_offset = 0, num_parameters = 0;
   int inequality_offset = 0, num_inequalities = 0;
   int equality_offset = 0, num_equalities = 0;
@@ -81,10 +74,9 @@ class Problem {
   static constexpr int kMaxTermOutputs = 32;
 
   /// Closes a composed primitive. Throws std::invalid_argument naming primitives and blocks when a
-  /// term reads a block or variable no primitive brings, a category rule is broken, or the
-  /// input space or horizon is malformed.
-  Problem(const Primitive& composed, InputSpace inputs, Horizon horizon,
-          CompositionRules rules = {});
+  /// term reads a block or variable no primitive brings, two members share an exclusive group,
+  /// or the input space or horizon is malformed.
+  Problem(const Primitive& composed, InputSpace inputs, Horizon horizon);
 
   int nx() const { return nx_; }
   int nu() const { return nu_; }

@@ -56,7 +56,7 @@ void common_rows(const T* a, const double* curvature_params, T* y) {
 }  // namespace
 
 ocp::Primitive make_kbm(const Config& config) {
-  ocp::Primitive p(kKbm, ocp::Category::kEgoDynamics);
+  ocp::Primitive p(kKbm, kEgoModelGroup);
   const int lag = p.add_parameter("lag_time", config.kbm.lag_time);
   const int curv = add_curvature_parameters(p, config);
   const double l_r = config.vehicle.l_r, wheelbase = config.vehicle.wheelbase;
@@ -76,7 +76,7 @@ ocp::Primitive make_kbm(const Config& config) {
 }
 
 ocp::Primitive make_dbm(const Config& config) {
-  ocp::Primitive p(kDbm, ocp::Category::kEgoDynamics);
+  ocp::Primitive p(kDbm, kEgoModelGroup);
   const int floor = p.add_parameter("speed_floor", config.dbm.speed_floor);
   const int floor_width = p.add_parameter("speed_floor_width", config.dbm.speed_floor_width);
   const int curv = add_curvature_parameters(p, config);

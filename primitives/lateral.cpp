@@ -109,14 +109,14 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
 }  // namespace
 
 ocp::Primitive make_lk(const Config& config, double y_ref) {
-  ocp::Primitive p(kLk, ocp::Category::kLateral);
+  ocp::Primitive p(kLk, kLateralGroup);
   const LaneKeepConfig& w = config.lk;
   add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);
   return p;
 }
 
 ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
-  ocp::Primitive p(kAvoid, ocp::Category::kLateral);
+  ocp::Primitive p(kAvoid, kLateralGroup);
   const AvoidConfig& w = config.avoid;
   add_lateral_common(p, config, {0.0, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot},
                      std::nullopt);
@@ -145,7 +145,7 @@ ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
 }
 
 ocp::Primitive make_lc(const Config& config, double y_ref, std::optional<std::string> target_block) {
-  ocp::Primitive p(kLc, ocp::Category::kLateral);
+  ocp::Primitive p(kLc, kLateralGroup);
   const LaneChangeConfig& w = config.lc;
   const int iyref =
       add_lateral_common(p, config, {w.q_y, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, y_ref);

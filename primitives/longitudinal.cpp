@@ -31,7 +31,7 @@ int add_terminal_weight(ocp::Primitive& p, const Config& c) {
 }  // namespace
 
 ocp::Primitive make_cs(const Config& config, double v_ref) {
-  ocp::Primitive p(kCs, ocp::Category::kLongitudinal);
+  ocp::Primitive p(kCs, kLongitudinalGroup);
   const int ivref = p.add_parameter("v_ref", v_ref);
   add_acceleration_bounds(p, config);
   const int iqv = p.add_parameter("q_v", config.cs.q_v);
@@ -54,7 +54,7 @@ ocp::Primitive make_cs(const Config& config, double v_ref) {
 }
 
 ocp::Primitive make_acc(const Config& config, int lead_id, double d_acc) {
-  ocp::Primitive p(kAcc, ocp::Category::kLongitudinal);
+  ocp::Primitive p(kAcc, kLongitudinalGroup);
   const std::string lead = agent::block(kPvBlock, lead_id);
   const int idacc = p.add_parameter("d_acc", d_acc < 0.0 ? config.acc.d_acc : d_acc);
   const int isafe = p.add_parameter("d_safe", config.acc.d_safe);
@@ -90,7 +90,7 @@ ocp::Primitive make_acc(const Config& config, int lead_id, double d_acc) {
 }
 
 ocp::Primitive make_stop(const Config& config, double x_stop) {
-  ocp::Primitive p(kStop, ocp::Category::kLongitudinal);
+  ocp::Primitive p(kStop, kLongitudinalGroup);
   const int ixstop = p.add_parameter("x_stop", x_stop);
   const int itarget = p.add_parameter("target_gap", config.stop.target_gap);
   const int isafe = p.add_parameter("d_safe", config.stop.d_safe);

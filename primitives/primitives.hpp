@@ -40,6 +40,11 @@ inline constexpr const char* kCv = "CV";
 inline constexpr const char* kPedBlock = "ped";
 inline constexpr const char* kPvBlock = "pv";
 inline constexpr const char* kCvBlock = "cv";
+/// Exclusive groups (ocp::PrimitiveDefinition): a problem has one ego model, at most one lateral
+/// and one longitudinal task.
+inline constexpr const char* kEgoModelGroup = "ego dynamics";
+inline constexpr const char* kLateralGroup = "lateral";
+inline constexpr const char* kLongitudinalGroup = "longitudinal";
 /// "PED(3)", "PV(7)", "CV(1)".
 std::string safety_name(const char* kind, int id);
 

@@ -126,7 +126,7 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
 }  // namespace
 
 ocp::Primitive make_ped(const Config& config, int id) {
-  ocp::Primitive p(safety_name(kPed, id), ocp::Category::kSafety);
+  ocp::Primitive p(safety_name(kPed, id));
   const std::string block = add_agent_block(p, kPedBlock, id);
   const int iradius = p.add_parameter("radius", config.ped.radius);
   const int imargin = p.add_parameter("margin", config.ped.margin);
@@ -152,14 +152,14 @@ ocp::Primitive make_ped(const Config& config, int id) {
 }
 
 ocp::Primitive make_pv(const Config& config, int id) {
-  ocp::Primitive p(safety_name(kPv, id), ocp::Category::kSafety);
+  ocp::Primitive p(safety_name(kPv, id));
   const std::string block = add_agent_block(p, kPvBlock, id);
   add_vehicle_circles<false>(p, config, config.pv, block);
   return p;
 }
 
 ocp::Primitive make_cv(const Config& config, int id) {
-  ocp::Primitive p(safety_name(kCv, id), ocp::Category::kSafety);
+  ocp::Primitive p(safety_name(kCv, id));
   const std::string block = add_crossing_block(p, config, id);
   add_vehicle_circles<true>(p, config, config.cv, block);
   add_speed_cost(p, config.cv.speed, block);

@@ -23,6 +23,9 @@ struct MpcControllerSettings {
 class MpcController final : public Controller {
  public:
   explicit MpcController(MpcControllerSettings settings);
+  // Its builder holds references into itself (pool, cached problems, solver).
+  MpcController(const MpcController&) = delete;
+  MpcController& operator=(const MpcController&) = delete;
   void reset() override;
   void engage(const builder::Observation& observation, const builder::TaskCommand& task) override;
   ControlOutput step(const builder::Observation& observation,

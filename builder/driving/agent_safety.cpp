@@ -73,7 +73,7 @@ class AgentType final : public PrimitiveType {
   using Maker = ocp::Primitive (*)(const primitives::Config&, int);
   AgentType(const char* name, const char* block_kind, AgentModel model, Maker maker,
             const primitives::Config& config)
-      : PrimitiveType(name, ocp::Category::kSafety), block_kind_(block_kind), model_(model),
+      : PrimitiveType(name, Role::kSafety), block_kind_(block_kind), model_(model),
         maker_(maker), config_(config) {}
   ocp::Primitive make(const PrimitiveRequest& r) const override { return maker_(config_, r.slot); }
   std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {

@@ -38,7 +38,7 @@ class EgoModelType final : public PrimitiveType {
  public:
   using Maker = ocp::Primitive (*)(const primitives::Config&);
   EgoModelType(const char* name, Maker maker, const primitives::Config& config)
-      : PrimitiveType(name, ocp::Category::kEgoDynamics), maker_(maker), config_(config) {}
+      : PrimitiveType(name, Role::kEgoModel), maker_(maker), config_(config) {}
   ocp::Primitive make(const PrimitiveRequest&) const override { return maker_(config_); }
   std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
     return std::make_unique<EgoModelBinding>(p, member);

@@ -48,7 +48,7 @@ class LateralBinding final : public PrimitiveBinding {
 class LateralType final : public PrimitiveType {
  public:
   LateralType(const char* name, const primitives::Config& config)
-      : PrimitiveType(name, ocp::Category::kLateral), config_(config) {}
+      : PrimitiveType(name, Role::kLateral), config_(config) {}
 
   ocp::Primitive make(const PrimitiveRequest& r) const override {
     namespace p = primitives;

@@ -44,7 +44,7 @@ int slot_of(const std::string& block, const char* kind) {
 class LongitudinalType final : public PrimitiveType {
  public:
   LongitudinalType(const char* name, const primitives::Config& config)
-      : PrimitiveType(name, ocp::Category::kLongitudinal), config_(config) {}
+      : PrimitiveType(name, Role::kLongitudinal), config_(config) {}
 
   ocp::Primitive make(const PrimitiveRequest& r) const override {
     namespace p = primitives;

@@ -8,7 +8,6 @@
 namespace mpcb::builder {
 namespace {
 
-using ocp::Category;
 using ocp::make_function;
 using ocp::square;
 
@@ -16,7 +15,7 @@ using ocp::square;
 class TestType final : public PrimitiveType {
  public:
   using Maker = std::function<ocp::Primitive(const PrimitiveRequest&)>;
-  TestType(std::string name, Maker maker) : PrimitiveType(std::move(name), Category::kUser), maker_(std::move(maker)) {}
+  TestType(std::string name, Maker maker) : PrimitiveType(std::move(name), Role::kUser), maker_(std::move(maker)) {}
   ocp::Primitive make(const PrimitiveRequest& r) const override { return maker_(r); }
   std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem&, int) const override { return nullptr; }
 
@@ -35,7 +34,7 @@ PrimitivePool test_pool() {
   add(pool, "TRK", [](const PrimitiveRequest& r) { return ocp::testing::tracker(r.instance_name()); });
   add(pool, "AG", [](const PrimitiveRequest& r) {
     const std::string block = "ag/" + std::to_string(r.slot);
-    ocp::Primitive p(r.instance_name(), Category::kSafety);
+    ocp::Primitive p(r.instance_name());
     p.add_block(block, {"x", "y"}, make_function<2, 2>([](const auto* a, const double*, auto* y) {
                   y[0] = 0.0 * a[0];
                   y[1] = 0.0 * a[1];
@@ -122,7 +121,7 @@ TEST(PrimitivePool, DuplicateRegistrationIsRefused) {
 
 TEST(PrimitivePool, FactoryMustNameItsPrimitiveAfterTheRequest) {
   PrimitivePool pool;
-  add(pool, "X", [](const PrimitiveRequest&) { return ocp::Primitive("wrong", Category::kUser); });
+  add(pool, "X", [](const PrimitiveRequest&) { return ocp::Primitive("wrong"); });
   EXPECT_THROW((void)pool.make(request("X")), std::logic_error);
 }
 

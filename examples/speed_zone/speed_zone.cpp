@@ -44,13 +44,13 @@ class SpeedZoneBinding final : public builder::PrimitiveBinding {
 class SpeedZoneType final : public builder::PrimitiveType {
  public:
   SpeedZoneType(const Settings& settings, double cg_to_front, double cg_to_rear)
-      : PrimitiveType(kType, ocp::Category::kUser),
+      : PrimitiveType(kType, builder::Role::kUser),
         settings_(settings),
         front_(cg_to_front),
         rear_(cg_to_rear) {}
 
   ocp::Primitive make(const PrimitiveRequest& request) const override {
-    ocp::Primitive p(request.instance_name(), ocp::Category::kUser);
+    ocp::Primitive p(request.instance_name());
     const int ib = p.add_parameter("s_begin", 0.0);
     const int ie = p.add_parameter("s_end", 0.0);
     const int iv = p.add_parameter("v_max", 0.0);

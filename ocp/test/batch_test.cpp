@@ -34,7 +34,7 @@ struct SmoothPenalty {
 /// Terms with no controlled argument (S = 0) and a term too wide for reduced directions
 /// (K = 14 > 12: the default jacobian_batch path picks columns of the full Jacobian).
 Primitive observer() {
-  Primitive p("observer", Category::kUser);
+  Primitive p("observer");
   p.add_stage_cost("agent_only", make_function<2, 1>([](const auto* a, const double*, auto* y) {
                      y[0] = 0.1 * square(a[0]) + sin(a[1]);
                    }),

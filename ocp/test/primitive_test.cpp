@@ -61,7 +61,7 @@ TEST(Primitive, CompositionKeepsTheDefinitionAsComposed) {
 }
 
 TEST(Primitive, MalformedTermsAreRejectedWithNames) {
-  Primitive p("mine", Category::kUser);
+  Primitive p("mine");
   auto f = make_function<2, 1>([](const auto* a, const double*, auto* y) { y[0] = a[0] * a[1]; });
   std::string msg = error_of([&] { p.add_stage_cost("c", f, {"car.px"}); });
   EXPECT_NE(msg.find("'c' of primitive 'mine'"), std::string::npos) << msg;
@@ -78,7 +78,7 @@ TEST(Primitive, MalformedTermsAreRejectedWithNames) {
 
 TEST(Problem, UnknownBlockNamesReaderAndComposition) {
   const Primitive p = vehicle() + tracker() + agent(1);
-  Primitive reader("reads-agent-9", Category::kUser);
+  Primitive reader("reads-agent-9");
   reader.add_stage_cost("gap", make_function<1, 1>([](const auto* a, const double*, auto* y) {
                           y[0] = square(a[0]);
                         }),
@@ -90,7 +90,7 @@ TEST(Problem, UnknownBlockNamesReaderAndComposition) {
 }
 
 TEST(Problem, UnknownVariableNamesBlockOwner) {
-  Primitive reader("reads-z", Category::kUser);
+  Primitive reader("reads-z");
   reader.add_stage_cost("z", make_function<1, 1>([](const auto* a, const double*, auto* y) {
                           y[0] = a[0];
                         }),
@@ -106,23 +106,23 @@ TEST(Problem, UnknownInputIsRejected) {
   EXPECT_NE(msg.find("input 'jerk'"), std::string::npos) << msg;
 }
 
-TEST(Problem, CategoryRuleNamesTheClashingPrimitives) {
-  Primitive other_lateral("other-lateral", Category::kLateral);
+TEST(Problem, ExclusiveGroupRuleNamesTheClashingPrimitives) {
+  Primitive other_lateral("other-lateral", "lateral");
   std::string msg = error_of([&] { Problem(vehicle() + tracker() + other_lateral, two_inputs(), {}); });
   EXPECT_NE(msg.find("more than one lateral"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'tracker', 'other-lateral'"), std::string::npos) << msg;
 
-  Primitive ego2("ego2", Category::kEgoDynamics);
+  Primitive ego2("ego2", "ego dynamics");
   msg = error_of([&] { Problem(vehicle() + ego2, two_inputs(), {}); });
   EXPECT_NE(msg.find("more than one ego dynamics"), std::string::npos) << msg;
 
-  Primitive long2("long2", Category::kLongitudinal);
+  Primitive long2("long2", "longitudinal");
   msg = error_of([&] { Problem(vehicle() + speed() + long2, two_inputs(), {}); });
   EXPECT_NE(msg.find("more than one longitudinal"), std::string::npos) << msg;
 
-  // The rule can be switched off for problems that are not driving problems.
-  EXPECT_NO_THROW(Problem(vehicle() + tracker() + other_lateral, two_inputs(), {},
-                          CompositionRules{.driving_categories = false}));
+  // Groups are names, nothing more: other names, or none, do not clash.
+  EXPECT_NO_THROW(Problem(vehicle() + tracker() + Primitive("lane-marker", "marker"), two_inputs(), {}));
+  EXPECT_NO_THROW(Problem(vehicle() + tracker() + Primitive("plain"), two_inputs(), {}));
 }
 
 TEST(Problem, MalformedInputSpaceOrHorizon) {

@@ -71,7 +71,7 @@ TEST(Problem, ControlledBlocksAreThoseTheInputsReach) {
   EXPECT_FALSE(prob.blocks()[2].controlled);
 
   // A block whose dynamics read a controlled block is controlled too (a towed trailer).
-  Primitive trailer("trailer", Category::kUser);
+  Primitive trailer("trailer");
   trailer.add_block("trailer", {"x"}, make_function<2, 1>([](const auto* a, const double*, auto* y) {
                       y[0] = a[0] - a[1];
                     }),

@@ -13,7 +13,7 @@ inline InputSpace two_inputs() { return InputSpace{{"steer_rate", "jerk"}}; }
 
 /// Block "car" = [px, py, th, v, a, delta, w, s]; inputs steer_rate, jerk.
 inline Primitive vehicle(const std::string& name = "vehicle") {
-  Primitive p(name, Category::kEgoDynamics);
+  Primitive p(name, "ego dynamics");
   const int wheelbase = p.add_parameter("wheelbase", 2.7);
   const int lag = p.add_parameter("yaw_lag", 0.2);
   auto f = make_function<10, 8>([wheelbase, lag](const auto* a, const double* q, auto* y) {
@@ -37,7 +37,7 @@ inline Primitive vehicle(const std::string& name = "vehicle") {
 
 /// Lateral: (py - y_ref)² + th² + steer_rate² weighted; |py| bounded; terminal (py - y_ref)².
 inline Primitive tracker(const std::string& name = "tracker") {
-  Primitive p(name, Category::kLateral);
+  Primitive p(name, "lateral");
   const int yref = p.add_parameter("y_ref", 0.5);
   const int q = p.add_parameter("q_y", 2.0);
   const int ymax = p.add_parameter("y_max", 3.0);
@@ -59,7 +59,7 @@ inline Primitive tracker(const std::string& name = "tracker") {
 
 /// Longitudinal: (v - v_ref)² + a² + jerk²; a ≤ a_max.
 inline Primitive speed(const std::string& name = "speed") {
-  Primitive p(name, Category::kLongitudinal);
+  Primitive p(name, "longitudinal");
   const int vref = p.add_parameter("v_ref", 10.0);
   const int amax = p.add_parameter("a_max", 2.0);
   p.add_stage_cost("speed", make_function<3, 1>([=](const auto* a, const double* k, auto* y) {
@@ -76,7 +76,7 @@ inline Primitive speed(const std::string& name = "speed") {
 /// Safety: brings "agent/<id>" = [x, y, vx, vy] with constant velocity, keeps distance d_safe.
 inline Primitive agent(int id) {
   const std::string block = "agent/" + std::to_string(id);
-  Primitive p("agent(" + std::to_string(id) + ")", Category::kSafety);
+  Primitive p("agent(" + std::to_string(id) + ")");
   const int dsafe = p.add_parameter("d_safe", 2.0);
   p.add_block(block, {"x", "y", "vx", "vy"},
               make_function<2, 4>([](const auto* a, const double*, auto* y) {
@@ -97,9 +97,9 @@ inline Primitive agent(int id) {
   return p;
 }
 
-/// User category: an equality th = c · w and nothing else.
+/// No group: an equality th = c · w and nothing else.
 inline Primitive coupling(const std::string& name = "coupling") {
-  Primitive p(name, Category::kUser);
+  Primitive p(name);
   const int c = p.add_parameter("c", 0.3);
   p.add_equality("couple", make_function<2, 1>([=](const auto* a, const double* k, auto* y) {
                    y[0] = a[0] - k[c] * a[1];

@@ -133,9 +133,10 @@ TEST(Composition, SafetyPrimitivesAreNamedByKindAndId) {
   EXPECT_EQ(make_ped(cfg, 3).members()[0]->name, "PED(3)");
   EXPECT_EQ(make_pv(cfg, 7).members()[0]->blocks[0].name, "pv/7");
   EXPECT_EQ(make_cv(cfg, 1).members()[0]->blocks[0].name, "cv/1");
-  EXPECT_EQ(make_cv(cfg, 1).members()[0]->category, ocp::Category::kSafety);
-  EXPECT_EQ(make_acc(cfg, 1).members()[0]->category, ocp::Category::kLongitudinal);
-  EXPECT_EQ(make_avoid(cfg, 0, 0).members()[0]->category, ocp::Category::kLateral);
+  EXPECT_EQ(make_cv(cfg, 1).members()[0]->exclusive_group, "");
+  EXPECT_EQ(make_acc(cfg, 1).members()[0]->exclusive_group, kLongitudinalGroup);
+  EXPECT_EQ(make_avoid(cfg, 0, 0).members()[0]->exclusive_group, kLateralGroup);
+  EXPECT_EQ(make_dbm(cfg).members()[0]->exclusive_group, kEgoModelGroup);
 }
 
 // --- curvature ------------------------------------------------------------------------------

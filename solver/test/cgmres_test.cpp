@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <random>
 
-#include "solver/discrete_cost.hpp"
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/discrete_cost.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 namespace mpcb::solver {
 namespace {
@@ -132,7 +132,7 @@ TEST(CGMRES, InexactNewtonStepsStopEarlyAndStillConverge) {
 }
 
 TEST(CGMRES, EqualityThatReadsNoInputIsRejectedByName) {
-  ocp::Primitive coupling("heading_lock", ocp::Category::kUser);
+  ocp::Primitive coupling("heading_lock");
   coupling.add_equality("th=0", ocp::make_function<1, 1>([](const auto* a, const double*, auto* y) {
                           y[0] = a[0];
                         }),

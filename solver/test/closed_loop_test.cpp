@@ -6,9 +6,9 @@
 #include <cstdio>
 
 #include "solver/cgmres.hpp"
-#include "solver/discrete_cost.hpp"
-#include "solver/ipopt_reference.hpp"
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/discrete_cost.hpp"
+#include "solver/reference/ipopt_reference.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 namespace mpcb::solver {
 namespace {

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "solver/cgmres.hpp"
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 namespace mpcb::solver {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cstdio>
 
-#include "solver/bench_problem.hpp"
+#include "solver/reference/bench_problem.hpp"
 #include "solver/cgmres.hpp"
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/verify_problems.hpp"
 #include "ocp/test/allocation_counter.hpp"
 
 namespace mpcb::solver {
@@ -15,7 +15,7 @@ namespace {
 
 /// A user primitive with an equality that reads an input: jerk = −2 a (multipliers to carry).
 ocp::Primitive jerk_law() {
-  ocp::Primitive p("jerk_law", ocp::Category::kUser);
+  ocp::Primitive p("jerk_law");
   p.add_equality("jerk=-2a", ocp::make_function<2, 1>([](const auto* a, const double*, auto* y) {
                    y[0] = a[1] + 2.0 * a[0];
                  }),
@@ -96,7 +96,7 @@ TEST(Switch, AddRemoveAgentAndSwapDynamicsWithoutRestartOrAllocation) {
 
 TEST(Switch, UpdateAllocatesNothing) {
   const ScenarioProblem sp = driving_shape_problem(4);
-  const ocp::Problem p(sp.primitive, sp.inputs, {}, sp.rules);
+  const ocp::Problem p(sp.primitive, sp.inputs, {});
   CGMRES c(p, Settings{});
   c.initialize(0.0, sp.x0);
   const long a0 = mpcb::testing::allocations();

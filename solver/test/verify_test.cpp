@@ -1,5 +1,5 @@
 // The `make test` check of `mpcb verify`: every problem within the 1e-4 bar.
-#include "solver/verify/verify.hpp"
+#include "solver/reference/verify.hpp"
 
 #include <gtest/gtest.h>
 

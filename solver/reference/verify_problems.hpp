@@ -32,7 +32,6 @@ struct VerifyProblem {
   std::string description;
   ocp::Primitive primitive;
   ocp::InputSpace inputs;
-  ocp::CompositionRules rules;
   std::vector<double> x0;
   Settings settings;  ///< N, Δτ, barrier and Newton settings used for this problem
   /// The exact optimum, for problems that have one.

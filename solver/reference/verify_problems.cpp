@@ -1,4 +1,4 @@
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -26,7 +26,7 @@ Settings verify_settings(int steps, double dt) {
 // --- linear-quadratic ------------------------------------------------------------------------
 
 VerifyProblem lq_problem(const LqData& d, const std::string& name) {
-  Primitive dyn("double_integrator", ocp::Category::kUser);
+  Primitive dyn("double_integrator");
   dyn.add_block("di", {"px", "vx", "py", "vy"},
                 make_function<4, 4>([](const auto* a, const double*, auto* y) {
                   // a = vx, vy, ax, ay
@@ -36,7 +36,7 @@ VerifyProblem lq_problem(const LqData& d, const std::string& name) {
                   y[3] = a[3];
                 }),
                 {"di.vx", "di.vy", "u.ax", "u.ay"});
-  Primitive cost("quadratic_cost", ocp::Category::kUser);
+  Primitive cost("quadratic_cost");
   const LqData c = d;
   cost.add_stage_cost("xQx+uRu", make_function<6, 1>([c](const auto* a, const double*, auto* y) {
                         // a = px vx py vy ax ay
@@ -53,7 +53,7 @@ VerifyProblem lq_problem(const LqData& d, const std::string& name) {
                          {"di.px", "di.vx", "di.py", "di.vy"});
   Primitive composed = dyn + cost;
   if (d.equality) {
-    Primitive eq("input_coupling", ocp::Category::kUser);
+    Primitive eq("input_coupling");
     eq.add_equality("ay=ca*ax+cp*px", make_function<3, 1>([c](const auto* a, const double*, auto* y) {
                       y[0] = a[2] - c.c_a * a[1] - c.c_p * a[0];
                     }),
@@ -66,7 +66,6 @@ VerifyProblem lq_problem(const LqData& d, const std::string& name) {
                              : "double integrator, quadratic cost (Riccati)";
   v.primitive = composed;
   v.inputs = ocp::InputSpace{{"ax", "ay"}};
-  v.rules.driving_categories = false;
   v.x0 = d.x0;
   v.settings = verify_settings(150, 0.02);
   const int steps = v.settings.steps;
@@ -128,7 +127,7 @@ ocp::InputSpace bicycle_inputs() { return ocp::InputSpace{{"steer_rate", "jerk"}
 /// Block "ego" = [x, y, th, v, delta, a] (rear-axle reference point, straight lane along x):
 ///   ẋ = v cos θ, ẏ = v sin θ, θ̇ = v tan δ / L, v̇ = a, δ̇ = steer_rate, ȧ = jerk.
 Primitive bicycle_dynamics() {
-  Primitive p("kinematic_bicycle", ocp::Category::kEgoDynamics);
+  Primitive p("kinematic_bicycle", "ego dynamics");
   const int wheelbase = p.add_parameter("wheelbase", 2.7);
   p.add_block("ego", {"x", "y", "th", "v", "delta", "a"},
               make_function<6, 6>([wheelbase](const auto* a, const double* q, auto* y) {
@@ -146,7 +145,7 @@ Primitive bicycle_dynamics() {
 
 /// Lateral: y → y_ref, small heading, steering and steering rate; |δ| ≤ δ_max.
 Primitive lane_tracking(double y_ref, double delta_max) {
-  Primitive p("lane", ocp::Category::kLateral);
+  Primitive p("lane", "lateral");
   const int yr = p.add_parameter("y_ref", y_ref);
   const int dm = p.add_parameter("delta_max", delta_max);
   p.add_stage_cost("track", make_function<4, 1>([yr](const auto* a, const double* k, auto* y) {
@@ -169,7 +168,7 @@ Primitive lane_tracking(double y_ref, double delta_max) {
 
 /// Longitudinal: v → v_ref, small a and jerk; v ≤ v_max.
 Primitive speed_tracking(double v_ref, double v_max) {
-  Primitive p("speed", ocp::Category::kLongitudinal);
+  Primitive p("speed", "longitudinal");
   const int vr = p.add_parameter("v_ref", v_ref);
   const int vm = p.add_parameter("v_max", v_max);
   p.add_stage_cost("speed", make_function<3, 1>([vr](const auto* a, const double* k, auto* y) {
@@ -189,7 +188,7 @@ Primitive speed_tracking(double v_ref, double v_max) {
 
 /// Safety: brings `block` = [x, y, vx, vy] moving at constant velocity, keeps d_safe from ego.
 Primitive crossing_obstacle(const std::string& block, double d_safe) {
-  Primitive p("obstacle(" + block + ")", ocp::Category::kSafety);
+  Primitive p("obstacle(" + block + ")");
   const int ds = p.add_parameter("d_safe", d_safe);
   p.add_block(block, {"x", "y", "vx", "vy"},
               make_function<2, 4>([](const auto* a, const double*, auto* y) {

@@ -1,4 +1,4 @@
-#include "solver/ipopt_reference.hpp"
+#include "solver/reference/ipopt_reference.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "solver/discrete_cost.hpp"
+#include "solver/reference/discrete_cost.hpp"
 #include "solver/relaxed_barrier.hpp"
 
 namespace mpcb::solver {

@@ -14,7 +14,6 @@ namespace mpcb::solver {
 struct ScenarioProblem {
   ocp::Primitive primitive;
   ocp::InputSpace inputs;
-  ocp::CompositionRules rules;
   std::vector<double> x0;
 };
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 namespace mpcb::solver::verify {
 

@@ -1,4 +1,4 @@
-#include "solver/discrete_cost.hpp"
+#include "solver/reference/discrete_cost.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,10 +1,10 @@
-#include "solver/bench_problem.hpp"
+#include "solver/reference/bench_problem.hpp"
 
 #include <string>
 
 #include "ocp/test/test_primitives.hpp"
 
-#include "solver/verify/verify_problems.hpp"
+#include "solver/reference/verify_problems.hpp"
 
 namespace mpcb::solver {
 
@@ -16,7 +16,7 @@ using ocp::square;
 /// plus a first-order yaw-rate estimate w (ẇ = (v tan δ / L − w)/τ) and the travelled distance
 /// s (ṡ = v), 8 states as the driving ego block. Inputs steer_rate, jerk.
 Primitive driving_ego(double understeer) {
-  Primitive p(understeer == 0.0 ? "kbm_shape" : "kbm_shape_understeer", ocp::Category::kEgoDynamics);
+  Primitive p(understeer == 0.0 ? "kbm_shape" : "kbm_shape_understeer", "ego dynamics");
   const int wheelbase = p.add_parameter("wheelbase", 2.7);
   const int lag = p.add_parameter("yaw_lag", 0.2);
   const int kus = p.add_parameter("understeer", understeer);
@@ -43,7 +43,7 @@ Primitive driving_ego(double understeer) {
 /// car ahead in the same lane is kept clear.
 Primitive preceding_vehicle(int id) {
   const std::string block = "pv/" + std::to_string(id);
-  Primitive p("pv(" + std::to_string(id) + ")", ocp::Category::kSafety);
+  Primitive p("pv(" + std::to_string(id) + ")");
   const int ds = p.add_parameter("d_safe", 2.0);
   const int c = p.add_parameter("circle_offset", 1.2);
   p.add_block(block, {"x", "y", "vx", "vy"},

@@ -1,12 +1,12 @@
-#include "solver/verify/verify.hpp"
+#include "solver/reference/verify.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "solver/cgmres.hpp"
-#include "solver/discrete_cost.hpp"
-#include "solver/ipopt_reference.hpp"
+#include "solver/reference/discrete_cost.hpp"
+#include "solver/reference/ipopt_reference.hpp"
 
 namespace mpcb::solver::verify {
 
@@ -20,7 +20,7 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 VerifyResult verify_problem(const VerifyProblem& vp) {
-  const ocp::Problem problem(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt}, vp.rules);
+  const ocp::Problem problem(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
   const Settings& s = vp.settings;
   VerifyResult r;
   r.name = vp.name;
