@@ -8,7 +8,7 @@
 #include "builder/driving/driving_library.hpp"
 #include "primitives/config.hpp"
 #include "primitives/ego_state.hpp"
-#include "sim/configuration.hpp"
+#include "sim/batch/configuration.hpp"
 
 namespace mpcb::apps {
 

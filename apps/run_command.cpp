@@ -7,10 +7,10 @@
 
 #include "apps/commands.hpp"
 #include "apps/summary_file.hpp"
-#include "sim/batch_runner.hpp"
-#include "sim/configuration.hpp"
-#include "sim/mpc_controller.hpp"
-#include "sim/scenario_parser.hpp"
+#include "sim/batch/batch_runner.hpp"
+#include "sim/batch/configuration.hpp"
+#include "sim/drive/mpc_controller.hpp"
+#include "sim/scenario/scenario_parser.hpp"
 
 namespace mpcb::apps {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "config_io/strict_yaml.hpp"
-#include "sim/scenario_summary.hpp"
+#include "sim/batch/scenario_summary.hpp"
 
 namespace mpcb::apps {
 

@@ -200,7 +200,7 @@ builder:
   task_change_newton_iterations: 2  # Newton iterations when the task changes a reference (d_ref,
                                     #   v_ref, gap, s_stop) or its kind on the same problem (integer ≥ 0)
 
-# The MPC Builder as the simulator's controller (sim/mpc_controller.hpp).
+# The MPC Builder as the simulator's controller (sim/drive/mpc_controller.hpp).
 controller:
   max_failed_cycles: 10 # consecutive failed solver updates tolerated before the drive ends with
                         #   solver_failure (integer ≥ 0; 10 = 0.1 s at 100 Hz)

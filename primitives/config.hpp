@@ -8,7 +8,7 @@
 /// a complete copy of default.yaml, changed). Any violation throws std::invalid_argument
 /// "<file>:<line>:<column>: key '<a.b.c>': <what>". The file holds the sections of other parts too
 /// (solver, aggregator, …); the whole file, and the set of its sections, is read by
-/// sim::load_configuration (sim/configuration.hpp).
+/// sim::load_configuration (sim/batch/configuration.hpp).
 
 #include <span>
 #include <string>

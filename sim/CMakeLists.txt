@@ -1,35 +1,26 @@
-# The simulator: roads, plant, agents, scenarios, behaviour, end conditions, drive runner, and the
-# statistics of a run.
+# The simulator, by part: road/, agents/, scenario/, drive/, batch/.
 add_library(mpcb_sim
-  geometry.cpp
-  collision.cpp
-  conflict_zone.cpp
-  lanelet.cpp
-  reference_path.cpp
-  frenet.cpp
-  drivable_area.cpp
-  plant.cpp
-  agents.cpp
-  scenario.cpp
-  scenario_parser.cpp
-  scenario_road.cpp
-  spawner.cpp
-  behaviour.cpp
-  observation_builder.cpp
-  success.cpp
-  drive_log.cpp
-  drive_runner.cpp
-  timing_histogram.cpp
-  work_histogram.cpp
-  scenario_summary.cpp
-  replay_export.cpp
-  batch_runner.cpp
+  # road/: geometry, reference paths and Frenet frames, lanelets, the drivable area, conflict
+  # areas, and the road of each scenario kind
+  road/geometry.cpp road/frenet.cpp road/reference_path.cpp road/lanelet.cpp
+  road/drivable_area.cpp road/conflict_zone.cpp road/scenario_road.cpp
+  # agents/: other road users' motion and footprints, collisions
+  agents/agents.cpp agents/collision.cpp
+  # scenario/: the scenario structs and files, spawning, the behaviour layer, success rules
+  scenario/scenario.cpp scenario/scenario_parser.cpp scenario/spawner.cpp scenario/behaviour.cpp
+  scenario/success.cpp
+  # drive/: the plant, the observation, one closed-loop drive and its log and replay
+  drive/plant.cpp drive/observation_builder.cpp drive/drive_log.cpp drive/drive_runner.cpp
+  drive/replay_export.cpp
+  # batch/: many drives on many threads, their summaries and histograms
+  batch/batch_runner.cpp batch/scenario_summary.cpp batch/timing_histogram.cpp
+  batch/work_histogram.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 # The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
-add_library(mpcb_sim_mpc mpc_controller.cpp configuration.cpp)
+add_library(mpcb_sim_mpc drive/mpc_controller.cpp batch/configuration.cpp)
 target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
@@ -50,7 +41,7 @@ target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(sim_tests)
 
-# The whole configuration file (sim/configuration.hpp).
+# The whole configuration file (sim/batch/configuration.hpp).
 add_executable(sim_configuration_tests test/configuration_test.cpp)
 target_link_libraries(sim_configuration_tests PRIVATE mpcb_sim_mpc GTest::gtest_main)
 target_compile_definitions(sim_configuration_tests PRIVATE

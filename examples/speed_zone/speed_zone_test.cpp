@@ -2,9 +2,9 @@
 // its limit holds along the drive, which differs from the drive without it.
 #include <gtest/gtest.h>
 
-#include "sim/drive_runner.hpp"
-#include "sim/mpc_controller.hpp"
-#include "sim/scenario_parser.hpp"
+#include "sim/drive/drive_runner.hpp"
+#include "sim/drive/mpc_controller.hpp"
+#include "sim/scenario/scenario_parser.hpp"
 #include "speed_zone.hpp"
 #include "zone_check.hpp"
 

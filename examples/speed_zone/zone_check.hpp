@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/drive_log.hpp"
-#include "sim/scenario.hpp"
-#include "sim/scenario_road.hpp"
+#include "sim/drive/drive_log.hpp"
+#include "sim/scenario/scenario.hpp"
+#include "sim/road/scenario_road.hpp"
 
 namespace speed_zone {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "sim/batch_runner.hpp"
+#include "sim/batch/batch_runner.hpp"
 #include "sim/test/simple_controller.hpp"
 
 namespace mpcb::sim {

@@ -2,8 +2,8 @@
 
 #include <numbers>
 
-#include "sim/behaviour.hpp"
-#include "sim/observation_builder.hpp"
+#include "sim/scenario/behaviour.hpp"
+#include "sim/drive/observation_builder.hpp"
 #include "sim/test/test_world.hpp"
 
 namespace mpcb::sim {

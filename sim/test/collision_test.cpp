@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "sim/collision.hpp"
+#include "sim/agents/collision.hpp"
 
 namespace mpcb::sim {
 namespace {

@@ -1,7 +1,7 @@
 // The whole configuration: config/default.yaml equals the struct defaults in every key; the
 // sections of the solver, Aggregator, gap acceptance, builder and controller are read strictly;
 // --set assignments.
-#include "sim/configuration.hpp"
+#include "sim/batch/configuration.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/conflict_zone.hpp"
+#include "sim/road/conflict_zone.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/drive_runner.hpp"
+#include "sim/drive/drive_runner.hpp"
 #include "sim/test/simple_controller.hpp"
 
 namespace mpcb::sim {

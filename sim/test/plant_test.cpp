@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sim/plant.hpp"
+#include "sim/drive/plant.hpp"
 
 namespace mpcb::sim {
 namespace {

@@ -2,9 +2,9 @@
 
 #include <numbers>
 
-#include "sim/drivable_area.hpp"
-#include "sim/frenet.hpp"
-#include "sim/reference_path.hpp"
+#include "sim/road/drivable_area.hpp"
+#include "sim/road/frenet.hpp"
+#include "sim/road/reference_path.hpp"
 
 namespace mpcb::sim {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "sim/scenario_parser.hpp"
+#include "sim/scenario/scenario_parser.hpp"
 
 namespace mpcb::sim {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "sim/scenario_road.hpp"
+#include "sim/road/scenario_road.hpp"
 
 namespace mpcb::sim {
 namespace {

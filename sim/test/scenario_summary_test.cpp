@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "sim/scenario_summary.hpp"
+#include "sim/batch/scenario_summary.hpp"
 
 namespace mpcb::sim {
 namespace {

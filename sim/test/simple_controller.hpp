@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/controller.hpp"
-#include "sim/plant.hpp"
+#include "sim/drive/controller.hpp"
+#include "sim/drive/plant.hpp"
 
 namespace mpcb::sim::testing {
 

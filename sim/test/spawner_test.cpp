@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "sim/random.hpp"
-#include "sim/spawner.hpp"
+#include "sim/scenario/random.hpp"
+#include "sim/scenario/spawner.hpp"
 
 namespace mpcb::sim {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "sim/success.hpp"
+#include "sim/scenario/success.hpp"
 #include "sim/test/test_world.hpp"
 
 namespace mpcb::sim {

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "sim/scenario_road.hpp"
-#include "sim/world.hpp"
+#include "sim/road/scenario_road.hpp"
+#include "sim/drive/world.hpp"
 
 namespace mpcb::sim::testing {
 

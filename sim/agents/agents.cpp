@@ -1,0 +1,110 @@
+#include "sim/agents/agents.hpp"
+
+#include <algorithm>
+
+namespace mpcb::sim {
+
+namespace {
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+}  // namespace
+
+const char* to_string(AgentKind kind) {
+  switch (kind) {
+    case AgentKind::kVehicle: return "vehicle";
+    case AgentKind::kPedestrian: return "pedestrian";
+    case AgentKind::kObstacle: return "obstacle";
+  }
+  return "?";
+}
+
+std::string Agent::name() const { return std::string(to_string(kind)) + "/" + std::to_string(id); }
+
+AgentState Agent::state_at(double t) const {
+  return std::visit(
+      Overloaded{
+          [&](const PathMotion& m) {
+            const double s = m.s0 + m.speed * t;
+            AgentState st;
+            st.yaw = m.path->yaw(s);
+            st.position = m.path->point(s) + m.d * m.path->normal(s);
+            st.velocity = (1.0 - m.path->curvature(s) * m.d) * m.speed * heading_vector(st.yaw);
+            return st;
+          },
+          [&](const WalkMotion& m) {
+            AgentState st;
+            st.yaw = std::atan2(m.direction.y(), m.direction.x());
+            const double tw = std::max(0.0, t - m.start_time);
+            double walked = m.speed * tw;
+            bool moving = t > m.start_time;
+            if (m.stop_after >= 0.0 && m.speed > 0.0) {
+              const double t_stop = m.stop_after / m.speed;
+              if (tw >= t_stop && tw < t_stop + m.stop_duration) {
+                walked = m.stop_after;
+                moving = false;
+              } else if (tw >= t_stop + m.stop_duration) {
+                walked = m.speed * (tw - m.stop_duration);
+              }
+            }
+            st.position = m.start + walked * m.direction;
+            st.velocity = moving ? Vec2(m.speed * m.direction) : Vec2::Zero();
+            return st;
+          },
+          [&](const StaticPose& p) {
+            AgentState st;
+            st.position = p.position;
+            st.yaw = p.yaw;
+            return st;
+          }},
+      motion);
+}
+
+Footprint footprint_of(const Agent& agent, const AgentState& st) {
+  if (agent.kind == AgentKind::kPedestrian) return Circle{st.position, 0.5 * agent.length};
+  return OrientedBox{st.position, st.yaw, agent.length, agent.width};
+}
+
+Footprint Agent::footprint_at(double t) const { return footprint_of(*this, state_at(t)); }
+
+bool overlaps(const OrientedBox& box, const Footprint& f) {
+  return std::visit([&](const auto& shape) { return sim::overlaps(box, shape); }, f);
+}
+
+bool overlaps(const Footprint& a, const Footprint& b) {
+  return std::visit([](const auto& x, const auto& y) { return sim::overlaps(x, y); }, a, b);
+}
+
+Agent make_vehicle(int id, std::shared_ptr<const ReferencePath> path, double s0, double speed,
+                   double d, double length, double width) {
+  Agent a;
+  a.id = id;
+  a.kind = AgentKind::kVehicle;
+  a.length = length;
+  a.width = width;
+  a.motion = PathMotion{std::move(path), s0, d, speed};
+  return a;
+}
+
+Agent make_pedestrian(int id, const WalkMotion& walk, double radius) {
+  Agent a;
+  a.id = id;
+  a.kind = AgentKind::kPedestrian;
+  a.length = a.width = 2.0 * radius;
+  a.motion = walk;
+  return a;
+}
+
+Agent make_obstacle(int id, const Vec2& position, double yaw, double size) {
+  Agent a;
+  a.id = id;
+  a.kind = AgentKind::kObstacle;
+  a.length = a.width = size;
+  a.motion = StaticPose{position, yaw};
+  return a;
+}
+
+}  // namespace mpcb::sim

@@ -1,0 +1,78 @@
+#pragma once
+/// The other road users. All are non-reactive: their motion is a fixed function of time.
+///  - vehicles drive at constant speed along a path (their lane's centre line, at a lateral
+///    offset), footprint 4.5 × 1.8 m rectangle;
+///  - pedestrians stand at their start point until their start time, then walk in a straight line
+///    at constant speed; optionally they stop once, after walking `stop_after` metres, for
+///    `stop_duration` seconds (TI), then go on; footprint a circle of radius 0.3 m;
+///  - obstacles are static 1.5 × 1.5 m squares.
+
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "builder/observation.hpp"
+#include "sim/agents/collision.hpp"
+#include "sim/road/reference_path.hpp"
+
+namespace mpcb::sim {
+
+using builder::AgentKind;
+
+/// Pose and world velocity of an agent's centre.
+struct AgentState {
+  Vec2 position = Vec2::Zero();
+  double yaw = 0.0;
+  Vec2 velocity = Vec2::Zero();
+  double speed() const { return velocity.norm(); }
+};
+
+struct PathMotion {
+  std::shared_ptr<const ReferencePath> path;
+  double s0 = 0.0;      ///< arc length of the centre at t = 0
+  double d = 0.0;       ///< lateral offset from the path
+  double speed = 0.0;   ///< constant [m/s]
+};
+
+struct WalkMotion {
+  Vec2 start = Vec2::Zero();
+  Vec2 direction = Vec2::UnitX();  ///< unit vector
+  double speed = 0.0;
+  double start_time = 0.0;
+  double stop_after = -1.0;        ///< walked distance where it stops; < 0: never stops
+  double stop_duration = 0.0;
+};
+
+struct StaticPose {
+  Vec2 position = Vec2::Zero();
+  double yaw = 0.0;
+};
+
+using Footprint = std::variant<OrientedBox, Circle>;
+
+struct Agent {
+  int id = 0;
+  AgentKind kind = AgentKind::kVehicle;
+  double length = 4.5, width = 1.8;  ///< a pedestrian: length = width = 2 r
+  std::variant<PathMotion, WalkMotion, StaticPose> motion;
+  int lane = -1;                     ///< spawn lane index of the scenario (-1: none)
+
+  AgentState state_at(double t) const;
+  Footprint footprint_at(double t) const;
+  /// "vehicle/3", "pedestrian/5", "obstacle/1": used in failure reasons and logs.
+  std::string name() const;
+};
+
+const char* to_string(AgentKind kind);
+
+Footprint footprint_of(const Agent& agent, const AgentState& state);
+bool overlaps(const OrientedBox& box, const Footprint& f);
+bool overlaps(const Footprint& a, const Footprint& b);
+
+/// Factories with the scenario footprints.
+Agent make_vehicle(int id, std::shared_ptr<const ReferencePath> path, double s0, double speed,
+                   double d = 0.0, double length = 4.5, double width = 1.8);
+Agent make_pedestrian(int id, const WalkMotion& walk, double radius = 0.3);
+Agent make_obstacle(int id, const Vec2& position, double yaw = 0.0, double size = 1.5);
+
+}  // namespace mpcb::sim
