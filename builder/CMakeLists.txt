@@ -1,6 +1,6 @@
 add_library(mpcb_builder primitive_set.cpp primitive_type.cpp primitive_pool.cpp aggregator.cpp
                          composer.cpp gap_acceptance.cpp mpc_builder.cpp config.cpp
-                         driving/driving_library.cpp driving/reference_line.cpp driving/ego_model.cpp
+                         driving/driving_library.cpp driving/detail/reference_line.cpp driving/ego_model.cpp
                          driving/agent_safety.cpp driving/lateral_task.cpp driving/longitudinal_task.cpp)
 target_include_directories(mpcb_builder PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_builder PUBLIC mpcb_ocp mpcb_primitives mpcb_solver mpcb_config_io)

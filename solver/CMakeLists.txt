@@ -1,6 +1,6 @@
 # The real-time solver: matrix-free GMRES, single-shooting C/GMRES on ocp::Problem with the
 # relaxed barrier. What the controller links, and nothing else.
-add_library(mpcb_solver settings.cpp cgmres.cpp stage_worker.cpp)
+add_library(mpcb_solver settings.cpp cgmres.cpp detail/stage_worker.cpp)
 target_include_directories(mpcb_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_solver PUBLIC mpcb_ocp Threads::Threads)
 

@@ -46,7 +46,7 @@
 #include "solver/gmres.hpp"
 #include "solver/relaxed_barrier.hpp"
 #include "solver/settings.hpp"
-#include "solver/stage_worker.hpp"
+#include "solver/detail/stage_worker.hpp"
 
 namespace mpcb::solver {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "builder/driving/reference_line.hpp"
+#include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::builder::driving {

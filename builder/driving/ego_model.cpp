@@ -1,6 +1,6 @@
 #include "builder/driving/ego_model.hpp"
 
-#include "builder/driving/reference_line.hpp"
+#include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::builder::driving {

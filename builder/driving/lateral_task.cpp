@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "builder/driving/reference_line.hpp"
+#include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::builder::driving {

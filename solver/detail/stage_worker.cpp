@@ -1,4 +1,4 @@
-#include "solver/stage_worker.hpp"
+#include "solver/detail/stage_worker.hpp"
 
 namespace mpcb::solver {
 

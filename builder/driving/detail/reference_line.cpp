@@ -1,4 +1,4 @@
-#include "builder/driving/reference_line.hpp"
+#include "builder/driving/detail/reference_line.hpp"
 
 #include "builder/primitive_type.hpp"
 #include "primitives/primitives.hpp"
