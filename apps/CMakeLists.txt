@@ -54,3 +54,15 @@ add_test(NAME mpcb.merge_rejects_other_configuration
          COMMAND mpcb merge ${config_test_dir}/merged ${config_test_dir}/default ${config_test_dir}/zeta)
 set_tests_properties(mpcb.merge_rejects_other_configuration PROPERTIES FIXTURES_REQUIRED merge_setups
   PASS_REGULAR_EXPRESSION "mpcb: .*zeta: configuration hash [0-9a-f]+ differs from [0-9a-f]+ of .*default \\(differing keys: solver.zeta\\)")
+
+# Bad command lines are refused with the option and the reason, before any work is done.
+foreach(bad "bench_dims_zero;bench;--dims;0;--dims: state dimension 0 is not 8 \\+ 4 K"
+            "verify_unknown_problem;verify;--problem;nope;--problem: nope not in \\{lq,lq_equality,bicycle,obstacle\\}"
+            "run_jobs_zero;run;--jobs;0;--jobs: Value 0 not in range 1 to 256"
+            "run_scenario_and_file;run;--scenario;TI;--scenario-file;x.yaml;--scenario excludes --scenario-file")
+  list(GET bad 0 name)
+  list(POP_FRONT bad)
+  list(POP_BACK bad expected)
+  add_test(NAME mpcb.rejects_${name} COMMAND mpcb ${bad})
+  set_tests_properties(mpcb.rejects_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()

@@ -7,6 +7,7 @@
 
 #include "apps/commands.hpp"
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -153,10 +154,20 @@ void add_bench_command(CLI::App& app) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bench", "time one C/GMRES update (build excluded) against state dimension and k_max");
-  cmd->add_option("--dims", opt->dims, "state dimensions (8 + 4 per agent)");
-  cmd->add_option("--kmax", opt->kmax, "GMRES iterations per update");
-  cmd->add_option("--updates", opt->updates, "closed-loop updates per case (10 ms each)");
-  cmd->add_option("--steps", opt->steps, "horizon stages N");
+  cmd->add_option("--dims", opt->dims, "state dimensions (8 + 4 per agent, 8 to 128)")
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            int nx = 0;
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), nx);
+            if (ec != std::errc() || end != text.data() + text.size() || nx < 8 || nx > 128 || (nx - 8) % 4 != 0) {
+              return "state dimension " + text + " is not 8 + 4 K with 0 <= K <= 30";
+            }
+            return {};
+          },
+          "8 + 4K"));
+  cmd->add_option("--kmax", opt->kmax, "GMRES iterations per update (1 to 200)")->check(CLI::Range(1, 200));
+  cmd->add_option("--updates", opt->updates, "closed-loop updates per case (10 ms each)")->check(CLI::Range(1, 10000000));
+  cmd->add_option("--steps", opt->steps, "horizon stages N (1 to 10000)")->check(CLI::Range(1, 10000));
   cmd->add_flag("!--no-ipopt", opt->ipopt, "skip the IPOPT reference solve");
   cmd->add_option("--problem", opt->problem,
                   "driving: KBM + LK + CS + PV x K (primitives); shape: the synthetic problem")

@@ -111,11 +111,12 @@ std::string shard_range_text(int drives, int shard, int shards) {
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Drive the scenarios with the MPC Builder and write DIR/summary.json");
-  cmd->add_option("--scenario", o->scenario, "AL, OA, TI, SD or all")->capture_default_str();
-  cmd->add_option("--scenario-file", o->scenario_files, "scenario files to run instead (scenarios/*.yaml format)");
+  CLI::Option* scenario = cmd->add_option("--scenario", o->scenario, "AL, OA, TI, SD or all")->capture_default_str();
+  cmd->add_option("--scenario-file", o->scenario_files, "scenario files to run instead (scenarios/*.yaml format)")
+      ->excludes(scenario);
   cmd->add_option("--drives", o->drives, "drives per scenario")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", o->seed, "base seed: drive i uses seed + i")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "worker threads")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->jobs, "worker threads (1 to 256)")->capture_default_str()->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "results directory")->capture_default_str();
   cmd->add_option("--shard", o->shard, "run shard i of n of the drives (merge shards with mpcb merge)")->capture_default_str();
   cmd->add_option("--config", o->config, "configuration file (default: the built-in values, = config/default.yaml)");

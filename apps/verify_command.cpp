@@ -58,7 +58,10 @@ void add_verify_command(CLI::App& app) {
   auto opt = std::make_shared<VerifyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "verify", "C/GMRES (converged by Newton-GMRES) against the reference optimum (Riccati, IPOPT)");
-  cmd->add_option("--problem", opt->only, "run only this problem (lq, lq_equality, bicycle, obstacle)");
+  std::vector<std::string> names;
+  for (const auto& p : solver::verify::verify_problems()) names.push_back(p.name);
+  cmd->add_option("--problem", opt->only, "run only this problem (lq, lq_equality, bicycle, obstacle)")
+      ->check(CLI::IsMember(names));
   cmd->callback([opt] { set_exit_code(run_verify(*opt)); });
 }
 
