@@ -8,10 +8,6 @@ namespace mpcb::builder {
 
 namespace {
 
-std::invalid_argument error(const std::string& what) {
-  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
-}
-
 void require_finite(double v, const std::string& name) {
   if (!std::isfinite(v)) {
     throw std::invalid_argument("[mpcb::builder] observation field " + name + " is not finite");
@@ -120,7 +116,7 @@ void Aggregator::reset() {
 void Aggregator::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& out) {
   if (!std::isfinite(task.d_ref) || !std::isfinite(task.v_ref) || !std::isfinite(task.gap) ||
       !std::isfinite(task.s_stop)) {
-    throw error("a task command parameter is not finite");
+    throw selection_error("a task command parameter is not finite");
   }
   out.requests.clear();
   for (const auto& rule : rules_) rule->select(obs, task, out);

@@ -66,6 +66,14 @@ struct Observation {
   double d_min = -1.75, d_max = 1.75;  ///< lateral bounds of the drivable road around the line
   std::vector<ConflictZone> conflict_zones;  ///< ahead of or under the ego; empty where there are none
   std::vector<RoadZone> zones;               ///< within sensor range; empty where there are none
+
+  /// The observed agent with this id, or nullptr (ids are unique in a valid observation).
+  const AgentObservation* find_agent(int id) const {
+    for (const AgentObservation& a : agents) {
+      if (a.id == id) return &a;
+    }
+    return nullptr;
+  }
 };
 
 }  // namespace mpcb::builder

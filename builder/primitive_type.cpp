@@ -41,4 +41,18 @@ int block_offset(const ocp::Problem& p, int member, const std::string& block) {
                          "' does not bring block '" + block + "'");
 }
 
+int block_offset(const ocp::Problem& p, int member) {
+  int offset = -1, count = 0;
+  for (const ocp::BlockLayout& b : p.blocks()) {
+    if (b.member != member) continue;
+    offset = b.offset;
+    ++count;
+  }
+  if (count != 1) {
+    throw std::logic_error("[mpcb::builder] primitive '" + member_definition(p, member).name + "' brings " +
+                           std::to_string(count) + " blocks, not one");
+  }
+  return offset;
+}
+
 }  // namespace mpcb::builder

@@ -72,5 +72,8 @@ int find_parameter_index(const ocp::Problem& problem, int member, const std::str
 /// The offset in x of block `block`, which member `member` must bring; throws std::logic_error
 /// otherwise.
 int block_offset(const ocp::Problem& problem, int member, const std::string& block);
+/// The offset in x of the one block member `member` brings; throws std::logic_error when it
+/// brings none or several.
+int block_offset(const ocp::Problem& problem, int member);
 
 }  // namespace mpcb::builder

@@ -5,6 +5,7 @@
 /// a vehicle the agent rule gave a slot). The driving library's rules are in builder/driving/;
 /// a user adds theirs with Aggregator::add_rule.
 
+#include <stdexcept>
 #include <string>
 
 #include "builder/observation.hpp"
@@ -12,6 +13,11 @@
 #include "builder/task_command.hpp"
 
 namespace mpcb::builder {
+
+/// The error a rule throws when it cannot serve the task: "[mpcb::builder::Aggregator] <what>".
+inline std::invalid_argument selection_error(const std::string& what) {
+  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
+}
 
 class SelectionRule {
  public:

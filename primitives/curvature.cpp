@@ -1,5 +1,4 @@
 // The curvature block of a primitive's parameters, and writing a CurvatureProfile into it.
-#include <array>
 #include <stdexcept>
 
 #include "primitives/detail/math.hpp"
@@ -45,7 +44,10 @@ CurvatureSlots curvature_slots(const ocp::Problem& problem) {
   return slots;
 }
 
-bool write_curvature(double* p, const CurvatureProfile& profile, double s_from) {
+namespace {
+
+/// Throws std::invalid_argument if s_start and kappa differ in size or s_start does not increase.
+void check_profile(const CurvatureProfile& profile) {
   const std::size_t n = profile.s_start.size();
   if (profile.kappa.size() != n) {
     throw std::invalid_argument(
@@ -58,6 +60,18 @@ bool write_curvature(double* p, const CurvatureProfile& profile, double s_from) 
                                   std::to_string(i) + "])");
     }
   }
+}
+
+/// Whether the segments from the one in force at s_from on all fit into a block.
+bool window_fits(const CurvatureProfile& profile, double s_from) {
+  const std::size_t n = profile.s_start.size();
+  return n == 0 || n - profile.segment_at(s_from) <= static_cast<std::size_t>(kMaxCurvatureSegments);
+}
+
+/// Writes the segments from the one in force at s_from on into one block (the last one written
+/// extends to infinity).
+void fill_block(double* p, const CurvatureProfile& profile, double s_from) {
+  const std::size_t n = profile.s_start.size();
   const std::size_t first = profile.segment_at(s_from);
   const std::size_t count = n == 0 ? 0 : std::min<std::size_t>(n - first, kMaxCurvatureSegments);
   double last_kappa = 0.0, last_s = 0.0;
@@ -71,22 +85,24 @@ bool write_curvature(double* p, const CurvatureProfile& profile, double s_from) 
     p[kCurvatureValues + i] = last_kappa;
     if (i > 0) p[kCurvatureStarts + i - 1] = last_s;
   }
-  return n == 0 || n - first <= static_cast<std::size_t>(kMaxCurvatureSegments);
+}
+
+}  // namespace
+
+bool write_curvature(double* block, const CurvatureProfile& profile, double s_from) {
+  check_profile(profile);
+  fill_block(block, profile, s_from);
+  return window_fits(profile, s_from);
 }
 
 bool set_curvature(ocp::Problem& problem, const CurvatureSlots& slots,
                    const CurvatureProfile& profile, double s_from) {
-  bool all_fit = true;
+  check_profile(profile);
   const auto params = problem.parameters();
   for (int k = 0; k < slots.count; ++k) {
-    all_fit = write_curvature(params.data() + slots.offsets[static_cast<std::size_t>(k)], profile, s_from) && all_fit;
+    fill_block(params.data() + slots.offsets[static_cast<std::size_t>(k)], profile, s_from);
   }
-  // An empty slot list still checks the profile.
-  if (slots.count == 0) {
-    std::array<double, kCurvatureParameters> scratch{};
-    all_fit = write_curvature(scratch.data(), profile, s_from);
-  }
-  return all_fit;
+  return window_fits(profile, s_from);
 }
 
 }  // namespace mpcb::primitives

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "builder/driving/detail/library_type.hpp"
 #include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
@@ -10,21 +11,20 @@ namespace mpcb::builder::driving {
 
 namespace {
 
-int find_agent(const Observation& obs, int id) {
-  for (std::size_t i = 0; i < obs.agents.size(); ++i) {
-    if (obs.agents[i].id == id) return static_cast<int>(i);
-  }
-  return -1;
+/// The index in obs.agents of the agent with this id, or −1.
+int agent_index(const Observation& obs, int id) {
+  const AgentObservation* a = obs.find_agent(id);
+  return a ? static_cast<int>(a - obs.agents.data()) : -1;
 }
 
 enum class AgentModel { kParallel, kCrossing, kPedestrian };
 
 class AgentBinding final : public PrimitiveBinding {
  public:
-  AgentBinding(const ocp::Problem& p, int member, const std::string& block, AgentModel model)
+  AgentBinding(const ocp::Problem& p, int member, AgentModel model)
       : curvature_(CurvatureWriter::find(p, member)),
         model_(model),
-        block_(block_offset(p, member, block)),
+        block_(block_offset(p, member)),
         heading_(find_parameter_index(p, member, "heading")),
         length_(find_parameter_index(p, member, "length")),
         width_(find_parameter_index(p, member, "width")),
@@ -68,40 +68,26 @@ class AgentBinding final : public PrimitiveBinding {
   int block_, heading_, length_, width_, radius_;
 };
 
-class AgentType final : public PrimitiveType {
- public:
-  using Maker = ocp::Primitive (*)(const primitives::Config&, int);
-  AgentType(const char* name, const char* block_kind, AgentModel model, Maker maker,
-            const primitives::Config& config)
-      : PrimitiveType(name, Role::kSafety), block_kind_(block_kind), model_(model),
-        maker_(maker), config_(config) {}
-  ocp::Primitive make(const PrimitiveRequest& r) const override { return maker_(config_, r.slot); }
-  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
-    // The slot is the instance's: "PV(3)" brings "pv/3".
-    const std::string& instance = p.members()[static_cast<std::size_t>(member)].name;
-    const std::string slot = instance.substr(name().size() + 1, instance.size() - name().size() - 2);
-    return std::make_unique<AgentBinding>(p, member, std::string(block_kind_) + "/" + slot, model_);
-  }
-
- private:
-  const char* block_kind_;
-  AgentModel model_;
-  Maker maker_;
-  primitives::Config config_;
-};
+/// One agent type: primitive `make(config, slot)` (its block is the slot's), bound as `model`.
+void add_agent_type(PrimitivePool& pool, const char* name, AgentModel model,
+                    ocp::Primitive (*make)(const primitives::Config&, int), const primitives::Config& config) {
+  pool.add(std::make_shared<LibraryType>(
+      name, Role::kSafety, [make, config](const PrimitiveRequest& r) { return make(config, r.slot); },
+      [model](const ocp::Problem& p, int member) { return std::make_unique<AgentBinding>(p, member, model); }));
+}
 
 }  // namespace
 
 void register_agent_types(PrimitivePool& pool, const primitives::Config& config) {
   namespace p = primitives;
-  pool.add(std::make_shared<AgentType>(p::kPv, p::kPvBlock, AgentModel::kParallel, &p::make_pv, config));
-  pool.add(std::make_shared<AgentType>(p::kCv, p::kCvBlock, AgentModel::kCrossing, &p::make_cv, config));
-  pool.add(std::make_shared<AgentType>(p::kPed, p::kPedBlock, AgentModel::kPedestrian, &p::make_ped, config));
+  add_agent_type(pool, p::kPv, AgentModel::kParallel, &p::make_pv, config);
+  add_agent_type(pool, p::kCv, AgentModel::kCrossing, &p::make_cv, config);
+  add_agent_type(pool, p::kPed, AgentModel::kPedestrian, &p::make_ped, config);
 }
 
 void AgentSafetyRule::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& set) {
-  const int lead = task.longitudinal == LongitudinalTask::kAdaptiveCruise ? find_agent(obs, task.lead_id) : -1;
-  const int avoided = task.lateral == LateralTask::kAvoid ? find_agent(obs, task.avoid_id) : -1;
+  const int lead = task.longitudinal == LongitudinalTask::kAdaptiveCruise ? agent_index(obs, task.lead_id) : -1;
+  const int avoided = task.lateral == LateralTask::kAvoid ? agent_index(obs, task.avoid_id) : -1;
   candidates_.clear();
   for (std::size_t i = 0; i < obs.agents.size(); ++i) {
     const AgentObservation& a = obs.agents[i];

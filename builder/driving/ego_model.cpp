@@ -1,5 +1,6 @@
 #include "builder/driving/ego_model.hpp"
 
+#include "builder/driving/detail/library_type.hpp"
 #include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
@@ -34,26 +35,14 @@ class EgoModelBinding final : public PrimitiveBinding {
   int ego_;
 };
 
-class EgoModelType final : public PrimitiveType {
- public:
-  using Maker = ocp::Primitive (*)(const primitives::Config&);
-  EgoModelType(const char* name, Maker maker, const primitives::Config& config)
-      : PrimitiveType(name, Role::kEgoModel), maker_(maker), config_(config) {}
-  ocp::Primitive make(const PrimitiveRequest&) const override { return maker_(config_); }
-  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
-    return std::make_unique<EgoModelBinding>(p, member);
-  }
-
- private:
-  Maker maker_;
-  primitives::Config config_;
-};
-
 }  // namespace
 
 void register_ego_model_types(PrimitivePool& pool, const primitives::Config& config) {
-  pool.add(std::make_shared<EgoModelType>(primitives::kKbm, &primitives::make_kbm, config));
-  pool.add(std::make_shared<EgoModelType>(primitives::kDbm, &primitives::make_dbm, config));
+  const auto bind = [](const ocp::Problem& p, int member) { return std::make_unique<EgoModelBinding>(p, member); };
+  pool.add(std::make_shared<LibraryType>(
+      primitives::kKbm, Role::kEgoModel, [config](const PrimitiveRequest&) { return primitives::make_kbm(config); }, bind));
+  pool.add(std::make_shared<LibraryType>(
+      primitives::kDbm, Role::kEgoModel, [config](const PrimitiveRequest&) { return primitives::make_dbm(config); }, bind));
 }
 
 void EgoModelRule::select(const Observation& obs, const TaskCommand&, PrimitiveSet& set) {

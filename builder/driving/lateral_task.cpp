@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "builder/driving/detail/library_type.hpp"
 #include "builder/driving/detail/reference_line.hpp"
 #include "primitives/primitives.hpp"
 
@@ -30,12 +31,9 @@ class LateralBinding final : public PrimitiveBinding {
     q[static_cast<std::size_t>(y_min_)] = obs.d_min + road_margin_;
     q[static_cast<std::size_t>(y_max_)] = obs.d_max - road_margin_;
     if (y_ref_ >= 0) q[static_cast<std::size_t>(y_ref_)] = in.task.d_ref;
-    if (x_o_ >= 0) {
-      for (const AgentObservation& a : obs.agents) {
-        if (a.id != in.task.avoid_id) continue;
-        q[static_cast<std::size_t>(x_o_)] = a.s;
-        if (y_o_ >= 0) q[static_cast<std::size_t>(y_o_)] = a.d;
-      }
+    if (const AgentObservation* a = x_o_ >= 0 ? obs.find_agent(in.task.avoid_id) : nullptr) {
+      q[static_cast<std::size_t>(x_o_)] = a->s;
+      if (y_o_ >= 0) q[static_cast<std::size_t>(y_o_)] = a->d;
     }
   }
 
@@ -45,35 +43,24 @@ class LateralBinding final : public PrimitiveBinding {
   int y_min_, y_max_, y_ref_, x_o_, y_o_;
 };
 
-class LateralType final : public PrimitiveType {
- public:
-  LateralType(const char* name, const primitives::Config& config)
-      : PrimitiveType(name, Role::kLateral), config_(config) {}
-
-  ocp::Primitive make(const PrimitiveRequest& r) const override {
-    namespace p = primitives;
-    if (name() == p::kLk) return p::make_lk(config_, 0.0);
-    if (name() == p::kAvoid) return p::make_avoid(config_, 0.0, 0.0);
-    return p::make_lc(config_, 0.0, r.reads_block.empty() ? std::nullopt : std::optional<std::string>(r.reads_block));
-  }
-  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
-    return std::make_unique<LateralBinding>(p, member, config_.limits.road_margin);
-  }
-
- private:
-  primitives::Config config_;
-};
-
-std::invalid_argument error(const std::string& what) {
-  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
-}
-
 }  // namespace
 
 void register_lateral_types(PrimitivePool& pool, const primitives::Config& config) {
-  for (const char* name : {primitives::kLk, primitives::kAvoid, primitives::kLc}) {
-    pool.add(std::make_shared<LateralType>(name, config));
-  }
+  namespace p = primitives;
+  const double margin = config.limits.road_margin;
+  const auto bind = [margin](const ocp::Problem& q, int member) {
+    return std::make_unique<LateralBinding>(q, member, margin);
+  };
+  pool.add(std::make_shared<LibraryType>(
+      p::kLk, Role::kLateral, [config](const PrimitiveRequest&) { return p::make_lk(config, 0.0); }, bind));
+  pool.add(std::make_shared<LibraryType>(
+      p::kAvoid, Role::kLateral, [config](const PrimitiveRequest&) { return p::make_avoid(config, 0.0, 0.0); }, bind));
+  pool.add(std::make_shared<LibraryType>(
+      p::kLc, Role::kLateral,
+      [config](const PrimitiveRequest& r) {
+        return p::make_lc(config, 0.0, r.reads_block.empty() ? std::nullopt : std::optional<std::string>(r.reads_block));
+      },
+      bind));
 }
 
 void LateralTaskRule::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& set) {
@@ -86,9 +73,7 @@ void LateralTaskRule::select(const Observation& obs, const TaskCommand& task, Pr
     case LateralTask::kAvoid: {
       merged_ = false;
       type = primitives::kAvoid;
-      bool observed = false;
-      for (const AgentObservation& a : obs.agents) observed = observed || a.id == task.avoid_id;
-      if (!observed) throw error("the task avoids obstacle " + std::to_string(task.avoid_id) + ", which is not observed");
+      if (!obs.find_agent(task.avoid_id)) throw selection_error("the task avoids obstacle " + std::to_string(task.avoid_id) + ", which is not observed");
       break;
     }
     case LateralTask::kLaneChange: {

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "builder/driving/detail/library_type.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::builder::driving {
@@ -21,10 +22,8 @@ class LongitudinalBinding final : public PrimitiveBinding {
     if (v_ref_ >= 0) q[static_cast<std::size_t>(v_ref_)] = in.task.v_ref;
     if (d_acc_ >= 0) q[static_cast<std::size_t>(d_acc_)] = in.task.gap;
     if (x_stop_ >= 0) q[static_cast<std::size_t>(x_stop_)] = in.task.s_stop;
-    if (lead_length_ >= 0) {
-      for (const AgentObservation& a : in.observation.agents) {
-        if (a.id == in.task.lead_id) q[static_cast<std::size_t>(lead_length_)] = a.length;
-      }
+    if (const AgentObservation* lead = lead_length_ >= 0 ? in.observation.find_agent(in.task.lead_id) : nullptr) {
+      q[static_cast<std::size_t>(lead_length_)] = lead->length;
     }
   }
 
@@ -41,35 +40,18 @@ int slot_of(const std::string& block, const char* kind) {
   return std::stoi(block.substr(prefix.size()));
 }
 
-class LongitudinalType final : public PrimitiveType {
- public:
-  LongitudinalType(const char* name, const primitives::Config& config)
-      : PrimitiveType(name, Role::kLongitudinal), config_(config) {}
-
-  ocp::Primitive make(const PrimitiveRequest& r) const override {
-    namespace p = primitives;
-    if (name() == p::kCs) return p::make_cs(config_, 0.0);
-    if (name() == p::kStop) return p::make_stop(config_, 0.0);
-    return p::make_acc(config_, slot_of(r.reads_block, p::kPvBlock));
-  }
-  std::unique_ptr<PrimitiveBinding> bind(const ocp::Problem& p, int member) const override {
-    return std::make_unique<LongitudinalBinding>(p, member);
-  }
-
- private:
-  primitives::Config config_;
-};
-
-std::invalid_argument error(const std::string& what) {
-  return std::invalid_argument("[mpcb::builder::Aggregator] " + what);
-}
-
 }  // namespace
 
 void register_longitudinal_types(PrimitivePool& pool, const primitives::Config& config) {
-  for (const char* name : {primitives::kCs, primitives::kAcc, primitives::kStop}) {
-    pool.add(std::make_shared<LongitudinalType>(name, config));
-  }
+  namespace p = primitives;
+  const auto bind = [](const ocp::Problem& q, int member) { return std::make_unique<LongitudinalBinding>(q, member); };
+  pool.add(std::make_shared<LibraryType>(
+      p::kCs, Role::kLongitudinal, [config](const PrimitiveRequest&) { return p::make_cs(config, 0.0); }, bind));
+  pool.add(std::make_shared<LibraryType>(
+      p::kAcc, Role::kLongitudinal,
+      [config](const PrimitiveRequest& r) { return p::make_acc(config, slot_of(r.reads_block, p::kPvBlock)); }, bind));
+  pool.add(std::make_shared<LibraryType>(
+      p::kStop, Role::kLongitudinal, [config](const PrimitiveRequest&) { return p::make_stop(config, 0.0); }, bind));
 }
 
 void LongitudinalTaskRule::select(const Observation& obs, const TaskCommand& task, PrimitiveSet& set) {
@@ -80,15 +62,14 @@ void LongitudinalTaskRule::select(const Observation& obs, const TaskCommand& tas
     case LongitudinalTask::kStop: type = primitives::kStop; break;
     case LongitudinalTask::kAdaptiveCruise: {
       type = primitives::kAcc;
-      const AgentObservation* lead = nullptr;
-      for (const AgentObservation& a : obs.agents) lead = a.id == task.lead_id ? &a : lead;
-      if (!lead) throw error("the task follows lead vehicle " + std::to_string(task.lead_id) + ", which is not observed");
+      const AgentObservation* lead = obs.find_agent(task.lead_id);
+      if (!lead) throw selection_error("the task follows lead vehicle " + std::to_string(task.lead_id) + ", which is not observed");
       if (lead->kind != AgentKind::kVehicle) {
-        throw error("the task follows agent " + std::to_string(task.lead_id) + ", which is not a vehicle");
+        throw selection_error("the task follows agent " + std::to_string(task.lead_id) + ", which is not a vehicle");
       }
       const PrimitiveRequest* r = set.find_track(task.lead_id);
       if (!r || r->block.empty()) {
-        throw error("the task follows lead vehicle " + std::to_string(task.lead_id) +
+        throw selection_error("the task follows lead vehicle " + std::to_string(task.lead_id) +
                     ", which no rule before the longitudinal task gave a block");
       }
       lead_block = r->block;
