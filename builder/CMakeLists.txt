@@ -1,4 +1,4 @@
-add_library(mpcb_builder primitive_set.cpp primitive_type.cpp primitive_pool.cpp aggregator.cpp
+add_library(mpcb_builder observation.cpp primitive_set.cpp primitive_type.cpp primitive_pool.cpp aggregator.cpp
                          composer.cpp gap_acceptance.cpp mpc_builder.cpp config.cpp
                          driving/driving_library.cpp driving/detail/reference_line.cpp driving/ego_model.cpp
                          driving/agent_safety.cpp driving/lateral_task.cpp driving/longitudinal_task.cpp)

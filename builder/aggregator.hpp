@@ -72,8 +72,5 @@ class Aggregator {
   std::vector<std::unique_ptr<SelectionRule>> rules_;
 };
 
-/// Checks that every number of an observation is finite and agent ids are unique; throws
-/// std::invalid_argument naming the field otherwise.
-void validate(const Observation& observation);
 
 }  // namespace mpcb::builder

@@ -76,4 +76,9 @@ struct Observation {
   }
 };
 
+/// Checks that every number of an observation is finite, every range ordered (a zone ends after
+/// it begins) and agent ids are unique; throws
+/// std::invalid_argument naming the field otherwise.
+void validate(const Observation& observation);
+
 }  // namespace mpcb::builder
