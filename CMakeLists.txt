@@ -27,13 +27,12 @@ if(MPCB_NATIVE)
   check_cxx_compiler_flag(-march=native MPCB_HAVE_MARCH_NATIVE)
   if(MPCB_HAVE_MARCH_NATIVE)
     add_compile_options(-march=native)
-    # Dual2 values are hundreds of bytes: copy them with vector moves, not calls to memcpy.
+    # LaneDual values are kilobytes: copy them with vector moves, not calls to memcpy.
     add_compile_options(-minline-all-stringops)
   endif()
 endif()
 if(MPCB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_compile_definitions(MPCB_NO_FLATTEN)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

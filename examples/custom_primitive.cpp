@@ -23,7 +23,7 @@ ocp::Primitive make_comfort(double q_ay, double ay_max) {
   ocp::Primitive p("Comfort");
   const int iq = p.add_parameter("q_ay", q_ay);
   const int imax = p.add_parameter("ay_max", ay_max);
-  // One generic lambda serves double (values) and ocp::Dual<K> (exact derivatives).
+  // One generic lambda serves double (values) and ocp::LaneDual (exact derivatives).
   p.add_stage_cost("lateral_acceleration",
                    ocp::make_function<2, 1>([=](const auto* a, const double* q, auto* y) {
                      const auto ay = a[0] * a[1];  // v · r

@@ -13,17 +13,7 @@
 #include <string>
 #include <utility>
 
-#include "ocp/dual.hpp"
-#include "ocp/dual2.hpp"
-
-// flatten: the functor and the Dual arithmetic inline into one body, so the temporaries live in
-// registers instead of round trips through the stack. Sanitizer builds (MPCB_NO_FLATTEN) keep the
-// calls: forcing every AD body inline there costs minutes of compile time and buys nothing.
-#if defined(MPCB_NO_FLATTEN)
-#define MPCB_FLATTEN
-#else
-#define MPCB_FLATTEN [[gnu::flatten]]
-#endif
+#include "ocp/lane_dual.hpp"
 
 namespace mpcb::ocp {
 
@@ -118,15 +108,9 @@ class AutoDiffFunction final : public Function {
 
   void value(const double* a, const double* p, double* y) const override { f_(a, p, y); }
 
-  MPCB_FLATTEN void jacobian(const double* a, const double* p, double* y, double* jac) const override {
-    Dual<K> ad[K];
-    for (int i = 0; i < K; ++i) ad[i] = Dual<K>::variable(a[i], i);
-    Dual<K> out[M];
-    f_(static_cast<const Dual<K>*>(ad), p, static_cast<Dual<K>*>(out));
-    for (int r = 0; r < M; ++r) {
-      y[r] = out[r].v;
-      for (int c = 0; c < K; ++c) jac[r * K + c] = out[r].d[static_cast<std::size_t>(c)];
-    }
+  /// One point on the lanes as well (broadcast), so that it equals jacobian_batch bit for bit.
+  void jacobian(const double* a, const double* p, double* y, double* jac) const override {
+    lanes<1, K>(1, a, p, kAllArgs.data(), y, jac, nullptr);
   }
 
   void jacobian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
@@ -157,25 +141,18 @@ class AutoDiffFunction final : public Function {
   /// Terms with more arguments get no reduced-direction variants (compile time and code size:
   /// the functor is instantiated once per direction count).
   static constexpr int kMaxSeededArgs = 12;
+  /// 0, 1, …, K − 1: the seeds of the full Jacobian.
+  static constexpr std::array<int, K> kAllArgs = [] {
+    std::array<int, K> s{};
+    for (int i = 0; i < K; ++i) s[static_cast<std::size_t>(i)] = i;
+    return s;
+  }();
 
-  /// The batch loop with Dual<S>: seeded arguments are variables, the others constants.
+  /// The batch loop of first order: seeded arguments are variables, the others constants.
   template <int S>
-  MPCB_FLATTEN void seeded(int n, const double* a, const double* p, const int* seeds, double* y,
-                               double* jac) const {
-    for (int k = 0; k < n; ++k) {
-      const double* ak = a + k * K;
-      Dual<S> ad[K];
-      for (int i = 0; i < K; ++i) ad[i] = Dual<S>(ak[i]);
-      for (int s = 0; s < S; ++s) ad[seeds[s]].d[static_cast<std::size_t>(s)] = 1.0;
-      Dual<S> out[M];
-      f_(static_cast<const Dual<S>*>(ad), p, static_cast<Dual<S>*>(out));
-      double* yk = y + k * M;
-      double* jk = jac + k * M * S;
-      for (int r = 0; r < M; ++r) {
-        yk[r] = out[r].v;
-        for (int c = 0; c < S; ++c) jk[r * S + c] = out[r].d[static_cast<std::size_t>(c)];
-      }
-    }
+  void seeded(int n, const double* a, const double* p, const int* seeds, double* y,
+              double* jac) const {
+    lanes<1, S>(n, a, p, seeds, y, jac, nullptr);
   }
   using Seeded = void (*)(const AutoDiffFunction*, int, const double*, const double*, const int*,
                           double*, double*);
@@ -190,25 +167,68 @@ class AutoDiffFunction final : public Function {
     return table;
   }
 
-  /// The batch loop with Dual2<S>: values, gradients and packed Hessians in the seeded directions.
+  /// The batch loop of second order: values, gradients and packed Hessians in the seeded
+  /// directions.
   template <int S>
-  MPCB_FLATTEN void second_order(int n, const double* a, const double* p, const int* seeds,
-                                     double* y, double* jac, double* hess) const {
-    constexpr int T = triangle_size(S);
-    for (int k = 0; k < n; ++k) {
-      const double* ak = a + k * K;
-      Dual2<S> ad[K];
-      for (int i = 0; i < K; ++i) ad[i] = Dual2<S>(ak[i]);
-      for (int s = 0; s < S; ++s) ad[seeds[s]].g(s) = 1.0;
-      Dual2<S> out[M];
-      f_(static_cast<const Dual2<S>*>(ad), p, static_cast<Dual2<S>*>(out));
-      double* yk = y + k * M;
-      double* jk = jac + k * M * S;
-      double* hk = hess + k * M * T;
-      for (int r = 0; r < M; ++r) {
-        yk[r] = out[r].v();
-        for (int c = 0; c < S; ++c) jk[r * S + c] = out[r].g(c);
-        for (int c = 0; c < T; ++c) hk[r * T + c] = out[r].h(c);
+  void second_order(int n, const double* a, const double* p, const int* seeds, double* y,
+                    double* jac, double* hess) const {
+    lanes<2, S>(n, a, p, seeds, y, jac, hess);
+  }
+
+  /// kLanes points per evaluation of the functor, on LaneDual<Order, S, kLanes>. A block that
+  /// does not fill the lanes repeats its last point. When the functor branched differently in
+  /// different lanes (lanes_diverged), each point of the block is evaluated again alone. Not
+  /// flattened: each operation is a loop over whole registers already, and inlining every one
+  /// multiplied the compile time of the primitives by four.
+  template <int Order, int S>
+  void lanes(int n, const double* a, const double* p, const int* seeds, double* y, double* jac,
+             double* hess) const {
+    using D = LaneDual<Order, S, kLanes>;
+    D ad[K];
+    D out[M];
+    for (int k0 = 0; k0 < n; k0 += kLanes) {
+      const int m = std::min(kLanes, n - k0);
+      detail::lanes_diverged = false;
+      evaluate_lanes(a, k0, [m](int l) { return std::min(l, m - 1); }, seeds, p, ad, out);
+      if (!detail::lanes_diverged) {
+        for (int l = 0; l < m; ++l) store_lane(out, l, k0 + l, y, jac, hess);
+        continue;
+      }
+      for (int l = 0; l < m; ++l) {
+        evaluate_lanes(a, k0, [l](int) { return l; }, seeds, p, ad, out);
+        store_lane(out, 0, k0 + l, y, jac, hess);
+      }
+      detail::lanes_diverged = false;
+    }
+  }
+  /// Lane l of the seeded arguments at point k0 + point_of(l), then the functor.
+  template <int Order, int S, class PointOf>
+  void evaluate_lanes(const double* a, int k0, PointOf point_of, const int* seeds, const double* p,
+                      LaneDual<Order, S, kLanes>* ad, LaneDual<Order, S, kLanes>* out) const {
+    using D = LaneDual<Order, S, kLanes>;
+    for (int i = 0; i < K; ++i) ad[i] = D(0.0);
+    for (int l = 0; l < kLanes; ++l) {
+      const double* ak = a + (k0 + point_of(l)) * K;
+      for (int i = 0; i < K; ++i) ad[i].x[0][l] = ak[i];
+    }
+    for (int s = 0; s < S; ++s)
+      for (int l = 0; l < kLanes; ++l) ad[seeds[s]].x[D::kGradient + s][l] = 1.0;
+    f_(static_cast<const D*>(ad), p, out);
+  }
+  /// Lane l of the outputs as point k's value, gradient and (second order) triangle.
+  template <int Order, int S>
+  static void store_lane(const LaneDual<Order, S, kLanes>* out, int l, int k, double* y,
+                         double* jac, double* hess) {
+    using D = LaneDual<Order, S, kLanes>;
+    constexpr int T = D::kTriangle;
+    double* yk = y + k * M;
+    double* jk = jac + k * M * S;
+    for (int r = 0; r < M; ++r) {
+      yk[r] = out[r].x[0][l];
+      for (int c = 0; c < S; ++c) jk[r * S + c] = out[r].x[D::kGradient + c][l];
+      if constexpr (Order == 2) {
+        double* hk = hess + (k * M + r) * T;
+        for (int c = 0; c < T; ++c) hk[c] = out[r].x[D::kHessian + c][l];
       }
     }
   }

@@ -347,6 +347,20 @@ void Problem::dynamics_linearize(const double* z, double* f, double* packed, Blo
   }
 }
 
+void Problem::dynamics_linearize_batch(int n, const double* Z, int z_stride, double* packed,
+                                       int packed_stride, Blocks which) const {
+  int offset = 0;
+  for (const Resolved& r : dynamics_) {
+    if (!selected(r, which)) continue;
+    const int size = r.num_outputs * r.num_args;
+    batch_term(r, n, Z, z_stride, Directions::kAll,
+               [&](int k, const double*, const double* jac, int, const int*) {
+                 std::copy(jac, jac + size, packed + static_cast<std::ptrdiff_t>(k) * packed_stride + offset);
+               });
+    offset += size;
+  }
+}
+
 void Problem::dynamics_packed_vjp(const double* packed, const double* lambda, double* grad,
                                   Blocks which) const {
   for (const Resolved& r : dynamics_) {

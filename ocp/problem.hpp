@@ -127,6 +127,11 @@ class Problem {
   /// `packed` (dynamics_packed_size(which) doubles, term order).
   void dynamics_linearize(const double* z, double* f, double* packed,
                           Blocks which = Blocks::kAll) const;
+  /// The packed linearisations of n stages (stage k's at packed + k · packed_stride, as
+  /// dynamics_linearize writes them), each term over all stages in one batched call: for a
+  /// forward sweep that propagated the states with dynamics() first.
+  void dynamics_linearize_batch(int n, const double* Z, int z_stride, double* packed,
+                                int packed_stride, Blocks which = Blocks::kAll) const;
   /// grad += (∂f/∂z)ᵀ λ from a `packed` linearisation made with the same `which`; evaluates no
   /// term. Equals dynamics_vjp() at the linearisation point.
   void dynamics_packed_vjp(const double* packed, const double* lambda, double* grad,
@@ -296,6 +301,8 @@ double Problem::penalized_inequalities(const double* z, const Penalty& penalty,
 }
 
 namespace detail {
+/// A chunk of stages rounded down to whole lane blocks of the batched AD (at least one stage).
+inline int whole_lanes(int chunk) { return chunk >= kLanes ? chunk / kLanes * kLanes : std::max(1, chunk); }
 /// 0, 1, …, 31: the seed positions of a full Jacobian.
 inline constexpr std::array<int, 32> kIota = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10,
                                               11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
@@ -316,7 +323,7 @@ void Problem::batch_term(const Resolved& r, int n, const double* Z, int z_stride
   const int* positions = all ? detail::kIota.data() : seed_position_.data() + r.seed_begin;
   const int* zidx = all ? args_of(r) : seed_index_.data() + r.seed_begin;
   const double* p = parameters_.data() + r.param_offset;
-  const int chunk = std::max(1, std::min(kChunk, kJacobian / std::max(1, M * S)));
+  const int chunk = detail::whole_lanes(std::min(kChunk, kJacobian / std::max(1, M * S)));
   for (int k0 = 0; k0 < n; k0 += chunk) {
     const int m = std::min(chunk, n - k0);
     gather_stages(r, k0, m, Z, z_stride, a);
@@ -341,7 +348,8 @@ void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z,
   const int* positions = seed_position_.data() + r.seed_begin;
   const int* zidx = seed_index_.data() + r.seed_begin;
   const double* p = parameters_.data() + r.param_offset;
-  const int chunk = std::max(1, std::min({kChunk, kJacobian / std::max(1, M * S), kHessian / std::max(1, M * T)}));
+  const int chunk =
+      detail::whole_lanes(std::min({kChunk, kJacobian / std::max(1, M * S), kHessian / std::max(1, M * T)}));
   for (int k0 = 0; k0 < n; k0 += chunk) {
     const int m = std::min(chunk, n - k0);
     gather_stages(r, k0, m, Z, z_stride, a);

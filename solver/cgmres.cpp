@@ -190,13 +190,13 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   const ocp::Problem& p = *problem_;
   double* Z = z_[slot].data();
   double* f = fbuf_.data();
-  // Forward sweep: states and the linearisation of f, stage by stage.
+  // Forward sweep: the states, stage by stage, from values only; the linearisations of f then
+  // come with the stage terms, each term over a range of stages at once.
   for (int k = 0; k < steps_; ++k) {
     double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
     const double* w = U + static_cast<std::ptrdiff_t>(k) * nw_;
     std::copy(w, w + nu_, z + nx_);
-    double* lin = lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_;
-    p.dynamics_linearize(z, f, lin, ocp::Blocks::kControlled);
+    p.dynamics(z, f, ocp::Blocks::kControlled);
     double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
     for (int i : controlled_) next[i] = z[i] + dtau * f[i];
   }
@@ -207,6 +207,8 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
   // Stages [b, e) of the stage terms, on either thread (StageWorker): per-stage outputs only.
   worker_.run(steps_, [&](int b, int e) {
     const double* Zb = Z + static_cast<std::ptrdiff_t>(b) * nz_;
+    p.dynamics_linearize_batch(e - b, Zb, nz_, lin_.data() + static_cast<std::ptrdiff_t>(b) * packed_,
+                               packed_, ocp::Blocks::kControlled);
     double* G = grad_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
     std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
     if (linearize) {

@@ -12,10 +12,13 @@ namespace {
 
 using Vec = std::vector<double>;
 
-/// Values, Jacobian columns and gradients are the same operations in the same order as per stage
-/// (the AD lanes of a Dual are independent), so they agree bit for bit.
+/// Values, Jacobian columns and gradients are the same operations in the same order as per stage,
+/// in another instantiation of the AD (other seed counts), where the compiler may fuse other
+/// multiply-adds: equal to a few ulps (1e-15 relative to max(1, |value|)). (A stage's bits never depend on the other stages of its
+/// batch: test/lane_test.cpp.)
 void expect_equal(double batch, double stage, const std::string& what) {
-  EXPECT_EQ(batch, stage) << what;
+  EXPECT_LE(std::abs(batch - stage), 1e-15 * std::max(1.0, std::abs(stage)))
+      << what << ": batch " << batch << " vs per stage " << stage;
 }
 /// Sums over stages and terms are added in another order: relative 1e-14.
 void expect_close(double batch, double stage, const std::string& what) {

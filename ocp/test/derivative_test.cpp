@@ -65,13 +65,16 @@ INSTANTIATE_TEST_SUITE_P(
                            [] { return vehicle() + tracker() + speed() + agent(7) + coupling(); }}),
     [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
 
-TEST(Dual, ElementaryFunctionsHaveExactDerivatives) {
-  using D = Dual<2>;
-  const D x = D::variable(0.7, 0), y = D::variable(-1.3, 1);
+TEST(LaneDual, ElementaryFunctionsHaveExactDerivatives) {
+  // Lane 0 at (0.7, −1.3); lane 1 elsewhere, so that a lane mix-up shows.
+  using D = DualLanes<2, 2>;
+  D x(0.0), y(0.0);
+  x.x[0][0] = 0.7, x.x[0][1] = 0.2, x.x[1][0] = x.x[1][1] = 1.0;
+  y.x[0][0] = -1.3, y.x[0][1] = 0.9, y.x[2][0] = y.x[2][1] = 1.0;
   const auto check = [](const D& r, double v, double dx, double dy) {
-    EXPECT_NEAR(r.v, v, 1e-14);
-    EXPECT_NEAR(r.d[0], dx, 1e-12);
-    EXPECT_NEAR(r.d[1], dy, 1e-12);
+    EXPECT_NEAR(r.x[0][0], v, 1e-14);
+    EXPECT_NEAR(r.x[1][0], dx, 1e-12);
+    EXPECT_NEAR(r.x[2][0], dy, 1e-12);
   };
   check(x * y, 0.7 * -1.3, -1.3, 0.7);
   check(x / y, 0.7 / -1.3, 1.0 / -1.3, -0.7 / (1.3 * 1.3));
@@ -84,6 +87,7 @@ TEST(Dual, ElementaryFunctionsHaveExactDerivatives) {
   check(2.0 - x, 1.3, -1.0, 0.0);
   check(1.0 / y, 1.0 / -1.3, 0.0, -1.0 / (1.3 * 1.3));
   check(tan(x), std::tan(0.7), 1.0 + std::tan(0.7) * std::tan(0.7), 0.0);
+  check(square(y), 1.69, 0.0, -2.6);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-/// Smooth building blocks of the primitives' terms, written once for double and ocp::Dual<K>.
+/// Smooth building blocks of the primitives' terms, written once for double and ocp::LaneDual.
 /// Internal to the library (and to user primitives that want the same conventions).
 
 #include <array>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "ocp/dual.hpp"
+#include "ocp/lane_dual.hpp"
 
 namespace mpcb::primitives::detail {
 
