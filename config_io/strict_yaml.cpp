@@ -1,5 +1,7 @@
 #include "config_io/strict_yaml.hpp"
 
+#include "config_io/text_file.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -101,8 +103,14 @@ class Reader final : public Fields {
 
   /// Fails unless every key of the map is in `allowed`.
   void only(const std::vector<std::string>& allowed, const char* noun) const {
+    std::map<std::string, int> first_line;
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string k = it->first.Scalar();
+      // yaml-cpp keeps both entries of a repeated key and reads the first: the other would be
+      // ignored without a word.
+      if (const auto [at, fresh] = first_line.emplace(k, it->first.Mark().line + 1); !fresh) {
+        fail(it->first.Mark(), qualified(k), "duplicate key (first at line " + std::to_string(at->second) + ")");
+      }
       if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
       fail(it->first.Mark(), qualified(k),
            std::string("unknown ") + noun + " '" + k + "' in " +
@@ -252,11 +260,13 @@ Document Document::parse(const std::string& text, const std::string& source) {
 }
 
 Document Document::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("[mpcb::config] cannot open configuration file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  std::string text;
+  try {
+    text = read_text_file(path);
+  } catch (const InputFileError& e) {
+    throw std::invalid_argument("[mpcb::config] configuration file '" + path + "': " + e.reason());
+  }
+  return parse(text, path);
 }
 
 Document Document::of(const std::vector<Entry>& values, const std::string& source) {

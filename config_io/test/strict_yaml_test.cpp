@@ -84,6 +84,25 @@ TEST(StrictYaml, ErrorsNameFileLineColumnAndKey) {
   EXPECT_NE(read("gain: [1\n").find("a.yaml:"), std::string::npos);
 }
 
+TEST(StrictYaml, ADuplicateKeyIsAnErrorNotIgnored) {
+  Small s;
+  const auto read = [&](const std::string& text) {
+    return error_of([&] { Document::parse(text, "a.yaml").read(small(s)); });
+  };
+  EXPECT_EQ(read("gain: 2\ncount: 7\npart:\n  on: false\n  mode: slow\n  mode: fast\n  inner: 0\n"),
+            "[mpcb::config] a.yaml:6:3: key 'part.mode': duplicate key (first at line 5)");
+  EXPECT_EQ(read("gain: 2\ncount: 7\npart:\n  on: false\n  mode: slow\n  inner: 0\ngain: 3\n"),
+            "[mpcb::config] a.yaml:7:1: key 'gain': duplicate key (first at line 1)");
+}
+
+TEST(StrictYaml, ADirectoryOrADeviceIsNotAConfigurationFile) {
+  EXPECT_EQ(error_of([] { Document::load("/dev/zero"); }),
+            "[mpcb::config] configuration file '/dev/zero': is not a regular file");
+  EXPECT_NE(error_of([] { Document::load("/"); }).find("configuration file '/': is a directory"), std::string::npos);
+  EXPECT_NE(error_of([] { Document::load("/nonexistent.yaml"); }).find("'/nonexistent.yaml': cannot open"),
+            std::string::npos);
+}
+
 TEST(StrictYaml, SetChecksTheKeyAndNamesTheAssignment) {
   Small s;
   Document d = Document::of(entries(small(s)), "<defaults>");
