@@ -13,11 +13,12 @@ add_library(mpcb_sim
   drive/plant.cpp drive/observation_builder.cpp drive/drive_log.cpp drive/drive_runner.cpp
   drive/replay_export.cpp
   # batch/: many drives on many threads, their summaries and histograms
-  batch/batch_runner.cpp batch/scenario_summary.cpp batch/timing_histogram.cpp
+  batch/batch_runner.cpp batch/results_dir.cpp batch/atomic_file.cpp batch/scenario_summary.cpp
+  batch/timing_histogram.cpp
   batch/work_histogram.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_sim PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(mpcb_sim PUBLIC mpcb_config_io Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 
 # The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
 add_library(mpcb_sim_mpc drive/mpc_controller.cpp batch/configuration.cpp)
@@ -36,6 +37,7 @@ add_executable(sim_tests
   test/drive_runner_test.cpp
   test/scenario_summary_test.cpp
   test/batch_runner_test.cpp
+  test/atomic_file_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE mpcb_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE MPCB_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <fstream>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <set>
@@ -12,6 +12,7 @@
 
 #include "sim/drive/drive_runner.hpp"
 #include "sim/drive/replay_export.hpp"
+#include "sim/scenario/spawner.hpp"
 
 namespace mpcb::sim {
 
@@ -50,23 +51,66 @@ std::vector<std::string> primitives_of_set(const std::string& set) {
 
 namespace {
 
-/// What one drive contributes to its scenario's summary.
-struct DriveOutcome {
-  ScenarioSummary summary;  // of this drive alone
-  bool success = false;
-};
-
-std::string replay_name(const Scenario& sc, std::uint64_t seed) {
-  return "drives/" + sc.name + "_" + std::to_string(seed) + ".json";
+void check_scenarios(const std::vector<Scenario>& scenarios) {
+  std::set<std::string> names;
+  for (const Scenario& sc : scenarios) {
+    if (const std::string problem = scenario_name_problem(sc.name); !problem.empty()) {
+      throw std::invalid_argument("[mpcb::sim::run_batch] scenario name '" + sc.name + "' " + problem);
+    }
+    if (!names.insert(sc.name).second) {
+      throw std::invalid_argument("[mpcb::sim::run_batch] two scenarios are named '" + sc.name +
+                                  "'; their drives would be mixed in one row (give each file its own name)");
+    }
+  }
 }
 
-void write_replay(const std::filesystem::path& out, const std::string& name, const DriveLog& log,
-                  const Scenario& sc) {
-  const std::filesystem::path path = out / name;
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("[mpcb::sim::run_batch] cannot write " + path.string());
-  f << replay_json(log, sc).dump();
+/// What makes the batch, for DIR/run.json: a directory is continued only by the same batch.
+nlohmann::json identity_of(const std::vector<Scenario>& scenarios, const BatchOptions& o) {
+  nlohmann::json j = o.identity;
+  j["base_seed"] = o.base_seed;
+  j["drives_per_scenario"] = o.drives;
+  j["shard"] = std::to_string(o.shard) + "/" + std::to_string(o.shards);
+  j["save_all"] = o.save_all;
+  nlohmann::json list = nlohmann::json::array();
+  for (const Scenario& sc : scenarios) list.push_back({{"name", sc.name}, {"definition", sc.definition_hash}});
+  j["scenarios"] = list;
+  return j;
+}
+
+/// One drive, to its record. A world that cannot be spawned is the drive's outcome, not the
+/// batch's end: the batch's other drives are still worth having.
+DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactory& make_controller,
+                  DriveLog& log) {
+  DriveRecord rec;
+  rec.scenario = sc.name;
+  rec.seed = seed;
+  // A fresh controller per drive: a reused one carried state from the worker's earlier
+  // drives (TI seed 41 passed inside a full run and failed alone), and which drives a worker
+  // gets depends on timing. A new MpcBuilder composes its problems again (microseconds to a
+  // few milliseconds each, in the first cycles).
+  const std::unique_ptr<Controller> controller = make_controller();
+  DriveResult r;
+  try {
+    r = run_drive(sc, seed, *controller, DriveOptions{true});
+  } catch (const SpawnError& e) {
+    r = DriveResult{};
+    r.reason = "spawn_error";
+    r.message = e.what();
+  }
+  std::set<std::string> primitives, sets;
+  for (const CycleRecord& c : r.log.cycles) {
+    rec.summary.add_cycle(c.state_dimension, c.build_time * 1e3, c.solve_time * 1e3,
+                          (c.build_time + c.solve_time) * 1e3, c.evaluations);
+    if (!c.primitive_set.empty() && sets.insert(c.primitive_set).second) {
+      for (const std::string& p : primitives_of_set(c.primitive_set)) primitives.insert(p);
+    }
+  }
+  rec.summary.add_drive(seed, r.success, r.reason, primitives, sets);
+  rec.success = r.success;
+  rec.reason = r.reason;
+  rec.message = r.message;
+  log = std::move(r.log);
+  return rec;
 }
 
 }  // namespace
@@ -75,63 +119,76 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
                       const ControllerFactory& make_controller, const ProgressCallback& progress) {
   if (o.jobs < 1) throw std::invalid_argument("[mpcb::sim::run_batch] jobs must be ≥ 1");
   const auto [first, last] = shard_range(o.drives, o.shard, o.shards);
+  if (o.base_seed > UINT64_MAX - static_cast<std::uint64_t>(o.drives)) {
+    throw std::invalid_argument("[mpcb::sim::run_batch] base seed + drives overflows the 64-bit seeds");
+  }
+  check_scenarios(scenarios);
+  ResultsDir* const dir = o.results;
+  if (dir) dir->bind(identity_of(scenarios, o), o.resume);
 
   struct Item {
     std::size_t scenario;
-    int index;
+    std::uint64_t seed;
   };
   std::vector<Item> items;
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    for (int i = first; i < last; ++i) items.push_back({s, i});
+    for (int i = first; i < last; ++i) items.push_back({s, o.base_seed + static_cast<std::uint64_t>(i)});
   }
-  std::vector<DriveOutcome> outcomes(items.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
-  std::mutex mutex;  // progress, replays and the best successes
-  BatchResult result;
-  // Per scenario: the lowest-seed success so far, kept until the end to be written.
+  // The outcome of every drive, in drive order: from the directory (drives recorded by an earlier,
+  // interrupted run of this batch) or from driving it now.
+  std::vector<std::optional<DriveRecord>> records(items.size());
+  // Per scenario: the lowest seed of a success whose replay is on disk (all successes' replays
+  // but this one's are removed at the end unless save_all).
   std::vector<std::uint64_t> best_seed(scenarios.size(), UINT64_MAX);
-  std::vector<DriveLog> best_log(scenarios.size());
+  std::vector<std::size_t> todo;
+  BatchResult result;
+  result.total = static_cast<int>(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (dir) records[k] = dir->read_record(scenarios[items[k].scenario].name, items[k].seed);
+    if (!records[k]) {
+      todo.push_back(k);
+    } else if (records[k]->success && !records[k]->replay.empty()) {
+      best_seed[items[k].scenario] = std::min(best_seed[items[k].scenario], items[k].seed);
+    }
+  }
+  result.recorded = static_cast<int>(items.size() - todo.size());
 
-  std::exception_ptr error;  // the first exception of any worker (a scenario that cannot spawn)
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{result.recorded};
+  std::mutex mutex;  // progress, the best successes, the first error
+  std::exception_ptr error;
 
   auto drive_all = [&] {
-    for (std::size_t k = next++; k < items.size(); k = next++) {
+    for (std::size_t t = next++; t < todo.size(); t = next++) {
+      if (o.stop && o.stop->load()) break;
+      const std::size_t k = todo[t];
       const Scenario& sc = scenarios[items[k].scenario];
-      const std::uint64_t seed = o.base_seed + static_cast<std::uint64_t>(items[k].index);
-      // A fresh controller per drive: a reused one carried state from the worker's earlier
-      // drives (TI seed 41 passed inside a full run and failed alone), and which drives a worker
-      // gets depends on timing. A new MpcBuilder composes its problems again (microseconds to a
-      // few milliseconds each, in the first cycles).
-      const std::unique_ptr<Controller> controller = make_controller();
-      DriveResult r = run_drive(sc, seed, *controller, DriveOptions{true});
-
-      DriveOutcome& out = outcomes[k];
-      std::set<std::string> primitives, sets;
-      for (const CycleRecord& c : r.log.cycles) {
-        out.summary.add_cycle(c.state_dimension, c.build_time * 1e3, c.solve_time * 1e3,
-                              (c.build_time + c.solve_time) * 1e3, c.evaluations);
-        if (!c.primitive_set.empty() && sets.insert(c.primitive_set).second) {
-          for (const std::string& p : primitives_of_set(c.primitive_set)) primitives.insert(p);
-        }
-      }
-      out.summary.add_drive(seed, r.success, r.reason, primitives, sets);
-      out.success = r.success;
-
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (!o.out.empty()) {
-        if (o.save_all || !r.success) {
-          const std::string name = replay_name(sc, seed);
-          write_replay(o.out, name, r.log, sc);
-          result.saved[sc.name].push_back(name);
-        } else if (seed < best_seed[items[k].scenario]) {
+      const std::uint64_t seed = items[k].seed;
+      DriveLog log;
+      DriveRecord rec = drive(sc, seed, make_controller, log);
+      bool write_replay = dir && !log.cycles.empty() && (o.save_all || !rec.success);
+      if (dir && rec.success && !o.save_all) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (seed < best_seed[items[k].scenario]) {
           best_seed[items[k].scenario] = seed;
-          best_log[items[k].scenario] = std::move(r.log);
+          write_replay = true;
         }
       }
-      if (progress) {
-        progress(DriveEvent{sc.name, seed, r.success, r.reason, ++done, static_cast<int>(items.size())});
+      if (dir) {
+        // The replay before the record: a record on disk means its replay is too.
+        if (write_replay) {
+          rec.replay = ResultsDir::replay_name(sc.name, seed);
+          dir->write(rec.replay, replay_json(log, sc).dump());
+        }
+        dir->write_record(rec);
       }
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (progress) {
+        progress(DriveEvent{sc.name, seed, rec.success, rec.reason, rec.message, ++done,
+                            static_cast<int>(items.size())});
+      }
+      records[k] = std::move(rec);
+      ++result.driven;
     }
   };
   auto worker = [&] {
@@ -140,26 +197,40 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex);
       if (!error) error = std::current_exception();
-      next = items.size();  // the others stop after their current drive
+      next = todo.size();  // the others stop after their current drive
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 1; j < o.jobs; ++j) threads.emplace_back(worker);
+  for (int j = 1; j < o.jobs && static_cast<std::size_t>(j) < todo.size(); ++j) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
-
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    result.scenarios[scenarios[items[k].scenario].name].merge(outcomes[k].summary);
+  for (const std::optional<DriveRecord>& r : records) {
+    if (!r) return result;  // stopped: what is recorded stays, nothing is summarised
   }
-  for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    result.scenarios[scenarios[s].name];  // present even with no drives in this shard
-    if (!o.out.empty() && !o.save_all && best_seed[s] != UINT64_MAX) {
-      const std::string name = replay_name(scenarios[s], best_seed[s]);
-      write_replay(o.out, name, best_log[s], scenarios[s]);
-      result.saved[scenarios[s].name].push_back(name);
+  result.complete = true;
+
+  // The summary, from the records in drive order whichever run drove them, through the record's
+  // JSON (which reads back exactly) when there is a directory: the same summary either way.
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const DriveRecord& r = *records[k];
+    const std::string& name = scenarios[items[k].scenario].name;
+    result.scenarios[name].merge(dir ? dir->read_record(name, items[k].seed)->summary : r.summary);
+    if (r.replay.empty()) continue;
+    if (o.save_all || !r.success || items[k].seed == best_seed[items[k].scenario]) {
+      if (!std::filesystem::exists(dir->path() / r.replay)) {
+        throw std::runtime_error("[mpcb::sim::run_batch] " + (dir->path() / r.replay).string() +
+                                 " is missing, though the drive's record names it; remove the record "
+                                 "to drive it again");
+      }
+      result.saved[name].push_back(r.replay);
+    } else {
+      dir->remove(r.replay);  // a success's replay that a lower seed's replaced
     }
-    std::sort(result.saved[scenarios[s].name].begin(), result.saved[scenarios[s].name].end());
+  }
+  for (const Scenario& sc : scenarios) {
+    result.scenarios[sc.name];  // present even with no drives in this shard
+    std::sort(result.saved[sc.name].begin(), result.saved[sc.name].end());
   }
   return result;
 }

@@ -8,16 +8,19 @@
 /// a fresh controller from the factory; results are gathered in drive order, so the summary does
 /// not depend on the number of threads (timings aside).
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "sim/drive/controller.hpp"
 #include "sim/scenario/scenario.hpp"
+#include "sim/batch/results_dir.hpp"
 #include "sim/batch/scenario_summary.hpp"
 
 namespace mpcb::sim {
@@ -27,11 +30,19 @@ struct BatchOptions {
   std::uint64_t base_seed = 0;
   int jobs = 1;                 ///< worker threads
   int shard = 0, shards = 1;    ///< this run is shard `shard` of `shards`
-  /// Where replays go (DIR/drives/<SC>_<seed>.json); empty: none are written.
-  std::filesystem::path out;
+  /// Where each drive's record and replay go as the drive ends (sim/batch/results_dir.hpp);
+  /// drives already recorded there are not driven again. Null: nothing is written.
+  ResultsDir* results = nullptr;
+  /// What else makes the run, recorded in DIR/run.json beside the seeds, the shard, `save_all`
+  /// and the scenarios' names and definitions (e.g. the configuration hash).
+  nlohmann::json identity = nlohmann::json::object();
+  /// The results directory must already hold this run (mpcb run --resume).
+  bool resume = false;
   /// Which replays to write: every failure and the success with the lowest seed per scenario,
   /// or every drive.
   bool save_all = false;
+  /// When it becomes true (a signal handler sets it), no further drive starts; those running end.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// What a drive ended with, for the progress display.
@@ -40,25 +51,35 @@ struct DriveEvent {
   std::uint64_t seed = 0;
   bool success = false;
   std::string reason;
-  int done = 0, total = 0;  ///< drives finished so far in the whole batch, and in all
+  std::string message;  ///< details of a failure (the SpawnError of a spawn_error)
+  int done = 0, total = 0;  ///< drives finished so far in the whole batch (recorded ones included), and in all
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 using ProgressCallback = std::function<void(const DriveEvent&)>;
 
 struct BatchResult {
-  std::map<std::string, ScenarioSummary> scenarios;   ///< by scenario name
-  std::map<std::string, std::vector<std::string>> saved;  ///< replays written, relative to out
+  std::map<std::string, ScenarioSummary> scenarios;   ///< by scenario name; empty unless complete
+  std::map<std::string, std::vector<std::string>> saved;  ///< replays written, relative to the results directory
+  int total = 0;      ///< drives of the batch
+  int recorded = 0;   ///< of which were found already recorded in the results directory
+  int driven = 0;     ///< of which were driven now
+  bool complete = false;  ///< every drive is done (false: stopped early)
 };
 
 /// The drive indices [first, last) of a shard. Throws std::invalid_argument on a bad shard.
 std::pair<int, int> shard_range(int drives, int shard, int shards);
 
-/// Throws std::invalid_argument for bad options. A std::exception the controller throws (in
-/// engage or step) is that drive's "solver_failure": the drive runner catches it. Any other exception of a drive
-/// (SpawnError, a replay that cannot be written, the controller factory, …) ends the batch: the
-/// other workers stop after their current drive, nothing is summarised, and run_batch rethrows
-/// the first such exception.
+/// Throws std::invalid_argument for bad options (and scenario names that are not safe file
+/// names or are used twice). A std::exception the controller throws (in engage or step) is that
+/// drive's "solver_failure": the drive runner catches it. A drive whose world cannot be spawned
+/// (SpawnError) is recorded as a failure "spawn_error" with the error's message, and the batch
+/// goes on. Any other exception of a drive (a record or replay that cannot be written, the
+/// controller factory, …) ends the batch: the other workers stop after their current drive, the
+/// drives recorded so far stay recorded, and run_batch rethrows the first such exception.
+///
+/// With a results directory, the summary is rebuilt from the records in drive order, so a run
+/// continued after an interruption has the summary of an uninterrupted one (timings aside).
 BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions& options,
                       const ControllerFactory& make_controller, const ProgressCallback& progress = {});
 

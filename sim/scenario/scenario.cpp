@@ -35,4 +35,16 @@ Scenario default_scenario(ScenarioKind kind) {
   return s;
 }
 
+std::string scenario_name_problem(const std::string& name) {
+  if (name.empty()) return "is empty";
+  if (name.size() > 64) return "is longer than 64 characters";
+  if (name.front() == '.') return "starts with '.'";
+  for (const char c : name) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                    c == '-' || c == '.';
+    if (!ok) return "has a character other than A-Z a-z 0-9 _ - . (it names files)";
+  }
+  return "";
+}
+
 }  // namespace mpcb::sim

@@ -151,6 +151,10 @@ struct Scenario {
   /// interpret: the observation carries those within observation_radius, for user primitives
   /// and their rules (a speed limit, road works). The four benchmark scenarios have none.
   std::vector<builder::RoadZone> zones;
+  /// What the scenario is, as 16 hex digits: the hash of every setting's dotted key and value as
+  /// read (defaults included), so two files that differ only in layout or comments have the same
+  /// hash. Set by the parser (sim/scenario/scenario_parser.hpp); empty for a scenario made in code.
+  std::string definition_hash;
 
   double time_limit() const;
   const AlSettings& al() const { return std::get<AlSettings>(settings); }
@@ -161,5 +165,10 @@ struct Scenario {
 
 /// The scenario with every default of docs/scenarios.md.
 Scenario default_scenario(ScenarioKind kind);
+
+/// Why `name` cannot name a scenario, "" when it can. A name is part of file names
+/// (DIR/drives/<name>_<seed>.json), so it is 1 to 64 of A-Z a-z 0-9 _ - . and does not start
+/// with '.': nothing a name says can lead outside the results directory.
+std::string scenario_name_problem(const std::string& name);
 
 }  // namespace mpcb::sim

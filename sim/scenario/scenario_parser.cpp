@@ -1,9 +1,15 @@
 #include "sim/scenario/scenario_parser.hpp"
 
+#include "config_io/strict_yaml.hpp"
+#include "config_io/text_file.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -13,6 +19,12 @@ namespace mpcb::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A drive is simulated in steps of plant_step, and nothing else ends a drive whose task cannot
+// end: its time limit bounds it (the benchmark's are 30 to 60 s).
+constexpr double kMaxDriveTime = 3600.0;  // [s]
+constexpr double kMaxOccupancyHorizon = 120.0;  // [s]
+constexpr double kMaxOccupancySamples = 2000.0;
+constexpr double kMaxRoadLength = 20000.0;  // [m] roads are sampled along their length
 
 std::string where(const std::string& file, const YAML::Mark& m) {
   if (m.is_null()) return file;
@@ -28,8 +40,13 @@ std::string show(double x) {
 /// One mapping of the file. Every accessor declares its key as known; `finish` rejects the rest.
 class Section {
  public:
-  Section(YAML::Node node, std::string file, std::string path, YAML::Mark mark)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {
+  Section(YAML::Node node, std::string file, std::string path, YAML::Mark mark,
+          std::shared_ptr<std::map<std::string, std::string>> definition)
+      : node_(std::move(node)),
+        file_(std::move(file)),
+        path_(std::move(path)),
+        mark_(mark),
+        definition_(std::move(definition)) {
     if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
       fail_at(node_.Mark(), path_.empty() ? "<top>" : path_, "expected a mapping of keys");
     }
@@ -47,16 +64,18 @@ class Section {
 
   Section section(const char* key) {
     known_.insert(key);
-    if (!present(key)) return Section(YAML::Node(), file_, full(key), mark_);
-    return Section(node_[key], file_, full(key), node_[key].Mark());
+    if (!present(key)) return Section(YAML::Node(), file_, full(key), mark_, definition_);
+    return Section(node_[key], file_, full(key), node_[key].Mark(), definition_);
   }
 
   void number(const char* key, double& out, double lo, double hi, bool open_lo = false) {
     known_.insert(key);
-    if (!present(key)) return;
-    const double v = scalar_number(node_[key], full(key));
-    check_number(key, v, lo, hi, open_lo);
-    out = v;
+    if (present(key)) {
+      const double v = scalar_number(node_[key], full(key));
+      check_number(key, v, lo, hi, open_lo);
+      out = v;
+    }
+    note(key, config_io::to_text(out));
   }
   void positive(const char* key, double& out) { number(key, out, 0.0, kInf, true); }
   void non_negative(const char* key, double& out) { number(key, out, 0.0, kInf); }
@@ -64,52 +83,59 @@ class Section {
 
   void integer(const char* key, int& out, int lo, int hi) {
     known_.insert(key);
-    if (!present(key)) return;
-    const int v = scalar_integer(node_[key], full(key));
-    if (v < lo || v > hi) {
-      fail(key, "value " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
-                    std::to_string(hi) + "]");
+    if (present(key)) {
+      const int v = scalar_integer(node_[key], full(key));
+      if (v < lo || v > hi) {
+        fail(key, "value " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+      }
+      out = v;
     }
-    out = v;
+    note(key, std::to_string(out));
   }
 
   void range(const char* key, Range& out, double lo, double hi) {
     known_.insert(key);
-    if (!present(key)) return;
-    const YAML::Node n = node_[key];
-    if (!n.IsSequence() || n.size() != 2) fail(key, "expected a range [min, max]");
-    Range r{scalar_number(n[0], full(key) + "[0]"), scalar_number(n[1], full(key) + "[1]")};
-    if (r.min > r.max) fail(key, "min " + show(r.min) + " is greater than max " + show(r.max));
-    check_number(key, r.min, lo, hi, false);
-    check_number(key, r.max, lo, hi, false);
-    out = r;
+    if (present(key)) {
+      const YAML::Node n = node_[key];
+      if (!n.IsSequence() || n.size() != 2) fail(key, "expected a range [min, max]");
+      Range r{scalar_number(n[0], full(key) + "[0]"), scalar_number(n[1], full(key) + "[1]")};
+      if (r.min > r.max) fail(key, "min " + show(r.min) + " is greater than max " + show(r.max));
+      check_number(key, r.min, lo, hi, false);
+      check_number(key, r.max, lo, hi, false);
+      out = r;
+    }
+    note(key, "[" + config_io::to_text(out.min) + ", " + config_io::to_text(out.max) + "]");
   }
 
   void int_range(const char* key, IntRange& out, int lo, int hi) {
     known_.insert(key);
-    if (!present(key)) return;
-    const YAML::Node n = node_[key];
-    if (!n.IsSequence() || n.size() != 2) fail(key, "expected a range [min, max] of integers");
-    IntRange r{scalar_integer(n[0], full(key) + "[0]"), scalar_integer(n[1], full(key) + "[1]")};
-    if (r.min > r.max) {
-      fail(key, "min " + std::to_string(r.min) + " is greater than max " + std::to_string(r.max));
+    if (present(key)) {
+      const YAML::Node n = node_[key];
+      if (!n.IsSequence() || n.size() != 2) fail(key, "expected a range [min, max] of integers");
+      IntRange r{scalar_integer(n[0], full(key) + "[0]"), scalar_integer(n[1], full(key) + "[1]")};
+      if (r.min > r.max) {
+        fail(key, "min " + std::to_string(r.min) + " is greater than max " + std::to_string(r.max));
+      }
+      if (r.min < lo || r.max > hi) {
+        fail(key, "range [" + std::to_string(r.min) + ", " + std::to_string(r.max) +
+                      "] is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      }
+      out = r;
     }
-    if (r.min < lo || r.max > hi) {
-      fail(key, "range [" + std::to_string(r.min) + ", " + std::to_string(r.max) +
-                    "] is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    out = r;
+    note(key, "[" + std::to_string(out.min) + ", " + std::to_string(out.max) + "]");
   }
 
   /// A sequence of mappings under `key`, each read by `read(element)` (absent: nothing).
   template <class Read>
   void sequence(const char* key, Read read) {
     known_.insert(key);
+    note(key, std::to_string(present(key) ? node_[key].size() : 0));
     if (!present(key)) return;
     const YAML::Node n = node_[key];
     if (!n.IsSequence()) fail(key, "expected a list");
     for (std::size_t i = 0; i < n.size(); ++i) {
-      Section element(n[i], file_, full(key) + "[" + std::to_string(i) + "]", n[i].Mark());
+      Section element(n[i], file_, full(key) + "[" + std::to_string(i) + "]", n[i].Mark(), definition_);
       read(element);
       element.finish();
     }
@@ -117,16 +143,25 @@ class Section {
 
   void text(const char* key, std::string& out) {
     known_.insert(key);
-    if (!present(key)) return;
-    const YAML::Node n = node_[key];
-    if (!n.IsScalar()) fail(key, "expected a string");
-    out = n.Scalar();
+    if (present(key)) {
+      const YAML::Node n = node_[key];
+      if (!n.IsScalar()) fail(key, "expected a string");
+      out = n.Scalar();
+    }
+    note(key, out);
   }
 
   void finish() const {
     if (!node_.IsMap()) return;
+    std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
+      // yaml-cpp keeps both entries of a repeated key and reads the first: the second would be
+      // ignored without a word.
+      if (const auto [it, fresh] = seen.emplace(k, kv.first.Mark()); !fresh) {
+        fail_at(kv.first.Mark(), path_.empty() ? k : path_ + "." + k,
+                "duplicate key (first at line " + std::to_string(it->second.line + 1) + ")");
+      }
       if (!known_.count(k)) {
         std::string list;
         for (const auto& x : known_) list += (list.empty() ? "" : ", ") + x;
@@ -164,23 +199,35 @@ class Section {
     }
   }
 
+  /// Records the value a key ended with (read or default) in the scenario's definition.
+  void note(const char* key, const std::string& value) { (*definition_)[full(key)] = value; }
+
   YAML::Node node_;
   std::string file_, path_;
   YAML::Mark mark_;
   std::set<std::string> known_;
+  std::shared_ptr<std::map<std::string, std::string>> definition_;
 };
 
 void read_common(Section& top, Scenario& sc) {
   top.text("name", sc.name);
+  if (const std::string problem = scenario_name_problem(sc.name); !problem.empty()) {
+    top.fail("name", "'" + sc.name + "' " + problem);
+  }
   {
     Section s = top.section("simulation");
     SimulationSettings& x = sc.simulation;
     s.number("control_period", x.control_period, 1e-4, 1.0);
     s.number("plant_step", x.plant_step, 1e-5, 1.0);
-    s.positive("observation_radius", x.observation_radius);
+    s.number("observation_radius", x.observation_radius, 0.0, 1000.0, true);
     s.integer("prediction_log_every", x.prediction_log_every, 0, 1000000);
-    s.positive("occupancy_horizon", x.occupancy_horizon);
+    s.number("occupancy_horizon", x.occupancy_horizon, 0.0, kMaxOccupancyHorizon, true);
     s.number("occupancy_step", x.occupancy_step, 1e-3, 10.0);
+    // Sampled every cycle for every agent and zone: a bound keeps a cycle's work bounded.
+    if (x.occupancy_horizon / x.occupancy_step > kMaxOccupancySamples) {
+      s.fail("occupancy_step", "occupancy_horizon / occupancy_step is " + show(x.occupancy_horizon / x.occupancy_step) +
+                                   " samples per prediction; at most " + show(kMaxOccupancySamples));
+    }
     s.number("occupancy_margin", x.occupancy_margin, 0.0, 10.0);
     const double ratio = x.control_period / x.plant_step;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
@@ -191,15 +238,17 @@ void read_common(Section& top, Scenario& sc) {
   {
     Section s = top.section("ego_vehicle");
     VehicleParams& p = sc.ego_vehicle;
-    s.positive("length", p.length);
-    s.positive("width", p.width);
-    s.positive("lf", p.lf);
-    s.positive("lr", p.lr);
-    s.positive("mass", p.mass);
-    s.positive("yaw_inertia", p.yaw_inertia);
-    s.positive("cornering_stiffness_front", p.cf);
-    s.positive("cornering_stiffness_rear", p.cr);
-    s.positive("friction", p.mu);
+    // Bounds of road vehicles (a city car to a loaded truck), not just > 0: a mass of 1e-300
+    // would pass > 0 and make the dynamics meaningless.
+    s.number("length", p.length, 0.5, 30.0);
+    s.number("width", p.width, 0.3, 5.0);
+    s.number("lf", p.lf, 0.1, 10.0);
+    s.number("lr", p.lr, 0.1, 10.0);
+    s.number("mass", p.mass, 50.0, 100000.0);
+    s.number("yaw_inertia", p.yaw_inertia, 10.0, 1e7);
+    s.number("cornering_stiffness_front", p.cf, 1e3, 1e7);
+    s.number("cornering_stiffness_rear", p.cr, 1e3, 1e7);
+    s.number("friction", p.mu, 0.05, 2.0);
     s.number("steering_max", p.delta_max, 0.0, 1.5, true);
     s.positive("steering_rate_max", p.delta_rate_max);
     s.number("acceleration_min", p.a_min, -kInf, 0.0);
@@ -214,10 +263,10 @@ void read_common(Section& top, Scenario& sc) {
   {
     Section s = top.section("agents");
     AgentDimensions& a = sc.agents;
-    s.positive("vehicle_length", a.vehicle_length);
-    s.positive("vehicle_width", a.vehicle_width);
-    s.positive("pedestrian_radius", a.pedestrian_radius);
-    s.positive("obstacle_size", a.obstacle_size);
+    s.number("vehicle_length", a.vehicle_length, 0.5, 30.0);
+    s.number("vehicle_width", a.vehicle_width, 0.3, 5.0);
+    s.number("pedestrian_radius", a.pedestrian_radius, 0.05, 2.0);
+    s.number("obstacle_size", a.obstacle_size, 0.05, 50.0);
     s.finish();
   }
   {
@@ -254,8 +303,8 @@ void read_lanes_and_ego(Section& top, Settings& x) {
   {
     Section s = top.section("road");
     s.integer("lanes", x.lanes, 1, 20);
-    s.positive("lane_width", x.lane_width);
-    s.positive("length", x.road_length);
+    s.number("lane_width", x.lane_width, 0.0, 10.0, true);
+    s.number("length", x.road_length, 0.0, kMaxRoadLength, true);
     s.finish();
   }
   {
@@ -304,7 +353,7 @@ void read_al(Section& top, AlSettings& x) {
   }
   {
     Section s = top.section("end");
-    s.positive("time", x.end_time);
+    s.number("time", x.end_time, 0.0, kMaxDriveTime, true);
     s.positive("lateral_tolerance", x.lateral_tolerance);
     s.positive("heading_tolerance", x.heading_tolerance);
     s.finish();
@@ -340,7 +389,7 @@ void read_oa(Section& top, OaSettings& x) {
   {
     Section s = top.section("end");
     s.non_negative("beyond_last_obstacle", x.end_beyond_last);
-    s.positive("time_limit", x.time_limit);
+    s.number("time_limit", x.time_limit, 0.0, kMaxDriveTime, true);
     s.finish();
   }
 }
@@ -348,9 +397,9 @@ void read_oa(Section& top, OaSettings& x) {
 void read_ti(Section& top, TiSettings& x) {
   {
     Section s = top.section("road");
-    s.positive("lane_width", x.lane_width);
-    s.positive("junction_size", x.junction_size);
-    s.positive("arm_length", x.arm_length);
+    s.number("lane_width", x.lane_width, 0.0, 10.0, true);
+    s.number("junction_size", x.junction_size, 0.0, 200.0, true);
+    s.number("arm_length", x.arm_length, 0.0, kMaxRoadLength, true);
     s.positive("turn_radius", x.turn_radius);
     if (x.junction_size < 2.0 * x.lane_width - 1e-9) {
       s.fail("junction_size", "must hold both lanes (>= 2 lane_width)");
@@ -397,7 +446,7 @@ void read_ti(Section& top, TiSettings& x) {
   {
     Section s = top.section("end");
     s.non_negative("exit_distance", x.exit_distance);
-    s.positive("time_limit", x.time_limit);
+    s.number("time_limit", x.time_limit, 0.0, kMaxDriveTime, true);
     if (x.exit_distance > x.arm_length) s.fail("exit_distance", "must not exceed road.arm_length");
     s.finish();
   }
@@ -406,8 +455,8 @@ void read_ti(Section& top, TiSettings& x) {
 void read_sd(Section& top, SdSettings& x) {
   {
     Section s = top.section("road");
-    s.positive("width", x.road_width);
-    s.positive("length", x.road_length);
+    s.number("width", x.road_width, 0.0, 100.0, true);
+    s.number("length", x.road_length, 0.0, kMaxRoadLength, true);
     s.non_negative("stop_line", x.stop_line);
     if (x.stop_line >= x.road_length) s.fail("stop_line", "must be less than road.length");
     s.finish();
@@ -440,7 +489,7 @@ void read_sd(Section& top, SdSettings& x) {
     s.positive("stop_window", x.stop_window);
     s.positive("standstill_speed", x.standstill_speed);
     s.non_negative("standstill_time", x.standstill_time);
-    s.positive("time_limit", x.time_limit);
+    s.number("time_limit", x.time_limit, 0.0, kMaxDriveTime, true);
     s.finish();
   }
 }
@@ -454,7 +503,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file_name) {
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(where(file_name, e.mark) + ": YAML syntax error: " + e.msg);
   }
-  Section top(root, file_name, "", YAML::Mark());
+  const auto definition = std::make_shared<std::map<std::string, std::string>>();
+  Section top(root, file_name, "", YAML::Mark(), definition);
   if (!top.present("scenario")) {
     throw ScenarioError(file_name + ": scenario: missing (one of AL, OA, TI, SD)");
   }
@@ -479,15 +529,28 @@ Scenario parse_scenario(const std::string& text, const std::string& file_name) {
       },
       sc.settings);
   top.finish();
+  // Key order is the map's (bytes), so the text does not depend on how the file is laid out.
+  std::string text_of_definition;
+  for (const auto& [key, value] : *definition) text_of_definition += key + "=" + value + "\n";
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(config_io::fnv1a64(text_of_definition)));
+  sc.definition_hash = hash;
   return sc;
 }
 
+Scenario builtin_scenario(ScenarioKind kind) {
+  return parse_scenario(std::string("scenario: ") + to_string(kind) + "\n", std::string("built-in ") + to_string(kind));
+}
+
 Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the scenario file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+  std::string text;
+  try {
+    text = config_io::read_text_file(path);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(std::string(e.what()) + " (the scenario file)");
+  }
+  return parse_scenario(text, path);
 }
 
 }  // namespace mpcb::sim

@@ -21,5 +21,7 @@ class ScenarioError : public std::runtime_error {
 Scenario load_scenario(const std::string& path);
 /// Parses scenario text; `file_name` only appears in error messages.
 Scenario parse_scenario(const std::string& text, const std::string& file_name = "<string>");
+/// default_scenario(kind) as read from a file naming only its kind: with its definition hash.
+Scenario builtin_scenario(ScenarioKind kind);
 
 }  // namespace mpcb::sim

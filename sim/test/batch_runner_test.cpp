@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "sim/batch/batch_runner.hpp"
@@ -81,19 +82,152 @@ TEST(BatchRunner, ShardsPartitionTheRunAndMergeIntoIt) {
   EXPECT_EQ(outcome_part(merged), outcome_part(whole));
 }
 
-TEST(BatchRunner, WritesFailuresAndTheFirstSuccessAsReplays) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpcb_batch_test";
+/// A fresh, empty directory for one test.
+std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("mpcb_batch_test_" + name);
   std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(BatchRunner, WritesFailuresAndTheFirstSuccessAsReplays) {
+  const std::filesystem::path dir = fresh_dir("replays");
+  ResultsDir results(dir);
   BatchOptions o;
   o.drives = 4;
   o.jobs = 2;
-  o.out = dir;
+  o.results = &results;
   const BatchResult r = run_batch(short_scenarios(), o, simple());
   const ScenarioSummary& sd = r.scenarios.at("SD");
   const std::size_t expected = sd.failures().size() + (sd.successes() > 0 ? 1 : 0);
   ASSERT_EQ(r.saved.at("SD").size(), expected);
   for (const std::string& f : r.saved.at("SD")) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
-  std::filesystem::remove_all(dir);
+  // Every drive has its record; no other replay than the saved ones is left.
+  for (std::uint64_t seed = 0; seed < 4; ++seed) EXPECT_TRUE(results.read_record("SD", seed).has_value()) << seed;
+  std::size_t replays = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "drives")) replays += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(replays, expected);
+}
+
+TEST(BatchRunner, AStoppedRunKeepsItsDrivesAndResumesToTheSameSummary) {
+  BatchOptions o;
+  o.drives = 4;
+  o.base_seed = 10;
+  o.jobs = 2;
+  const BatchResult whole = run_batch(short_scenarios(), o, simple());
+
+  const std::filesystem::path dir = fresh_dir("resume");
+  std::atomic<bool> stop{false};
+  {
+    ResultsDir results(dir);
+    o.results = &results;
+    o.stop = &stop;
+    o.jobs = 1;
+    // Stopped (as by Ctrl-C) when the first drive has ended: no further drive starts.
+    const BatchResult first = run_batch(short_scenarios(), o, simple(), [&](const DriveEvent&) { stop = true; });
+    EXPECT_FALSE(first.complete);
+    EXPECT_EQ(first.driven, 1);
+    EXPECT_TRUE(first.scenarios.empty());
+    EXPECT_TRUE(results.read_record("SD", 10).has_value());
+    EXPECT_FALSE(results.read_record("SD", 11).has_value());
+  }
+  stop = false;
+  ResultsDir results(dir);
+  o.results = &results;
+  o.jobs = 2;
+  o.resume = true;
+  const BatchResult resumed = run_batch(short_scenarios(), o, simple());
+  EXPECT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.recorded, 1);
+  EXPECT_EQ(resumed.driven, 3);
+  EXPECT_EQ(outcome_part(resumed), outcome_part(whole));
+  // Running it once more drives nothing and gives the same summary, timings included.
+  const BatchResult again = run_batch(short_scenarios(), o, simple());
+  EXPECT_EQ(again.driven, 0);
+  EXPECT_EQ(again.scenarios.at("SD").to_json(true), resumed.scenarios.at("SD").to_json(true));
+  EXPECT_EQ(again.saved, resumed.saved);
+}
+
+TEST(BatchRunner, ADirectoryIsContinuedOnlyByTheSameRun) {
+  const std::filesystem::path dir = fresh_dir("identity");
+  ResultsDir results(dir);
+  BatchOptions o;
+  o.drives = 1;
+  o.results = &results;
+  o.resume = true;
+  EXPECT_THROW(
+      {
+        try {
+          run_batch(short_scenarios(), o, simple());
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find("--resume: it holds no run to resume"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::runtime_error);
+  o.resume = false;
+  run_batch(short_scenarios(), o, simple());
+  o.base_seed = 5;
+  try {
+    run_batch(short_scenarios(), o, simple());
+    FAIL() << "another run was accepted in the directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds another run: base_seed is 0 there, 5 here"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(BatchRunner, ASecondRunCannotUseALockedDirectory) {
+  const std::filesystem::path dir = fresh_dir("lock");
+  const ResultsDir first(dir);
+  try {
+    const ResultsDir second(dir);
+    FAIL() << "two runs hold one directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("in use by another mpcb run (pid"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BatchRunner, AFileOrNothingIsNotAResultsDirectory) {
+  const std::filesystem::path dir = fresh_dir("file");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "a_file";
+  { std::ofstream(file) << "x"; }
+  EXPECT_THROW(ResultsDir{file}, std::runtime_error);
+  EXPECT_THROW(ResultsDir{std::filesystem::path()}, std::runtime_error);
+}
+
+TEST(BatchRunner, ADriveThatCannotBeSpawnedIsRecordedAndTheBatchGoesOn) {
+  Scenario impossible = default_scenario(ScenarioKind::kAL);
+  impossible.name = "AL_crowded";
+  auto& al = std::get<AlSettings>(impossible.settings);
+  al.target_count = {5, 5};
+  al.target_rear_offset = {0.0, 20.0};
+  impossible.spawn.max_attempts = 50;
+  const std::filesystem::path dir = fresh_dir("spawn");
+  ResultsDir results(dir);
+  BatchOptions o;
+  o.drives = 2;
+  o.jobs = 2;
+  o.results = &results;
+  const BatchResult r = run_batch({impossible, default_scenario(ScenarioKind::kSD)}, o, simple());
+  ASSERT_TRUE(r.complete);
+  const ScenarioSummary& crowded = r.scenarios.at("AL_crowded");
+  EXPECT_EQ(crowded.drives(), 2u);
+  ASSERT_EQ(crowded.failures().size(), 2u);
+  EXPECT_EQ(crowded.failures()[1].seed, 1u);
+  EXPECT_EQ(crowded.failures()[1].reason, "spawn_error");
+  EXPECT_NE(results.read_record("AL_crowded", 1)->message.find("could not place"), std::string::npos);
+  EXPECT_EQ(r.scenarios.at("SD").drives(), 2u);
+}
+
+TEST(BatchRunner, ScenarioNamesMustBeSafeFileNamesAndDistinct) {
+  Scenario escaping = default_scenario(ScenarioKind::kSD);
+  escaping.name = "../../outside";
+  BatchOptions o;
+  o.drives = 0;
+  EXPECT_THROW(run_batch({escaping}, o, simple()), std::invalid_argument);
+  EXPECT_THROW(run_batch({default_scenario(ScenarioKind::kSD), default_scenario(ScenarioKind::kSD)}, o, simple()),
+               std::invalid_argument);
 }
 
 TEST(BatchRunner, PrimitiveNamesOfASetSummary) {

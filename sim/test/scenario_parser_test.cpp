@@ -108,5 +108,65 @@ TEST(ScenarioParser, ScenarioKindIsRequiredAndChecked) {
   EXPECT_THROW(load_scenario("/nonexistent/x.yaml"), ScenarioError);
 }
 
+TEST(ScenarioParser, DuplicateKeysAreNamedNotIgnored) {
+  const std::string e = error_of("scenario: SD\nroad:\n  width: 6\n  width: 60\n");
+  EXPECT_NE(e.find("t.yaml:4:3: road.width: duplicate key (first at line 3)"), std::string::npos) << e;
+  const std::string top = error_of("scenario: SD\nname: x\nscenario: AL\n");
+  EXPECT_NE(top.find("t.yaml:3:1: scenario: duplicate key (first at line 1)"), std::string::npos) << top;
+}
+
+TEST(ScenarioParser, ANameThatIsNotASafeFileNameIsRefused) {
+  // The name is part of the replay's file name: "../" would write outside the results directory.
+  const std::string e = error_of("scenario: SD\nname: ../../etc/x\n");
+  EXPECT_NE(e.find("t.yaml:2:7: name: '../../etc/x' starts with '.'"), std::string::npos) << e;
+  EXPECT_NE(error_of("scenario: SD\nname: a/b\n").find("has a character other than"), std::string::npos);
+  EXPECT_NE(error_of("scenario: SD\nname: ''\n").find("name: '' is empty"), std::string::npos);
+  EXPECT_EQ(parse_scenario("scenario: SD\nname: SD-wide_2.0\n").name, "SD-wide_2.0");
+}
+
+TEST(ScenarioParser, TheDefinitionHashIsOfTheValuesNotTheLayout) {
+  const std::string sd = builtin_scenario(ScenarioKind::kSD).definition_hash;
+  EXPECT_EQ(sd.size(), 16u);
+  EXPECT_EQ(load_scenario(std::string(MPCB_SCENARIO_DIR) + "/SD.yaml").definition_hash, sd);
+  EXPECT_EQ(parse_scenario("# a comment\nroad: {width: 6.0}\nscenario: SD\n").definition_hash, sd);
+  EXPECT_NE(parse_scenario("scenario: SD\nroad: {width: 6.5}\n").definition_hash, sd);
+  EXPECT_NE(parse_scenario("scenario: SD\nname: SD2\n").definition_hash, sd);
+  EXPECT_NE(builtin_scenario(ScenarioKind::kAL).definition_hash, sd);
+}
+
+TEST(ScenarioParser, PhysicallyMeaninglessOrUnboundedValuesAreRefused) {
+  const std::string mass = error_of("scenario: SD\nego_vehicle:\n  mass: 1e-300\n");
+  EXPECT_NE(mass.find("t.yaml:3:9: ego_vehicle.mass: value 1e-300 is out of range [50, 100000]"), std::string::npos)
+      << mass;
+  // A drive that can never end (no agents, speed 0) is bounded by its time limit.
+  const std::string endless = error_of("scenario: SD\nend:\n  time_limit: 1e6\n");
+  EXPECT_NE(endless.find("end.time_limit: value 1e+06 is out of range (0, 3600]"), std::string::npos) << endless;
+  const std::string samples =
+      error_of("scenario: TI\nsimulation:\n  occupancy_horizon: 100\n  occupancy_step: 0.001\n");
+  EXPECT_NE(samples.find("simulation.occupancy_step: occupancy_horizon / occupancy_step is 100000 samples"),
+            std::string::npos)
+      << samples;
+  EXPECT_NE(error_of("scenario: AL\nroad:\n  length: 1e12\n").find("road.length: value 1e+12 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("scenario: SD\nagents:\n  pedestrian_radius: 1e-9\n").find("agents.pedestrian_radius"),
+            std::string::npos);
+}
+
+TEST(ScenarioParser, ADirectoryOrADeviceIsNotAScenarioFile) {
+  const std::string dir = ::testing::TempDir();
+  try {
+    load_scenario(dir);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir + ": is a directory"), std::string::npos) << e.what();
+  }
+  try {
+    load_scenario("/dev/zero");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero: is not a regular file"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mpcb::sim
