@@ -3,7 +3,7 @@
 add_library(mpcb_driving_bench driving_bench_problem.cpp)
 target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver_reference)
 
-add_executable(mpcb mpcb.cpp run_command.cpp merge_command.cpp summary_file.cpp compose_command.cpp
+add_executable(mpcb mpcb.cpp run_command.cpp stop_signal.cpp merge_command.cpp summary_file.cpp compose_command.cpp
                     verify_command.cpp bench_command.cpp report_command.cpp)
 target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -59,10 +59,38 @@ set_tests_properties(mpcb.merge_rejects_other_configuration PROPERTIES FIXTURES_
 foreach(bad "bench_dims_zero;bench;--dims;0;--dims: state dimension 0 is not 8 \\+ 4 K"
             "verify_unknown_problem;verify;--problem;nope;--problem: nope not in \\{lq,lq_equality,bicycle,obstacle\\}"
             "run_jobs_zero;run;--jobs;0;--jobs: Value 0 not in range 1 to 256"
-            "run_scenario_and_file;run;--scenario;TI;--scenario-file;x.yaml;--scenario excludes --scenario-file")
+            "run_scenario_and_file;run;--scenario;TI;--scenario-file;x.yaml;--scenario excludes --scenario-file"
+            "run_drives_unbounded;run;--drives;2000000;--drives: Value 2000000 not in range 0 to 1000000")
   list(GET bad 0 name)
   list(POP_FRONT bad)
   list(POP_BACK bad expected)
   add_test(NAME mpcb.rejects_${name} COMMAND mpcb ${bad})
   set_tests_properties(mpcb.rejects_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
 endforeach()
+
+# Bad inputs that need files to set up (apps/test/refusals_test.sh): each refused before any drive,
+# with the file, option or shard named.
+foreach(case out_empty out_is_a_file out_locked out_holds_other_results config_device config_directory
+             scenario_directory scenario_name_escapes scenario_names_twice merge_overlap merge_missing
+             merge_other_seed merge_other_scenario merge_path_escapes report_path_escapes report_out_directory)
+  add_test(NAME mpcb.rejects_${case}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/refusals_test.sh $<TARGET_FILE:mpcb>
+                   ${CMAKE_BINARY_DIR}/refusals ${PROJECT_SOURCE_DIR} ${case})
+endforeach()
+
+# Nothing lost (apps/test/run_*_test.sh): kill -9 and SIGINT keep the finished drives, the same
+# command continues the run to the uninterrupted run's summary; a full disk is an error naming the file.
+add_test(NAME mpcb.run_resumes_after_kill_and_sigint
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/run_resume_test.sh $<TARGET_FILE:mpcb>
+                 ${CMAKE_BINARY_DIR}/resume_test ${CMAKE_CURRENT_SOURCE_DIR}/test/outcome.jq)
+add_test(NAME mpcb.run_write_error_is_an_error
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/run_write_error_test.sh $<TARGET_FILE:mpcb>
+                 ${CMAKE_BINARY_DIR}/write_error_test)
+set_tests_properties(mpcb.run_resumes_after_kill_and_sigint mpcb.run_write_error_is_an_error
+                     PROPERTIES LABELS closed_loop)
+
+# Beyond one machine (docs/batch.md): four shards through GNU parallel, merged, equal one run.
+add_test(NAME mpcb.parallel_shards_merge_to_one_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/parallel_shards_test.sh $<TARGET_FILE:mpcb>
+                 ${CMAKE_BINARY_DIR}/parallel_test ${CMAKE_CURRENT_SOURCE_DIR}/test/outcome.jq ${PROJECT_SOURCE_DIR})
+set_tests_properties(mpcb.parallel_shards_merge_to_one_run PROPERTIES LABELS closed_loop)

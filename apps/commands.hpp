@@ -18,4 +18,6 @@ void add_merge_command(CLI::App& app);
 
 /// "first..last" of the drives of a shard.
 std::string shard_range_text(int drives, int shard, int shards);
+/// The shard "i/n" as {i, n}; throws std::invalid_argument naming `what` unless 0 ≤ i < n.
+std::pair<int, int> parse_shard(const std::string& text, const std::string& what = "--shard");
 }  // namespace mpcb::apps

@@ -1,9 +1,12 @@
 #include "apps/summary_file.hpp"
 
+#include "config_io/text_file.hpp"
+#include "sim/batch/atomic_file.hpp"
+#include "sim/scenario/scenario.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -51,18 +54,17 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
     j["configuration_hash"] = s.configuration_hash;
     j["configuration"] = s.configuration;
   }
-  std::filesystem::create_directories(dir);
-  std::ofstream f(dir / "summary.json");
-  if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  f << j.dump(2) << "\n";
+  if (!s.scenario_definitions.empty()) j["scenario_definitions"] = s.scenario_definitions;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  sim::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 }
 
 RunSummary read_summary(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "summary.json";
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument(path.string() + ": cannot read");
+  const std::string text = config_io::read_text_file(path.string());
   try {
-    const nlohmann::json j = nlohmann::json::parse(f);
+    const nlohmann::json j = nlohmann::json::parse(text);
     if (j.value("format", "") != "mpcb-summary/1") {
       throw std::invalid_argument("not an mpcb summary (format is not mpcb-summary/1)");
     }
@@ -76,9 +78,26 @@ RunSummary read_summary(const std::filesystem::path& dir) {
       s.configuration = j.at("configuration");
       if (!s.configuration.is_object()) throw std::invalid_argument("configuration: expected an object");
     }
+    if (j.contains("scenario_definitions")) {
+      s.scenario_definitions = j.at("scenario_definitions").get<std::map<std::string, std::string>>();
+    }
     for (const auto& [name, sj] : j.at("scenarios").items()) {
+      if (const std::string problem = sim::scenario_name_problem(name); !problem.empty()) {
+        throw std::invalid_argument("scenarios: name '" + name + "' " + problem);
+      }
       s.scenarios[name] = sim::ScenarioSummary::from_json(sj);
       s.saved_drives[name] = sj.at("saved_drives").get<std::vector<std::string>>();
+      for (const std::string& f : s.saved_drives[name]) {
+        // Only DIR/drives/<name>_<seed>.json: what a summary says is never a path elsewhere.
+        const std::string prefix = "drives/" + name + "_";
+        const std::string seed = f.size() > prefix.size() + 5 ? f.substr(prefix.size(), f.size() - prefix.size() - 5) : "";
+        const bool digits = !seed.empty() && seed.size() <= 20 &&
+                            seed.find_first_not_of("0123456789") == std::string::npos;
+        if (f.rfind(prefix, 0) != 0 || !f.ends_with(".json") || !digits) {
+          throw std::invalid_argument("scenarios." + name + ".saved_drives: '" + f + "' is not drives/" + name +
+                                      "_<seed>.json");
+        }
+      }
     }
     return s;
   } catch (const std::exception& e) {

@@ -24,6 +24,9 @@ struct RunSummary {
   /// empty: not recorded).
   nlohmann::json configuration;
   std::string configuration_hash;
+  /// Per scenario, the hash of its definition (sim::Scenario::definition_hash; absent in
+  /// summaries written before it was recorded).
+  std::map<std::string, std::string> scenario_definitions;
 };
 
 /// Records `entries` (sim::configuration_entries) as the summary's configuration and its hash.
@@ -31,8 +34,10 @@ void set_configuration(RunSummary& summary, const std::vector<config_io::Entry>&
 
 /// A line naming this machine: host name and core count.
 std::string machine_description();
+/// Writes DIR/summary.json atomically; throws std::runtime_error naming the path on failure.
 void write_summary(const RunSummary& summary, const std::filesystem::path& dir);
-/// Throws std::invalid_argument naming the file and what is wrong.
+/// Throws std::invalid_argument naming the file and what is wrong, also for a scenario name that
+/// is not a safe file name or a saved drive that is not DIR/drives/<scenario>_<seed>.json.
 RunSummary read_summary(const std::filesystem::path& dir);
 /// The Table II analogue and the timings, as text.
 std::string table(const RunSummary& summary);

@@ -124,6 +124,10 @@ fs::path resolve_web_dir(const ReportOptions& options) {
 }
 
 ReportInfo write_report(const fs::path& results_dir, const fs::path& out_html, const ReportOptions& options) {
+  if (fs::is_directory(out_html)) {
+    throw std::runtime_error("report: " + out_html.string() + " is a directory; --out takes a file name (e.g. " +
+                             (out_html / "report.html").string() + ")");
+  }
   // Front-end files first: a missing `npm ci` is the most likely setup error.
   const fs::path web = resolve_web_dir(options);
   if (web.empty() || !fs::is_directory(web))
@@ -213,9 +217,18 @@ ReportInfo write_report(const fs::path& results_dir, const fs::path& out_html, c
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("report: cannot write " + tmp.string());
     out << html;
-    if (!out) throw std::runtime_error("report: writing " + tmp.string() + " failed");
+    out.close();
+    if (!out) {
+      fs::remove(tmp);
+      throw std::runtime_error("report: writing " + tmp.string() + " failed");
+    }
   }
-  fs::rename(tmp, out_html);
+  std::error_code renamed;
+  fs::rename(tmp, out_html, renamed);
+  if (renamed) {  // e.g. the output is a directory: no temporary may stay behind
+    fs::remove(tmp);
+    throw std::runtime_error("report: cannot write " + out_html.string() + ": " + renamed.message());
+  }
   info.html = out_html;
   info.bytes = fs::file_size(out_html);
   return info;

@@ -323,7 +323,9 @@ std::vector<DriveRef> default_drives(const Summary& summary, int max_failures) {
     int n_failures = 0;
     for (const std::string& rel : sc.saved_drives) {
       DriveRef r;
-      if (!parse_drive_id(rel, r.scenario, r.seed) || r.scenario != sc.name)
+      // Exactly drives/<SC>_<seed>.json: a summary must not point the report at files outside DIR.
+      if (!parse_drive_id(rel, r.scenario, r.seed) || r.scenario != sc.name ||
+          rel != "drives/" + sc.name + "_" + std::to_string(r.seed) + ".json")
         throw ResultsError("summary.json: scenarios." + sc.name + ".saved_drives: '" + rel +
                            "' is not named drives/" + sc.name + "_<seed>.json");
       r.id = r.scenario + "_" + std::to_string(r.seed);
