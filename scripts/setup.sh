@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
+  parallel jq  # sharded runs (scripts/parallel_shards.sh) and the CLI tests that compare summaries
   nodejs chromium
 )
 
