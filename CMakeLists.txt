@@ -37,6 +37,14 @@ if(MPCB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (fuzz/, `make fuzz`): clang only; every library gets the coverage
+# instrumentation and ASan/UBSan.
+option(MPCB_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(MPCB_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -59,6 +67,7 @@ add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(apps)
 add_subdirectory(examples)
+add_subdirectory(fuzz)
 if(MPCB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

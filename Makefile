@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: setup build run test test-sanitize clean
+.PHONY: setup build run test test-sanitize fuzz clean
 
 setup:
 	scripts/setup.sh
@@ -32,5 +32,20 @@ test-sanitize: setup
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	ctest --test-dir $(BUILD)-asan --output-on-failure -j $(JOBS) --label-exclude closed_loop
 
+# libFuzzer (clang, ASan + UBSan) on each reader of untrusted input for FUZZ_SECONDS each
+# (docs/fuzzing.md): the corpus grows in $(BUILD)-fuzz/corpus/<name>, seeded from fuzz/corpus/;
+# crash inputs land in $(BUILD)-fuzz/crashes/<name>/ (keep each in fuzz/crashes/<name>/).
+FUZZ_SECONDS ?= 600
+FUZZ_TARGETS ?= configuration scenario results replay
+fuzz: setup
+	CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DMPCB_FUZZ=ON -DMPCB_NATIVE=OFF -DMPCB_BUILD_BENCHMARKS=OFF
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(BUILD)-fuzz/corpus/$$t $(BUILD)-fuzz/crashes/$$t && \
+	  $(BUILD)-fuzz/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(BUILD)-fuzz/crashes/$$t/ $(BUILD)-fuzz/corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
+
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

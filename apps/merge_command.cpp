@@ -47,6 +47,9 @@ void check_same_run(const RunSummary& all, const std::string& first, const RunSu
                or_not_recorded(all.configuration_hash),
            keys.empty() ? std::string() : " (differing keys: " + keys + ")");
   }
+  if (s.save_all != all.save_all) {
+    refuse(std::string("--save-all ") + (s.save_all ? "on" : "off") + " differs from " + (all.save_all ? "on" : "off"));
+  }
   if (names_of(s.scenarios) != names_of(all.scenarios)) {
     refuse("scenarios " + names_of(s.scenarios) + " differ from " + names_of(all.scenarios));
   }
@@ -110,6 +113,7 @@ int merge(const MergeOptions& o) {
       all.configuration = s.configuration;
       all.configuration_hash = s.configuration_hash;
       all.scenario_definitions = s.scenario_definitions;
+      all.save_all = s.save_all;
       for (const auto& [name, unused] : s.scenarios) all.scenarios[name];
     } else {
       check_same_run(all, o.dirs.front(), s, dir);
@@ -127,12 +131,35 @@ int merge(const MergeOptions& o) {
   }
   check_coverage(covered, all.drives_per_scenario, o.partial);
 
+  // One run keeps the replays of every failure and of its lowest-seed success per scenario
+  // (every drive with --save-all): so does the merge of its shards, each of which kept its own.
+  const auto seed_of = [](const std::string& f) {  // read_summary checked f is drives/<SC>_<seed>.json
+    return static_cast<std::uint64_t>(std::stoull(f.substr(f.rfind('_') + 1)));
+  };
+  const auto failed = [&](const std::string& name, std::uint64_t seed) {
+    for (const sim::DriveFailure& x : all.scenarios[name].failures()) {
+      if (x.seed == seed) return true;
+    }
+    return false;
+  };
+  std::map<std::string, std::uint64_t> first_success;
+  for (const std::string& dir : o.dirs) {
+    for (const auto& [name, files] : read_summary(dir).saved_drives) {
+      for (const std::string& f : files) {
+        if (failed(name, seed_of(f))) continue;
+        const auto [it, fresh] = first_success.emplace(name, seed_of(f));
+        if (!fresh) it->second = std::min(it->second, seed_of(f));
+      }
+    }
+  }
+
   // Only now, with every check passed, is OUT written (and locked against a run writing it).
   const sim::ResultsDir out(o.out);
   for (const std::string& dir : o.dirs) {
-    const RunSummary s = read_summary(dir);
-    for (const auto& [name, files] : s.saved_drives) {
-      for (const std::string& f : files) {  // read_summary checked f is drives/<name>_<seed>.json
+    for (const auto& [name, files] : read_summary(dir).saved_drives) {
+      for (const std::string& f : files) {
+        const std::uint64_t seed = seed_of(f);
+        if (!all.save_all && !failed(name, seed) && seed != first_success[name]) continue;
         if (!std::filesystem::equivalent(std::filesystem::path(dir), std::filesystem::path(o.out))) {
           out.write(f, config_io::read_text_file((std::filesystem::path(dir) / f).string()));
         }

@@ -105,6 +105,7 @@ int run(const RunOptions& o) {
   s.shards = {o.shard};
   s.scenarios = r.scenarios;
   s.saved_drives = r.saved;
+  s.save_all = o.save_all;
   for (const sim::Scenario& sc : scenarios) s.scenario_definitions[sc.name] = sc.definition_hash;
   write_summary(s, o.out);
   std::cout << table(s) << "wrote " << o.out << "/summary.json\n";

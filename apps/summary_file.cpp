@@ -49,6 +49,7 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
                       {"base_seed", s.base_seed},
                       {"drives_per_scenario", s.drives_per_scenario},
                       {"shards", s.shards},
+                      {"save_all", s.save_all},
                       {"scenarios", scenarios}};
   if (!s.configuration_hash.empty()) {
     j["configuration_hash"] = s.configuration_hash;
@@ -62,7 +63,10 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
 
 RunSummary read_summary(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "summary.json";
-  const std::string text = config_io::read_text_file(path.string());
+  return parse_summary(config_io::read_text_file(path.string()), path.string());
+}
+
+RunSummary parse_summary(const std::string& text, const std::string& path) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     if (j.value("format", "") != "mpcb-summary/1") {
@@ -73,6 +77,7 @@ RunSummary read_summary(const std::filesystem::path& dir) {
     s.base_seed = j.at("base_seed").get<std::uint64_t>();
     s.drives_per_scenario = j.at("drives_per_scenario").get<int>();
     s.shards = j.at("shards").get<std::vector<std::string>>();
+    s.save_all = j.value("save_all", false);  // absent in summaries written before it was recorded
     if (j.contains("configuration_hash")) {  // absent in summaries written before it was recorded
       s.configuration_hash = j.at("configuration_hash").get<std::string>();
       s.configuration = j.at("configuration");
@@ -101,7 +106,7 @@ RunSummary read_summary(const std::filesystem::path& dir) {
     }
     return s;
   } catch (const std::exception& e) {
-    throw std::invalid_argument(path.string() + ": " + e.what());
+    throw std::invalid_argument(path + ": " + e.what());
   }
 }
 

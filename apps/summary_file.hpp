@@ -19,6 +19,9 @@ struct RunSummary {
   std::vector<std::string> shards;  ///< "i/n" of every shard merged in
   std::map<std::string, sim::ScenarioSummary> scenarios;
   std::map<std::string, std::vector<std::string>> saved_drives;
+  /// Run with --save-all: every drive's replay is saved (else failures and the lowest-seed
+  /// success per scenario).
+  bool save_all = false;
   /// The effective configuration, every value, as an object mirroring the YAML file (null when a
   /// summary written before it was recorded is read), and its hash (config_io::configuration_hash;
   /// empty: not recorded).
@@ -39,6 +42,8 @@ void write_summary(const RunSummary& summary, const std::filesystem::path& dir);
 /// Throws std::invalid_argument naming the file and what is wrong, also for a scenario name that
 /// is not a safe file name or a saved drive that is not DIR/drives/<scenario>_<seed>.json.
 RunSummary read_summary(const std::filesystem::path& dir);
+/// read_summary of the text of a summary.json; `path` names it in errors.
+RunSummary parse_summary(const std::string& text, const std::string& path);
 /// The Table II analogue and the timings, as text.
 std::string table(const RunSummary& summary);
 

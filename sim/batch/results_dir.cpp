@@ -114,13 +114,10 @@ std::string ResultsDir::replay_name(const std::string& scenario, std::uint64_t s
   return "drives/" + scenario + "_" + std::to_string(seed) + ".json";
 }
 
-std::optional<DriveRecord> ResultsDir::read_record(const std::string& scenario, std::uint64_t seed) const {
-  const fs::path path = dir_ / "records" / (scenario + "_" + std::to_string(seed) + ".json");
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
+DriveRecord ResultsDir::parse_record(const std::string& text, const std::string& scenario, std::uint64_t seed) {
   try {
-    const nlohmann::json j = parse_file(path);
-    if (j.value("format", "") != kRecordFormat) throw std::invalid_argument("not a drive record");
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (!j.is_object() || j.value("format", "") != kRecordFormat) throw std::invalid_argument("not a drive record");
     DriveRecord r;
     r.scenario = j.at("scenario").get<std::string>();
     r.seed = j.at("seed").get<std::uint64_t>();
@@ -139,7 +136,18 @@ std::optional<DriveRecord> ResultsDir::read_record(const std::string& scenario, 
       throw std::invalid_argument("its summary is not that of one drive with its outcome");
     }
     return r;
-  } catch (const std::exception& e) {
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(e.what());
+  }
+}
+
+std::optional<DriveRecord> ResultsDir::read_record(const std::string& scenario, std::uint64_t seed) const {
+  const fs::path path = dir_ / "records" / (scenario + "_" + std::to_string(seed) + ".json");
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  try {
+    return parse_record(config_io::read_text_file(path.string()), scenario, seed);
+  } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path.string() + ": " + e.what() + "; remove it to drive that drive again");
   }
 }

@@ -53,6 +53,9 @@ class ResultsDir {
   /// record is not a record of that drive.
   std::optional<DriveRecord> read_record(const std::string& scenario, std::uint64_t seed) const;
   void write_record(const DriveRecord& record) const;
+  /// The record of drive `seed` of `scenario` in `text`; throws std::invalid_argument saying
+  /// what is wrong unless it is one.
+  static DriveRecord parse_record(const std::string& text, const std::string& scenario, std::uint64_t seed);
   /// Writes DIR/`relative` atomically (creating its folder); errors name the path.
   void write(const std::string& relative, std::string_view bytes) const;
   /// Removes DIR/`relative` if it is there.
