@@ -21,7 +21,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // A drive is simulated in steps of plant_step, and nothing else ends a drive whose task cannot
 // end: its time limit bounds it (the benchmark's are 30 to 60 s).
-constexpr double kMaxDriveTime = 3600.0;  // [s]
+constexpr double kMaxDriveTime = 600.0;  // [s]
 constexpr double kMaxOccupancyHorizon = 120.0;  // [s]
 constexpr double kMaxOccupancySamples = 2000.0;
 constexpr double kMaxRoadLength = 20000.0;  // [m] roads are sampled along their length

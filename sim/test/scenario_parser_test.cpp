@@ -140,7 +140,7 @@ TEST(ScenarioParser, PhysicallyMeaninglessOrUnboundedValuesAreRefused) {
       << mass;
   // A drive that can never end (no agents, speed 0) is bounded by its time limit.
   const std::string endless = error_of("scenario: SD\nend:\n  time_limit: 1e6\n");
-  EXPECT_NE(endless.find("end.time_limit: value 1e+06 is out of range (0, 3600]"), std::string::npos) << endless;
+  EXPECT_NE(endless.find("end.time_limit: value 1e+06 is out of range (0, 600]"), std::string::npos) << endless;
   const std::string samples =
       error_of("scenario: TI\nsimulation:\n  occupancy_horizon: 100\n  occupancy_step: 0.001\n");
   EXPECT_NE(samples.find("simulation.occupancy_step: occupancy_horizon / occupancy_step is 100000 samples"),
