@@ -53,7 +53,8 @@ void check_same_run(const RunSummary& all, const std::string& first, const RunSu
   if (names_of(s.scenarios) != names_of(all.scenarios)) {
     refuse("scenarios " + names_of(s.scenarios) + " differ from " + names_of(all.scenarios));
   }
-  for (const auto& [name, unused] : s.scenarios) {
+  for (const auto& entry : s.scenarios) {
+    const std::string& name = entry.first;  // captured below: not a structured binding (clang 14)
     const auto definition = [&](const RunSummary& r) {
       const auto it = r.scenario_definitions.find(name);
       return it == r.scenario_definitions.end() ? std::string() : it->second;

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
   parallel jq  # sharded runs (scripts/parallel_shards.sh) and the CLI tests that compare summaries
+  clang-14     # make fuzz (libFuzzer)
   nodejs chromium
 )
 

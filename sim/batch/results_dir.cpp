@@ -91,7 +91,8 @@ bool ResultsDir::bind(const nlohmann::json& identity, bool must_continue) {
     const nlohmann::json have = parse_file(run);
     nlohmann::json keys = want;
     keys.update(have);  // the union of both key sets
-    for (const auto& [key, unused] : keys.items()) {
+    for (const auto& item : keys.items()) {
+      const std::string key = item.key();  // not a structured binding: clang 14 cannot capture those
       const auto value = [&](const nlohmann::json& j) { return j.contains(key) ? j[key].dump() : "(absent)"; };
       if (value(have) != value(want)) {
         refuse(dir_, "holds another run: " + key + " is " + value(have) + " there, " + value(want) +
