@@ -155,7 +155,10 @@ class Section {
     if (!node_.IsMap()) return;
     std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      // A map or list as a key ("? [a]: 1"; found by fuzzing): as<std::string> would throw a
+      // YAML exception that is no ScenarioError.
+      if (!kv.first.IsScalar()) fail_at(kv.first.Mark(), path_.empty() ? "<top>" : path_, "a key must be a name");
+      const std::string k = kv.first.Scalar();
       // yaml-cpp keeps both entries of a repeated key and reads the first: the second would be
       // ignored without a word.
       if (const auto [it, fresh] = seen.emplace(k, kv.first.Mark()); !fresh) {

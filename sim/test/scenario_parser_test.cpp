@@ -115,6 +115,12 @@ TEST(ScenarioParser, DuplicateKeysAreNamedNotIgnored) {
   EXPECT_NE(top.find("t.yaml:3:1: scenario: duplicate key (first at line 1)"), std::string::npos) << top;
 }
 
+TEST(ScenarioParser, AKeyThatIsNotANameIsAScenarioError) {
+  // Found by fuzzing (fuzz/crashes/scenario/): a YAML exception escaped the parser.
+  const std::string e = error_of("scenario: SD\nroad:\n  ? [a, b]\n  : 1\n");
+  EXPECT_NE(e.find("t.yaml:3:5: road: a key must be a name"), std::string::npos) << e;
+}
+
 TEST(ScenarioParser, ANameThatIsNotASafeFileNameIsRefused) {
   // The name is part of the replay's file name: "../" would write outside the results directory.
   const std::string e = error_of("scenario: SD\nname: ../../etc/x\n");
