@@ -113,7 +113,7 @@ json read_json(const fs::path& file, const std::string& display_name) {
   if (!in) throw ResultsError(display_name + ": cannot open the file");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number too large (found by fuzzing)
     throw ResultsError(display_name + ": not valid JSON (" + e.what() + ")");
   }
 }
