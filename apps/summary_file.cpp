@@ -1,9 +1,12 @@
 #include "apps/summary_file.hpp"
 
+#include "config_io/text_file.hpp"
+#include "sim/batch/atomic_file.hpp"
+#include "sim/scenario/scenario.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -46,23 +49,26 @@ void write_summary(const RunSummary& s, const std::filesystem::path& dir) {
                       {"base_seed", s.base_seed},
                       {"drives_per_scenario", s.drives_per_scenario},
                       {"shards", s.shards},
+                      {"save_all", s.save_all},
                       {"scenarios", scenarios}};
   if (!s.configuration_hash.empty()) {
     j["configuration_hash"] = s.configuration_hash;
     j["configuration"] = s.configuration;
   }
-  std::filesystem::create_directories(dir);
-  std::ofstream f(dir / "summary.json");
-  if (!f) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  f << j.dump(2) << "\n";
+  if (!s.scenario_definitions.empty()) j["scenario_definitions"] = s.scenario_definitions;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  sim::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 }
 
 RunSummary read_summary(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "summary.json";
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument(path.string() + ": cannot read");
+  return parse_summary(config_io::read_text_file(path.string()), path.string());
+}
+
+RunSummary parse_summary(const std::string& text, const std::string& path) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(f);
+    const nlohmann::json j = nlohmann::json::parse(text);
     if (j.value("format", "") != "mpcb-summary/1") {
       throw std::invalid_argument("not an mpcb summary (format is not mpcb-summary/1)");
     }
@@ -71,18 +77,36 @@ RunSummary read_summary(const std::filesystem::path& dir) {
     s.base_seed = j.at("base_seed").get<std::uint64_t>();
     s.drives_per_scenario = j.at("drives_per_scenario").get<int>();
     s.shards = j.at("shards").get<std::vector<std::string>>();
+    s.save_all = j.value("save_all", false);  // absent in summaries written before it was recorded
     if (j.contains("configuration_hash")) {  // absent in summaries written before it was recorded
       s.configuration_hash = j.at("configuration_hash").get<std::string>();
       s.configuration = j.at("configuration");
       if (!s.configuration.is_object()) throw std::invalid_argument("configuration: expected an object");
     }
+    if (j.contains("scenario_definitions")) {
+      s.scenario_definitions = j.at("scenario_definitions").get<std::map<std::string, std::string>>();
+    }
     for (const auto& [name, sj] : j.at("scenarios").items()) {
+      if (const std::string problem = sim::scenario_name_problem(name); !problem.empty()) {
+        throw std::invalid_argument("scenarios: name '" + name + "' " + problem);
+      }
       s.scenarios[name] = sim::ScenarioSummary::from_json(sj);
       s.saved_drives[name] = sj.at("saved_drives").get<std::vector<std::string>>();
+      for (const std::string& f : s.saved_drives[name]) {
+        // Only DIR/drives/<name>_<seed>.json: what a summary says is never a path elsewhere.
+        const std::string prefix = "drives/" + name + "_";
+        const std::string seed = f.size() > prefix.size() + 5 ? f.substr(prefix.size(), f.size() - prefix.size() - 5) : "";
+        const bool digits = !seed.empty() && seed.size() <= 20 &&
+                            seed.find_first_not_of("0123456789") == std::string::npos;
+        if (f.rfind(prefix, 0) != 0 || !f.ends_with(".json") || !digits) {
+          throw std::invalid_argument("scenarios." + name + ".saved_drives: '" + f + "' is not drives/" + name +
+                                      "_<seed>.json");
+        }
+      }
     }
     return s;
   } catch (const std::exception& e) {
-    throw std::invalid_argument(path.string() + ": " + e.what());
+    throw std::invalid_argument(path + ": " + e.what());
   }
 }
 
