@@ -18,6 +18,20 @@ option(MPCB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # (AVX2/AVX-512 make the Dual<K> derivative lanes one or two vector operations). OFF for binaries
 # that must run on other machines. No -ffast-math: NaN checks and IEEE results must hold.
 option(MPCB_NATIVE "Compile with -march=native" ON)
+# The Python module (python/, docs/python.md). Not with MPCB_SANITIZE: an ASan-instrumented module
+# needs the ASan runtime loaded before the interpreter starts (LD_PRELOAD into python3), which
+# Debian's python3 and pytest do not do; the sanitizer build tests the C++ code only.
+option(MPCB_BUILD_PYTHON "Build the Python module mpcbuilder (pybind11)" ON)
+if(MPCB_BUILD_PYTHON AND MPCB_SANITIZE)
+  message(STATUS "MPCB_SANITIZE is ON: the Python module is not built (see MPCB_BUILD_PYTHON)")
+  set(MPCB_BUILD_PYTHON OFF)
+endif()
+if(MPCB_BUILD_PYTHON)
+  # The libraries are linked into a shared module as well as into the programs. Calls between
+  # their functions stay direct and inlinable (no interposition through the PLT), as in -fPIE.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # No errno from math functions: lets sqrt and friends compile to single instructions.
@@ -59,6 +73,9 @@ add_subdirectory(sim)
 add_subdirectory(report)
 add_subdirectory(apps)
 add_subdirectory(examples)
+if(MPCB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MPCB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -24,6 +24,8 @@ bool task_changed(const TaskCommand& a, const TaskCommand& b) {
          a.lead_id != b.lead_id;
 }
 
+}  // namespace
+
 solver::Settings solver_settings(const MpcBuilderSettings& s) {
   solver::Settings out = s.solver;
   out.steps = s.primitives.horizon.steps;
@@ -36,8 +38,6 @@ solver::Settings solver_settings(const MpcBuilderSettings& s) {
   }
   return out;
 }
-
-}  // namespace
 
 MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
     : settings_(std::move(settings)),

@@ -62,6 +62,10 @@ struct MpcBuilderSettings {
   int task_change_newton_iterations = 2;
 };
 
+/// The settings the builder's solver runs with: settings.solver with N and Δτ of
+/// primitives.horizon and, when it has none, the input bounds of primitives.limits.
+solver::Settings solver_settings(const MpcBuilderSettings& settings);
+
 /// The predicted trajectory of one block: its state at stages 0 … N.
 struct PredictedBlock {
   std::string block;  ///< "ego", "pv/0", …

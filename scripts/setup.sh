@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
   nodejs chromium
+  # The Python module (python/): built for and tested with Debian's /usr/bin/python3.
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()
