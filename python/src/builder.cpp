@@ -76,7 +76,7 @@ class Builder : public std::enable_shared_from_this<Builder> {
     return compose_problem(builder_.pool(), requests, builder_.settings().primitives.horizon);
   }
 
-  std::vector<std::string> types() const { return builder_.pool().types(); }
+  std::vector<std::string> types() { return builder_.pool().types(); }
   const std::vector<std::string>& extensions() const { return extensions_; }
 
  private:

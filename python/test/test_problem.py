@@ -79,3 +79,27 @@ def test_state_sets_named_entries_and_zero_elsewhere():
     assert x0[p.index_of("ego.v")] == 8.0 and x0[p.index_of("pv/0.x")] == 30.0
     assert np.count_nonzero(x0) == 2
     assert p.state_names[p.index_of("pv/0.x")] == "pv/0.x"
+
+
+def test_the_stub_names_every_attribute_of_the_module():
+    import ast
+    from pathlib import Path
+
+    import mpcbuilder._core as core
+
+    stub = ast.parse((Path(mb.__file__).parent / "_core.pyi").read_text())
+    classes = {n.name: n for n in stub.body if isinstance(n, ast.ClassDef)}
+    functions = {n.name for n in stub.body if isinstance(n, ast.FunctionDef)}
+    public = {k for k in dir(core) if not k.startswith("__")}
+    assert public == set(classes) | functions
+    for name, node in classes.items():
+        members = {t.id for n in node.body if isinstance(n, ast.AnnAssign) for t in [n.target]}
+        members |= {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
+        cls = getattr(core, name)
+        if isinstance(cls, type) and not issubclass(cls, Exception):
+            bound = {k for k in vars(cls) if not k.startswith("_") and k not in ("name", "value")} - {"__init__"}
+            if hasattr(cls, "__members__"):  # enums: their values
+                bound = set(cls.__members__) | {k for k in bound if k not in cls.__members__}
+                bound -= {"__members__"}
+            missing = bound - members
+            assert not missing, f"{name}: {missing} not in the stub"
