@@ -9,6 +9,9 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
 endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# No link-time optimisation of the modules (pybind11's default): the libraries linked in are
+# already optimised, and an LTO link of the module takes minutes on a shared machine.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(MPCB_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)

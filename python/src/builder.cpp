@@ -42,17 +42,21 @@ class Builder : public std::enable_shared_from_this<Builder> {
     extensions_.push_back(e.name);
   }
 
-  solver::InitializeReport engage(const builder::Observation& o, const builder::TaskCommand& t) {
+  // The observation is copied before the GIL is released: another Python thread may change the
+  // object passed in while this one solves.
+  solver::InitializeReport engage(builder::Observation o, const builder::TaskCommand& t) {
     const auto use = busy_.enter("MpcBuilder");
+    const builder::TaskCommand task = t;
     const py::gil_scoped_release release;
-    return builder_.engage(o, t);
+    return builder_.engage(o, task);
   }
 
-  StepOutput step(const builder::Observation& o, const builder::TaskCommand& t) {
+  StepOutput step(builder::Observation o, const builder::TaskCommand& t) {
     const auto use = busy_.enter("MpcBuilder");
+    const builder::TaskCommand task = t;
     const py::gil_scoped_release release;
     StepOutput out;
-    out.result = builder_.step(o, t);
+    out.result = builder_.step(o, task);
     const std::span<const double> z = builder_.trajectory();
     out.trajectory.assign(z.begin(), z.end());
     out.nz = builder_.stage_size();

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "arrays.hpp"
@@ -18,6 +19,12 @@ namespace mpcb::python {
 namespace py = pybind11;
 
 namespace {
+
+std::string scientific(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", v);
+  return text;
+}
 
 class Solver {
  public:
@@ -89,7 +96,7 @@ void bind_solver(py::module_& m) {
       .def_readonly("time_us", &solver::UpdateReport::time_us)
       .def_readonly("status", &solver::UpdateReport::status)
       .def("__repr__", [](const solver::UpdateReport& r) {
-        return "<UpdateReport residual " + std::to_string(r.residual) + ", " + solver::to_string(r.status) + ">";
+        return "<UpdateReport residual " + scientific(r.residual) + ", " + solver::to_string(r.status) + ">";
       });
   py::class_<solver::InitializeReport>(m, "InitializeReport", "What initialize() / newton() did.")
       .def_readonly("residual", &solver::InitializeReport::residual, "||F|| at the end")
@@ -102,7 +109,7 @@ void bind_solver(py::module_& m) {
       .def_readonly("products", &solver::InitializeReport::products)
       .def_readonly("iterations_left", &solver::InitializeReport::iterations_left)
       .def("__repr__", [](const solver::InitializeReport& r) {
-        return "<InitializeReport residual " + std::to_string(r.residual) + ", " +
+        return "<InitializeReport residual " + scientific(r.residual) + ", " +
                (r.converged ? "converged" : "not converged") + ">";
       });
 

@@ -61,7 +61,7 @@ def test_non_finite_state_is_a_failed_status_not_a_crash():
     s = mb.Solver(p)
     s.initialize(0.0, p.state({"ego.v": 8.0}))
     x = p.state({"ego.v": 8.0})
-    x[0] = math.nan
+    x[p.index_of("ego.v")] = math.nan
     report = s.update(0.01, x)
     assert report.status == mb.Status.FAILED
 
@@ -109,6 +109,6 @@ def test_run_and_load_errors(tmp_path):
         bad = tmp_path / "bad.yaml"
         bad.write_text("scenario: SD\nnot_a_key: 3\n")
         mb.run(scenario_file=bad, drives=0)
-    with pytest.raises(mb.ResultsError, match="summary.json"):
+    with pytest.raises(mb.ResultsError, match="nothing-here: not a directory"):
         mb.load(tmp_path / "nothing-here")
     assert issubclass(mb.ResultsError, ValueError) and issubclass(mb.ScenarioError, ValueError)

@@ -66,3 +66,18 @@ def test_a_solver_is_entered_by_one_thread_at_a_time():
         solver.update(0.0, x0)
     worker.join()
     solver.update(0.0, x0)  # free again
+
+
+def test_the_measure_sees_a_held_gil():
+    """A C call that holds the GIL (sum over a range runs no bytecode) stalls the ticker: the
+    check above would fail for a solve that did not release it."""
+    ticker = Ticker()
+    ticker.start()
+    time.sleep(0.05)
+    t0 = time.perf_counter()
+    sum(range(30_000_000))
+    t1 = time.perf_counter()
+    ticker.stop = True
+    ticker.join()
+    assert t1 - t0 > 0.1
+    assert ticker.during(t0, t1) == 0

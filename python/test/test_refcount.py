@@ -11,6 +11,8 @@ import mpcbuilder as mb
 from conftest import env_path
 
 CALLS = 10_000
+# A short horizon: what is measured is the binding, not the solver (10 000 calls stay seconds).
+SHORT = mb.Configuration(set=["horizon.steps=20"])
 
 
 def rss_bytes() -> int:
@@ -55,9 +57,9 @@ def report(line: str) -> None:
 
 
 def test_no_leak_over_ten_thousand_solver_calls():
-    problem = mb.compose(mb.kbm + mb.lk + mb.cs(v_ref=10.0) + mb.pv(0))
+    problem = mb.compose(mb.kbm + mb.lk + mb.cs(v_ref=10.0) + mb.pv(0), config=SHORT)
     x0 = problem.state({"ego.v": 8.0, "pv/0.x": 25.0, "pv/0.vx": 6.0})
-    solver = mb.Solver(problem)
+    solver = mb.Solver(problem, config=SHORT)
     solver.initialize(0.0, x0)
     refs = (sys.getrefcount(problem), sys.getrefcount(solver))
     k = iter(range(10**9))
@@ -69,7 +71,7 @@ def test_no_leak_over_ten_thousand_solver_calls():
 
 
 def test_no_leak_over_ten_thousand_builder_steps():
-    builder = mb.MpcBuilder(mb.Configuration(set=["horizon.steps=60"]))
+    builder = mb.MpcBuilder(SHORT)
     obs = mb.Observation(ego=mb.EgoObservation(v=8.0),
                          agents=[mb.AgentObservation(id=2, s=25.0, vs=6.0)])
     task = mb.TaskCommand(v_ref=10.0)
