@@ -43,6 +43,5 @@ install(TARGETS mpcb_python_core LIBRARY DESTINATION ${MPCB_PYTHON_INSTALL_DIR}/
 foreach(f ${mpcb_python_files})
   install(FILES mpcbuilder/${f} DESTINATION ${MPCB_PYTHON_INSTALL_DIR}/mpcbuilder)
 endforeach()
-install(FILES mpcbuilder/extension.hpp DESTINATION include/mpcbuilder)
 
 add_subdirectory(test)

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <type_traits>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -33,29 +34,17 @@ class Solver {
         solver_(std::make_unique<solver::CGMRES>(*problem_, settings)) {}
 
   solver::InitializeReport initialize(double t, const py::handle& x0) {
-    const std::vector<double> x = state(x0);
-    const auto use = busy_.enter("Solver");
-    const py::gil_scoped_release release;
-    return solver_->initialize(t, x);
+    return solve(x0, [&](const std::vector<double>& x) { return solver_->initialize(t, x); });
   }
   solver::InitializeReport newton(double t, const py::handle& x0, int iterations) {
     if (iterations < 0) throw std::invalid_argument("newton: iterations must be >= 0");
-    const std::vector<double> x = state(x0);
-    const auto use = busy_.enter("Solver");
-    const py::gil_scoped_release release;
-    return solver_->newton(t, x, iterations);
+    return solve(x0, [&](const std::vector<double>& x) { return solver_->newton(t, x, iterations); });
   }
   solver::UpdateReport update(double t, const py::handle& x0) {
-    const std::vector<double> x = state(x0);
-    const auto use = busy_.enter("Solver");
-    const py::gil_scoped_release release;
-    return solver_->update(t, x);
+    return solve(x0, [&](const std::vector<double>& x) { return solver_->update(t, x); });
   }
   double residual_norm(double t, const py::handle& x0) {
-    const std::vector<double> x = state(x0);
-    const auto use = busy_.enter("Solver");
-    const py::gil_scoped_release release;
-    return solver_->residual_norm(t, x);
+    return solve(x0, [&](const std::vector<double>& x) { return solver_->residual_norm(t, x); });
   }
 
   const std::shared_ptr<ocp::Problem>& problem() const { return problem_; }
@@ -64,7 +53,14 @@ class Solver {
   int nw() const { return problem_->nu() + problem_->nh(); }
 
  private:
-  std::vector<double> state(const py::handle& x0) const { return vector_argument(x0, problem_->nx(), "x0"); }
+  /// x0 checked and copied with the GIL held, then `call(x0)` without it, by one thread at a time.
+  template <class Call>
+  std::invoke_result_t<Call&, const std::vector<double>&> solve(const py::handle& x0, Call&& call) {
+    const std::vector<double> x = vector_argument(x0, problem_->nx(), "x0");
+    const auto use = busy_.enter("Solver");
+    const py::gil_scoped_release release;
+    return call(x);
+  }
 
   std::shared_ptr<ocp::Problem> problem_;  // the solver refers to it
   std::unique_ptr<solver::CGMRES> solver_;

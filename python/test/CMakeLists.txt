@@ -49,3 +49,15 @@ add_test(NAME python.example_batch
                  --out ${CMAKE_CURRENT_BINARY_DIR}/out/batch.png)
 set_tests_properties(python.example_plan python.example_batch PROPERTIES ENVIRONMENT "${mpcb_python_test_env}")
 set_tests_properties(python.example_batch PROPERTIES LABELS closed_loop)
+
+# cmake --install puts a package that imports on its own (into a prefix under the build tree).
+set(install_prefix ${CMAKE_CURRENT_BINARY_DIR}/install)
+add_test(NAME python.install COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${install_prefix})
+add_test(NAME python.import_installed
+         COMMAND ${Python3_EXECUTABLE} -c
+                 "import sys, mpcbuilder as mb; assert mb.__file__.startswith(sys.argv[1]), mb.__file__; print(mb.compose('KBM LK CS'))"
+                 ${install_prefix})
+set_tests_properties(python.install PROPERTIES FIXTURES_SETUP python_installed)
+set_tests_properties(python.import_installed PROPERTIES FIXTURES_REQUIRED python_installed
+                     ENVIRONMENT "PYTHONPATH=${install_prefix}/${MPCB_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1"
+                     PASS_REGULAR_EXPRESSION "mpcbuilder.Problem KBM")

@@ -93,7 +93,8 @@ def test_the_stub_names_every_attribute_of_the_module():
     public = {k for k in dir(core) if not k.startswith("__")}
     assert public == set(classes) | functions
     for name, node in classes.items():
-        members = {t.id for n in node.body if isinstance(n, ast.AnnAssign) for t in [n.target]}
+        members = {n.target.id for n in node.body if isinstance(n, ast.AnnAssign)}
+        members |= {t.id for n in node.body if isinstance(n, ast.Assign) for t in n.targets}  # enum values
         members |= {n.name for n in node.body if isinstance(n, ast.FunctionDef)}
         cls = getattr(core, name)
         if isinstance(cls, type) and not issubclass(cls, Exception):
