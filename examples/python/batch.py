@@ -33,8 +33,9 @@ def main() -> None:
     ax[0].set(ylabel="success [%]", ylim=(0, 105), title=f"{args.drives} drive(s) per scenario")
     for name in names:
         dims = scenarios[name]["by_state_dim"]
-        ax[1].plot([d["nx"] for d in dims], [d["solve_mean_ms"] for d in dims], "o-", label=f"{name} mean")
-        ax[1].plot([d["nx"] for d in dims], [d["solve_max_ms"] for d in dims], "x:", label=f"{name} max")
+        nx = [d["nx"] for d in dims]
+        (mean,) = ax[1].plot(nx, [d["solve_mean_ms"] for d in dims], "o-", label=f"{name} mean")
+        ax[1].plot(nx, [d["solve_max_ms"] for d in dims], "x:", color=mean.get_color(), label=f"{name} max")
     ax[1].set(xlabel="state dimension nx", ylabel="solve time per cycle [ms]", title="C/GMRES per control cycle")
     ax[1].legend(fontsize="small", ncol=2)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
