@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: setup build run test test-sanitize clean
+.PHONY: setup build python run test test-sanitize clean
 
 setup:
 	scripts/setup.sh
@@ -10,6 +10,11 @@ setup:
 build: setup
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The Python module alone (build/python/mpcbuilder; `make build` builds it too): docs/python.md.
+python: setup
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS) --target mpcb_python_core
 
 # The main job, in two set-ups on the same drives (100 per scenario, seeds 0-99): ours
 # (config/default.yaml: gap acceptance on) in results/, and the paper's set-up, gap acceptance off
