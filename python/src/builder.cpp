@@ -22,8 +22,7 @@ namespace {
 
 /// A step's result with a copy of the predicted trajectory (the next step overwrites the
 /// builder's, and a problem switch reallocates it).
-struct StepOutput {
-  builder::StepResult result;
+struct StepOutput : builder::StepResult {
   std::vector<double> trajectory;
   int nz = 0;
 };
@@ -56,7 +55,7 @@ class Builder : public std::enable_shared_from_this<Builder> {
     const builder::TaskCommand task = t;
     const py::gil_scoped_release release;
     StepOutput out;
-    out.result = builder_.step(o, task);
+    static_cast<builder::StepResult&>(out) = builder_.step(o, task);
     const std::span<const double> z = builder_.trajectory();
     out.trajectory.assign(z.begin(), z.end());
     out.nz = builder_.stage_size();
@@ -105,23 +104,23 @@ extension module; pass it to MpcBuilder(extensions=[...]) or run(extensions=[...
       .def_readonly("size", &builder::PredictedBlock::size);
 
   py::class_<StepOutput>(m, "StepResult", "One cycle of MpcBuilder.step (builder/mpc_builder.hpp, StepResult).")
-      .def_property_readonly("ddelta", [](const StepOutput& s) { return s.result.ddelta; }, "the input to apply")
-      .def_property_readonly("da", [](const StepOutput& s) { return s.result.da; }, "the input to apply")
-      .def_property_readonly("state_dim", [](const StepOutput& s) { return s.result.state_dim; })
-      .def_property_readonly("set_summary", [](const StepOutput& s) { return s.result.set_summary; }, "'{DBM, LC, CS, PV×3}'")
-      .def_property_readonly("signature", [](const StepOutput& s) { return s.result.signature; })
-      .def_property_readonly("composed_now", [](const StepOutput& s) { return s.result.composed_now; })
-      .def_property_readonly("switched", [](const StepOutput& s) { return s.result.switched; })
-      .def_property_readonly("yielding", [](const StepOutput& s) { return s.result.yielding; })
-      .def_property_readonly("waiting_for_gap", [](const StepOutput& s) { return s.result.waiting_for_gap; })
-      .def_property_readonly("build_ms", [](const StepOutput& s) { return s.result.build_ms; })
-      .def_property_readonly("solve_ms", [](const StepOutput& s) { return s.result.solve_ms; })
-      .def_property_readonly("residual", [](const StepOutput& s) { return s.result.residual; })
-      .def_property_readonly("gmres_iterations", [](const StepOutput& s) { return s.result.gmres_iterations; })
-      .def_property_readonly("evaluations", [](const StepOutput& s) { return s.result.evaluations; })
-      .def_property_readonly("products", [](const StepOutput& s) { return s.result.products; })
-      .def_property_readonly("status", [](const StepOutput& s) { return s.result.status; })
-      .def_property_readonly("blocks", [](const StepOutput& s) { return s.result.blocks; })
+      .def_readonly("ddelta", &StepOutput::ddelta, "the input to apply")
+      .def_readonly("da", &StepOutput::da, "the input to apply")
+      .def_readonly("state_dim", &StepOutput::state_dim)
+      .def_readonly("set_summary", &StepOutput::set_summary, "'{DBM, LC, CS, PV×3}'")
+      .def_readonly("signature", &StepOutput::signature)
+      .def_readonly("composed_now", &StepOutput::composed_now)
+      .def_readonly("switched", &StepOutput::switched)
+      .def_readonly("yielding", &StepOutput::yielding)
+      .def_readonly("waiting_for_gap", &StepOutput::waiting_for_gap)
+      .def_readonly("build_ms", &StepOutput::build_ms)
+      .def_readonly("solve_ms", &StepOutput::solve_ms)
+      .def_readonly("residual", &StepOutput::residual)
+      .def_readonly("gmres_iterations", &StepOutput::gmres_iterations)
+      .def_readonly("evaluations", &StepOutput::evaluations)
+      .def_readonly("products", &StepOutput::products)
+      .def_readonly("status", &StepOutput::status)
+      .def_readonly("blocks", &StepOutput::blocks)
       .def_property_readonly(
           "trajectory",
           [](py::object self) {
@@ -134,7 +133,7 @@ extension module; pass it to MpcBuilder(extensions=[...]) or run(extensions=[...
           "predicted",
           [](py::object self, const std::string& block) {
             const StepOutput& s = self.cast<const StepOutput&>();
-            for (const builder::PredictedBlock& b : s.result.blocks) {
+            for (const builder::PredictedBlock& b : s.blocks) {
               if (b.block != block) continue;
               const long rows = s.nz ? static_cast<long>(s.trajectory.size()) / s.nz : 0;
               return matrix_view(s.trajectory.data() + b.offset, rows, b.size, s.nz, self);
