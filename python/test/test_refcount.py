@@ -6,6 +6,7 @@ import sys
 import tracemalloc
 
 import numpy as np
+import pytest
 
 import mpcbuilder as mb
 from conftest import env_path
@@ -47,6 +48,11 @@ def measure(body, calls):
     tracemalloc.stop()
     grown = sum(s.size_diff for s in after_py.compare_to(before_py, "filename"))
     return grown, after_rss - before_rss
+
+
+@pytest.fixture(autouse=True, scope="module")
+def fresh_report():
+    (env_path("MPCB_TEST_OUT") / "refcount.txt").unlink(missing_ok=True)
 
 
 def report(line: str) -> None:
