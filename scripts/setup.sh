@@ -11,6 +11,8 @@ packages=(
   parallel jq  # sharded runs (scripts/parallel_shards.sh) and the CLI tests that compare summaries
   clang-14     # make fuzz (libFuzzer)
   nodejs chromium
+  # The Python module (python/): built for and tested with Debian's /usr/bin/python3.
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()
