@@ -26,6 +26,14 @@ set_tests_properties(mpcb.compose_rejects_acc_without_lead PROPERTIES PASS_REGUL
 # C/GMRES against the reference optima; exits non-zero when the largest relative cost gap is ≥ 1e-4.
 add_test(NAME mpcb.verify COMMAND mpcb verify)
 
+# The runs below and the report's (report/CMakeLists.txt) write fresh results directories: one
+# left by an earlier `make test` would be continued, its drives not driven again (or refused as
+# another run's after a change of format).
+add_test(NAME test_outputs.fresh
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/scenario_test ${CMAKE_BINARY_DIR}/config_test
+                 ${CMAKE_BINARY_DIR}/report_test)
+set_tests_properties(test_outputs.fresh PROPERTIES FIXTURES_SETUP fresh_outputs)
+
 # One drive of each scenario with the MPC Builder in the loop; its outcome is checked. The seeds are
 # drives that succeed with today's build (docs/results.md): a regression in any part shows here.
 # Labelled closed_loop: at sanitizer speed these take many minutes, so `make test-sanitize` skips them.
@@ -35,7 +43,7 @@ foreach(drive "AL;0" "OA;0" "TI;2" "SD;2")
   add_test(NAME mpcb.run_${scenario}_seed_${seed}
            COMMAND mpcb run --scenario ${scenario} --drives 1 --seed ${seed} --jobs 1
                    --out ${CMAKE_BINARY_DIR}/scenario_test/${scenario})
-  set_tests_properties(mpcb.run_${scenario}_seed_${seed} PROPERTIES LABELS closed_loop
+  set_tests_properties(mpcb.run_${scenario}_seed_${seed} PROPERTIES LABELS closed_loop FIXTURES_REQUIRED fresh_outputs
                        PASS_REGULAR_EXPRESSION "\n${scenario} +1 +1 +100.0 %")
 endforeach()
 
@@ -49,7 +57,8 @@ set_tests_properties(mpcb.run_rejects_unknown_set_key PROPERTIES PASS_REGULAR_EX
 add_test(NAME mpcb.merge_setup_default COMMAND mpcb run --scenario SD --drives 0 --out ${config_test_dir}/default)
 add_test(NAME mpcb.merge_setup_zeta
          COMMAND mpcb run --scenario SD --drives 0 --set solver.zeta=50 --out ${config_test_dir}/zeta)
-set_tests_properties(mpcb.merge_setup_default mpcb.merge_setup_zeta PROPERTIES FIXTURES_SETUP merge_setups)
+set_tests_properties(mpcb.merge_setup_default mpcb.merge_setup_zeta PROPERTIES FIXTURES_SETUP merge_setups
+                     FIXTURES_REQUIRED fresh_outputs)
 add_test(NAME mpcb.merge_rejects_other_configuration
          COMMAND mpcb merge ${config_test_dir}/merged ${config_test_dir}/default ${config_test_dir}/zeta)
 set_tests_properties(mpcb.merge_rejects_other_configuration PROPERTIES FIXTURES_REQUIRED merge_setups

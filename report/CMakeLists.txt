@@ -34,13 +34,14 @@ else()
   add_test(NAME report_small_run
            COMMAND mpcb run --scenario-file ${CMAKE_CURRENT_SOURCE_DIR}/test/small_run.yaml
                    --drives 2 --seed 0 --jobs 2 --out ${report_results})
-  set_tests_properties(report_small_run PROPERTIES FIXTURES_SETUP report_results)
+  set_tests_properties(report_small_run PROPERTIES FIXTURES_SETUP report_results FIXTURES_REQUIRED fresh_outputs)
   # The same drives in the paper's set-up (gap acceptance off): the report's baseline row.
   set(report_baseline ${report_test_dir}/paper-setup)
   add_test(NAME report_small_run_paper_setup
            COMMAND mpcb run --scenario-file ${CMAKE_CURRENT_SOURCE_DIR}/test/small_run.yaml
                    --drives 2 --seed 0 --jobs 2 --set gap_acceptance.enabled=false --out ${report_baseline})
-  set_tests_properties(report_small_run_paper_setup PROPERTIES FIXTURES_SETUP report_results)
+  set_tests_properties(report_small_run_paper_setup PROPERTIES FIXTURES_SETUP report_results
+                       FIXTURES_REQUIRED fresh_outputs)
   set(report_baseline_args --baseline ${report_baseline})
 endif()
 add_test(NAME report_html COMMAND mpcb report ${report_results} ${report_baseline_args}

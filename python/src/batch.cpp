@@ -11,6 +11,7 @@
 #include "report/results.hpp"
 #include "sim/batch/batch_runner.hpp"
 #include "sim/batch/configuration.hpp"
+#include "sim/batch/results_dir.hpp"
 #include "sim/drive/mpc_controller.hpp"
 #include "sim/scenario/scenario_parser.hpp"
 
@@ -28,7 +29,7 @@ std::vector<sim::Scenario> scenarios_of(const std::vector<std::string>& names, c
     for (const sim::ScenarioKind k : {sim::ScenarioKind::kAL, sim::ScenarioKind::kOA, sim::ScenarioKind::kTI,
                                       sim::ScenarioKind::kSD}) {
       if (name == "all" || name == sim::to_string(k)) {
-        list.push_back(sim::default_scenario(k));
+        list.push_back(sim::builtin_scenario(k));
         known = true;
       }
     }
@@ -46,11 +47,17 @@ void run_to(const std::filesystem::path& out, const std::vector<std::string>& na
   if (jobs < 1 || jobs > 256) throw std::invalid_argument("run: jobs must be in 1..256, got " + std::to_string(jobs));
   const std::vector<sim::Scenario> scenarios = scenarios_of(names, files);
   const sim::MpcControllerSettings settings = config ? *config : sim::MpcControllerSettings{};
+  // As `mpcb run` (apps/run_command.cpp): the directory checked and locked before the first
+  // drive, each drive recorded as it ends, a second run of the same batch continued.
+  sim::ResultsDir dir(out);
+  apps::RunSummary s;
+  apps::set_configuration(s, sim::configuration_entries(settings));
   sim::BatchOptions b;
   b.drives = drives;
   b.base_seed = seed;
   b.jobs = jobs;
-  b.out = out;
+  b.results = &dir;
+  b.identity = {{"configuration_hash", s.configuration_hash}};
   b.save_all = save_all;
 
   sim::BatchResult result;
@@ -62,15 +69,15 @@ void run_to(const std::filesystem::path& out, const std::vector<std::string>& na
       return controller;
     });
   }
-  // summary.json as `mpcb run` writes it (apps/run_command.cpp).
-  apps::RunSummary s;
-  apps::set_configuration(s, sim::configuration_entries(settings));
+  if (!result.complete) throw std::runtime_error("run: the batch stopped before every drive ended");
   s.machine = apps::machine_description();
   s.base_seed = seed;
   s.drives_per_scenario = drives;
   s.shards = {"0/1"};
   s.scenarios = result.scenarios;
   s.saved_drives = result.saved;
+  s.save_all = save_all;
+  for (const sim::Scenario& sc : scenarios) s.scenario_definitions[sc.name] = sc.definition_hash;
   apps::write_summary(s, out);
 }
 
