@@ -12,7 +12,7 @@
 
 # Prediction horizon (paper: N = 300, Δτ = 0.01 s, so 3 s ahead).
 horizon:
-  steps: 300            # N, number of Euler steps (integer ≥ 1)
+  steps: 300            # N, number of Euler steps (integer, 1 … 10000)
   dt: 0.01              # Δτ, step length [s] (> 0)
 
 # Ego vehicle (docs/scenarios.md, "Common rules"). The ego state's (x, y) is its centre of gravity.

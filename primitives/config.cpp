@@ -26,7 +26,7 @@ void speed_cost(Fields& parent, SpeedCostConfig& s) {
 void vehicle_agent(Fields& c, VehicleAgentConfig& v) {
   c.real("length", v.length, Rule::kPositive);
   c.real("width", v.width, Rule::kPositive);
-  c.real("margin", v.margin);
+  c.real("margin", v.margin, Rule::kNonNegative);
 }
 
 /// The weights of LK and LC (Avoid has no q_y).
@@ -52,7 +52,7 @@ void primitive_sections(Fields& p, Config& c) {
   p.section("avoid", [&](Fields& s) {
     lateral_weights(s, c.avoid);
     s.real("obstacle_size", c.avoid.obstacle_size, Rule::kPositive);
-    s.real("margin", c.avoid.margin);
+    s.real("margin", c.avoid.margin, Rule::kNonNegative);
   });
   p.section("lc", [&](Fields& s) {
     s.real("q_y", c.lc.q_y, Rule::kNonNegative);
@@ -84,7 +84,7 @@ void primitive_sections(Fields& p, Config& c) {
   });
   p.section("ped", [&](Fields& s) {
     s.real("radius", c.ped.radius, Rule::kPositive);
-    s.real("margin", c.ped.margin);
+    s.real("margin", c.ped.margin, Rule::kNonNegative);
     speed_cost(s, c.ped.speed);
   });
   p.section("pv", [&](Fields& s) { vehicle_agent(s, c.pv); });
@@ -98,7 +98,9 @@ void primitive_sections(Fields& p, Config& c) {
 
 void describe(Fields& f, Config& c) {
   f.section("horizon", [&](Fields& s) {
-    s.integer("steps", c.horizon.steps, 1, 1000000);
+    // 10 000 stages take ≈ 30× the work of the default 300 per cycle: beyond them a run would
+    // make no visible progress.
+    s.integer("steps", c.horizon.steps, 1, 10000);
     s.real("dt", c.horizon.dt, Rule::kPositive);
   });
   f.section("vehicle", [&](Fields& s) {

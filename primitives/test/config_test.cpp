@@ -117,6 +117,13 @@ TEST(Config, InvalidValuesAreRefusedWithTheKey) {
   msg = error_of(edited("  ego_circles: 3", "  ego_circles: 7", line));
   expect_contains(msg, "test.yaml:" + std::to_string(line) + ":");
   expect_contains(msg, "must be in [1, 4]");
+  // Unbounded work and meaningless safety: a million stages, a negative margin.
+  msg = error_of(edited("  steps: 300", "  steps: 1000000", line));
+  expect_contains(msg, "test.yaml:" + std::to_string(line) + ":");
+  expect_contains(msg, "must be in [1, 10000]");
+  msg = error_of(edited("    margin: 0.5         # d_safe^pv", "    margin: -0.5         # d_safe^pv", line));
+  expect_contains(msg, "test.yaml:" + std::to_string(line) + ":");
+  expect_contains(msg, "'primitives.pv.margin': must be ≥ 0");
 }
 
 TEST(Config, SyntaxErrorAndMissingFileNameTheFile) {
