@@ -11,7 +11,7 @@
 ///
 /// Branches on values (`if (value(z) > c)`, `a < b`) stay legal in terms: a comparison gives a
 /// LaneCondition, which converts to bool when every lane agrees. When the lanes disagree it
-/// records the divergence (lanes_diverged()) and the caller evaluates each point again alone
+/// records the divergence (detail::lanes_diverged) and the caller evaluates each point again alone
 /// (all lanes filled with the same point, so every lane agrees): every point's result is the
 /// same whichever points shared its lanes.
 ///
