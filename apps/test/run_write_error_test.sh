@@ -14,5 +14,8 @@ if ! grep -Eq "^mpcb: cannot write $work/full/(drives|records)/SD_0.json: writin
   echo "FAIL: the error does not name the file:"; cat "$work/err"; exit 1
 fi
 if [[ -e $work/full/summary.json ]]; then echo "FAIL: a summary was written"; exit 1; fi
-if ls -A "$work/full/drives" "$work/full/records" | grep -q tmp; then echo "FAIL: temporaries left"; exit 1; fi
+# Temporaries are hidden files ".NAME.tmp.*" (sim/batch/atomic_file.cpp); match names, not paths
+# (the work directory itself may lie under /tmp).
+left=$(find "$work/full/drives" "$work/full/records" -name '*.tmp.*')
+if [[ -n $left ]]; then echo "FAIL: temporaries left: $left"; exit 1; fi
 echo "write error test passed (exit $status)"
