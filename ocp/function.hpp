@@ -30,8 +30,8 @@ class Function {
   /// jacobian() at n points in one call, with derivatives in S = num_seeds argument directions
   /// only: `seeds` are ascending argument positions (S ≤ K; S = K with seeds 0…K−1 is the full
   /// Jacobian). a: n × K (point major); y: n × M; jac: n × (M × S), row-major per point, columns
-  /// in seed order. Values and the chosen columns equal jacobian()'s (the AD lanes are
-  /// independent, so bit for bit). Lets a problem evaluate one term over all stages of a horizon
+  /// in seed order. Values and the chosen columns equal jacobian()'s to rounding (each seed
+  /// count is its own instantiation of the AD, where the compiler may fuse other multiply-adds). Lets a problem evaluate one term over all stages of a horizon
   /// in one virtual call, and skip the directions of arguments no solver differentiates (agent
   /// states). The default loops over jacobian().
   virtual void jacobian_batch(int n, const double* a, const double* p, int num_seeds,
@@ -108,7 +108,7 @@ class AutoDiffFunction final : public Function {
 
   void value(const double* a, const double* p, double* y) const override { f_(a, p, y); }
 
-  /// One point on the lanes as well (broadcast), so that it equals jacobian_batch bit for bit.
+  /// One point on the lanes as well (broadcast): the same code as jacobian_batch with every seed.
   void jacobian(const double* a, const double* p, double* y, double* jac) const override {
     lanes<1, K>(1, a, p, kAllArgs.data(), y, jac, nullptr);
   }
@@ -184,35 +184,36 @@ class AutoDiffFunction final : public Function {
   void lanes(int n, const double* a, const double* p, const int* seeds, double* y, double* jac,
              double* hess) const {
     using D = LaneDual<Order, S, kLanes>;
+    // Derivative entries of the arguments are the same for every block (the seeds); only their
+    // values change from block to block.
     D ad[K];
+    for (int s = 0; s < S; ++s)
+      for (int l = 0; l < kLanes; ++l) ad[seeds[s]].x[D::kGradient + s][l] = 1.0;
     D out[M];
     for (int k0 = 0; k0 < n; k0 += kLanes) {
       const int m = std::min(kLanes, n - k0);
       detail::lanes_diverged = false;
-      evaluate_lanes(a, k0, [m](int l) { return std::min(l, m - 1); }, seeds, p, ad, out);
+      evaluate_lanes(a, k0, [m](int l) { return std::min(l, m - 1); }, p, ad, out);
       if (!detail::lanes_diverged) {
         for (int l = 0; l < m; ++l) store_lane(out, l, k0 + l, y, jac, hess);
         continue;
       }
       for (int l = 0; l < m; ++l) {
-        evaluate_lanes(a, k0, [l](int) { return l; }, seeds, p, ad, out);
+        evaluate_lanes(a, k0, [l](int) { return l; }, p, ad, out);
         store_lane(out, 0, k0 + l, y, jac, hess);
       }
       detail::lanes_diverged = false;
     }
   }
-  /// Lane l of the seeded arguments at point k0 + point_of(l), then the functor.
+  /// Lane l of the (seeded) arguments' values at point k0 + point_of(l), then the functor.
   template <int Order, int S, class PointOf>
-  void evaluate_lanes(const double* a, int k0, PointOf point_of, const int* seeds, const double* p,
+  void evaluate_lanes(const double* a, int k0, PointOf point_of, const double* p,
                       LaneDual<Order, S, kLanes>* ad, LaneDual<Order, S, kLanes>* out) const {
     using D = LaneDual<Order, S, kLanes>;
-    for (int i = 0; i < K; ++i) ad[i] = D(0.0);
     for (int l = 0; l < kLanes; ++l) {
       const double* ak = a + (k0 + point_of(l)) * K;
       for (int i = 0; i < K; ++i) ad[i].x[0][l] = ak[i];
     }
-    for (int s = 0; s < S; ++s)
-      for (int l = 0; l < kLanes; ++l) ad[seeds[s]].x[D::kGradient + s][l] = 1.0;
     f_(static_cast<const D*>(ad), p, out);
   }
   /// Lane l of the outputs as point k's value, gradient and (second order) triangle.
