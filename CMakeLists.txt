@@ -12,6 +12,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# A compiler cache when the machine has one (scripts/setup.sh installs it): rebuilds of the same
+# sources (CI on a fresh clone, a second worktree) reuse the objects; results are unchanged.
+find_program(MPCB_CCACHE ccache)
+if(MPCB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MPCB_CCACHE})
+endif()
+
 option(MPCB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPCB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The build runs where it runs (the drives, the benches): use every instruction this CPU has

@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
+  ccache       # used by CMake when present: repeated builds (CI, worktrees) reuse objects
+  libpugixml-dev libboost-dev libxml2-utils  # CommonRoad: XML reader, polygons, xmllint for the XSD tests
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
