@@ -96,6 +96,23 @@ void describe(Fields& f, MpcBuilderSettings& s) {
   describe(f, s.gap_acceptance);
   f.section("builder", [&](Fields& c) {
     c.integer("task_change_newton_iterations", s.task_change_newton_iterations, 0, kMaxIterations);
+    c.section("plan_check", [&](Fields& p) {
+      PlanCheckSettings& v = s.plan_check;
+      p.boolean("enabled", v.enabled);
+      p.real("max_residual", v.max_residual, Rule::kPositive);
+      p.real("horizon", v.horizon, Rule::kNonNegative);
+      p.integer("stage_stride", v.stage_stride, 1, 100000);
+      p.real("max_violation", v.max_violation, Rule::kNonNegative);
+    });
+    c.section("minimal_risk", [&](Fields& m) {
+      MinimalRiskSettings& v = s.minimal_risk;
+      m.real("hold_time", v.hold_time, Rule::kNonNegative);
+      m.real("deceleration", v.deceleration, Rule::kPositive);
+      m.real("lane_capture", v.lane_capture, Rule::kPositive);
+      m.real("lateral_gain", v.lateral_gain, Rule::kPositive);
+      m.real("steering_time", v.steering_time, Rule::kPositive);
+      m.real("accel_time", v.accel_time, Rule::kPositive);
+    });
   });
 }
 

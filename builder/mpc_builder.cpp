@@ -44,6 +44,8 @@ MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
       aggregator_(pool_),
       gap_acceptance_(settings_.gap_acceptance, settings_.primitives.vehicle.cg_to_front(),
                       settings_.primitives.vehicle.length),
+      plan_check_(settings_.plan_check),
+      minimal_risk_(settings_.minimal_risk, settings_.primitives),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {
   solver_settings(settings_).validate();
   if (settings_.task_change_newton_iterations < 0) {
@@ -140,15 +142,34 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
   have_task_ = true;
   problem_ = &problem;
   const solver::UpdateReport report = solver_->update(obs.time, x0_);
-  result_.solve_ms = ms_since(t1);
   result_.residual = report.residual;
   result_.gmres_iterations = report.gmres_iterations;
   result_.evaluations = report.evaluations;
   result_.products = report.products;
   result_.status = report.status;
-  const auto u = solver_->input();
-  result_.ddelta = u[primitives::input::kDdelta];
-  result_.da = u[primitives::input::kDa];
+  // Only a trusted plan is applied (and remembered for the fallback); the solver runs on from
+  // its own solution either way, so it can come back.
+  const double stage_dt = solver_->stage_dt(obs.time);
+  const PlanVerdict verdict =
+      plan_check_.check(problem, solver_->trajectory(), stage_dt, report.residual, report.status);
+  result_.worst_violation = verdict.worst_violation;
+  if (verdict.trusted) {
+    minimal_risk_.trust(solver_->solution(), problem.nu(), obs.time);
+    const auto u = solver_->input();
+    result_.ddelta = u[primitives::input::kDdelta];
+    result_.da = u[primitives::input::kDa];
+    result_.fallback = FallbackKind::kNone;
+    result_.fallback_reason.clear();
+  } else {
+    const FallbackInput f = minimal_risk_.input(
+        problem, plan_check_, x0_, stage_dt, obs, task,
+        verdict.intrusion ? solver_->trajectory() : std::span<const double>{});
+    result_.ddelta = f.ddelta;
+    result_.da = f.da;
+    result_.fallback = f.kind;
+    result_.fallback_reason = verdict.reason;
+  }
+  result_.solve_ms = ms_since(t1);
   return result_;
 }
 
@@ -167,6 +188,7 @@ void MpcBuilder::reset() {
   result_ = {};
   aggregator_.reset();
   gap_acceptance_.reset();
+  minimal_risk_.reset();
 }
 
 }  // namespace mpcb::builder

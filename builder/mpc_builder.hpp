@@ -22,7 +22,9 @@
 #include "builder/aggregator.hpp"
 #include "builder/composer.hpp"
 #include "builder/gap_acceptance.hpp"
+#include "builder/minimal_risk.hpp"
 #include "builder/observation.hpp"
+#include "builder/plan_check.hpp"
 #include "builder/primitive_pool.hpp"
 #include "builder/task_command.hpp"
 #include "primitives/config.hpp"
@@ -60,6 +62,9 @@ struct MpcBuilderSettings {
   /// step in a parameter is a step in F that the continuation dF/dt = −ζF would only track out
   /// over several ζ⁻¹ (0: none). Problem switches use solver.switch_newton_iterations.
   int task_change_newton_iterations = 2;
+  /// When a plan is trusted, and what is applied when it is not (docs/builder.md).
+  PlanCheckSettings plan_check;
+  MinimalRiskSettings minimal_risk;
 };
 
 /// The settings the builder's solver runs with: settings.solver with N and Δτ of
@@ -90,6 +95,11 @@ struct StepResult {
   int evaluations = 0;            ///< work of the update: evaluations of every term (≤ the budget)
   int products = 0;               ///< and Jacobian products
   solver::Status status = solver::Status::kOk;
+  /// kNone: ddelta, da are the plan's. Otherwise the plan was not trusted (fallback_reason says
+  /// why) and they are the minimal-risk manoeuvre's (builder/minimal_risk.hpp).
+  FallbackKind fallback = FallbackKind::kNone;
+  std::string fallback_reason;
+  double worst_violation = 0.0;   ///< [m] the plan check's largest safety row (≤ 0: inside)
   std::vector<PredictedBlock> blocks;
 };
 
@@ -113,8 +123,9 @@ class MpcBuilder {
   solver::InitializeReport engage(const Observation& observation, const TaskCommand& task);
 
   /// One control cycle. Throws std::invalid_argument for a malformed observation (NaN/Inf) or a
-  /// task naming an agent that is not observed; a failing solver is reported in the result's
-  /// status (its input is then the shifted previous solution).
+  /// task naming an agent that is not observed. A plan that fails the plan check (a failing
+  /// solver, a residual too large, a predicted intrusion) is not applied: the result's input is
+  /// then the minimal-risk manoeuvre's and its `fallback` says which.
   const StepResult& step(const Observation& observation, const TaskCommand& task);
 
   /// Stage vectors z_k = [x_k; u_k], k = 0 … N, of the last step (nz per row).
@@ -138,6 +149,8 @@ class MpcBuilder {
   PrimitivePool pool_;
   Aggregator aggregator_;
   GapAcceptance gap_acceptance_;
+  PlanCheck plan_check_;
+  MinimalRiskManoeuvre minimal_risk_;
   Composer composer_;
   std::map<const ocp::Problem*, Bindings> bindings_;  ///< per cached problem, one per member
   std::unique_ptr<solver::CGMRES> solver_;

@@ -284,6 +284,10 @@ class StepResult:
     evaluations: int
     products: int
     status: Status
+    @property
+    def fallback(self) -> str: ...
+    fallback_reason: str
+    worst_violation: float
     blocks: List[PredictedBlock]
     @property
     def trajectory(self) -> npt.NDArray[np.float64]: ...

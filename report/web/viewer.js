@@ -49,6 +49,9 @@
       ["No. of sets of generated MPCs", "mpc_sets", (s) => String(s.mpc_sets.length)],
       ["&nbsp;&nbsp;which", "mpc_sets_list", null, () => "list"],
       ["Failures", "failures", (s) => String(s.failures.length), (s) => (s.failures.length ? "bad" : "")],
+      ["Cycles on the fallback (drives / longest stretch)", "fallback", (s) =>
+        s.fallback ? `${s.fallback.cycles} (${s.fallback.drives} / ${s.fallback.longest_cycles})` : "–",
+        (s) => (s.fallback && s.fallback.cycles ? "warn" : "")],
       ["Build time mean / p99 / max [ms]", "build_ms", (s) => `${ms(s.build_ms.mean)} / ${ms(s.build_ms.p99)} / ${ms(s.build_ms.max)}`],
       ["Solve time mean / p99 / max [ms]", "solve_ms", (s) => `${ms(s.solve_ms.mean)} / ${ms(s.solve_ms.p99)} / ${ms(s.solve_ms.max)}`],
       ["Cycle time mean / p99 / max [ms]", "cycle_ms", (s) => `${ms(s.cycle_ms.mean)} / ${ms(s.cycle_ms.p99)} / ${ms(s.cycle_ms.max)}`,
@@ -464,6 +467,15 @@
       shapes.push({ type: "rect", xref: "x", yref: "y domain", x0: fr[start].t, x1: i < fr.length ? fr[i].t : fr[i - 1].t,
         y0: 0, y1: 1, fillcolor: setColor.get(name), line: { width: 0 }, layer: "below" });
       start = i;
+    }
+    // Red bands: frames with cycles on the minimal-risk fallback (no trusted plan).
+    for (let i = 0; i < fr.length; ++i) {
+      if (!fr[i].fallback) continue;
+      let j = i;
+      while (j + 1 < fr.length && fr[j + 1].fallback) ++j;
+      shapes.push({ type: "rect", xref: "x", yref: "paper", x0: fr[i].t, x1: j + 1 < fr.length ? fr[j + 1].t : fr[j].t + 0.1,
+        y0: 0, y1: 1, fillcolor: "rgba(214,39,40,0.28)", line: { width: 0 }, layer: "below", name: "fallback" });
+      i = j;
     }
     shapes.push({ type: "line", xref: "x", yref: "paper", x0: fr[state.frame].t, x1: fr[state.frame].t, y0: 0, y1: 1,
       line: { color: "#d62728", width: 1.5 } });

@@ -98,7 +98,12 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
     r.message = e.what();
   }
   std::set<std::string> primitives, sets;
+  int fallback = 0, stretch = 0, longest = 0;
   for (const CycleRecord& c : r.log.cycles) {
+    const bool on_fallback = c.status != ControlStatus::kOk;
+    fallback += on_fallback ? 1 : 0;
+    stretch = on_fallback ? stretch + 1 : 0;
+    longest = std::max(longest, stretch);
     rec.summary.add_cycle(c.state_dimension, c.build_time * 1e3, c.solve_time * 1e3,
                           (c.build_time + c.solve_time) * 1e3, c.evaluations);
     if (!c.primitive_set.empty() && sets.insert(c.primitive_set).second) {
@@ -106,6 +111,7 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
     }
   }
   rec.summary.add_drive(seed, r.success, r.reason, primitives, sets);
+  rec.summary.add_fallback(seed, fallback, longest);
   rec.success = r.success;
   rec.reason = r.reason;
   rec.message = r.message;

@@ -9,7 +9,7 @@ using config_io::Fields;
 void describe(Fields& f, MpcControllerSettings& s) {
   builder::describe(f, s.builder);
   f.section("controller", [&](Fields& c) {
-    c.integer("max_failed_cycles", s.max_failed_cycles, 0, 1000000);
+    c.integer("max_fallback_cycles", s.max_fallback_cycles, 0, 1000000);
     c.integer("prediction_stride", s.prediction_stride, 1, 1000000);
   });
 }

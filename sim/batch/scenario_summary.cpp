@@ -36,8 +36,23 @@ void ScenarioSummary::add_drive(std::uint64_t seed, bool success, const std::str
   sets_.insert(sets.begin(), sets.end());
 }
 
+void ScenarioSummary::add_fallback(std::uint64_t seed, int cycles, int longest) {
+  if (cycles <= 0) return;
+  const DriveFallback f{seed, cycles, longest};
+  fallbacks_.insert(std::upper_bound(fallbacks_.begin(), fallbacks_.end(), f), f);
+}
+
+std::uint64_t ScenarioSummary::fallback_cycles() const {
+  std::uint64_t n = 0;
+  for (const DriveFallback& f : fallbacks_) n += static_cast<std::uint64_t>(f.cycles);
+  return n;
+}
+
 void ScenarioSummary::merge(const ScenarioSummary& o) {
   drives_ += o.drives_;
+  for (const DriveFallback& f : o.fallbacks_) {
+    fallbacks_.insert(std::upper_bound(fallbacks_.begin(), fallbacks_.end(), f), f);
+  }
   successes_ += o.successes_;
   for (const DriveFailure& f : o.failures_) {
     failures_.insert(std::upper_bound(failures_.begin(), failures_.end(), f), f);
@@ -63,6 +78,12 @@ void ScenarioSummary::merge(const ScenarioSummary& o) {
 nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
   nlohmann::json failures = nlohmann::json::array();
   for (const DriveFailure& f : failures_) failures.push_back({{"seed", f.seed}, {"reason", f.reason}});
+  nlohmann::json fallback_drives = nlohmann::json::array();
+  int longest = 0;
+  for (const DriveFallback& f : fallbacks_) {
+    fallback_drives.push_back({{"seed", f.seed}, {"cycles", f.cycles}, {"longest", f.longest}});
+    longest = std::max(longest, f.longest);
+  }
   nlohmann::json dims = nlohmann::json::array();
   for (const auto& [dim, t] : by_dim_) {
     const double n = static_cast<double>(t.cycles);
@@ -79,6 +100,11 @@ nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
                       {"successes", successes_},
                       {"success_rate", success_rate()},
                       {"failures", failures},
+                      {"fallback",
+                       {{"cycles", fallback_cycles()},
+                        {"drives", fallbacks_.size()},
+                        {"longest_cycles", longest},
+                        {"per_drive", fallback_drives}}},
                       {"primitives_used", primitives_},
                       {"mpc_sets", sets_},
                       {"build_ms", build_.statistics()},
@@ -108,6 +134,11 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
       s.failures_.push_back({f.at("seed").get<std::uint64_t>(), f.at("reason").get<std::string>()});
     }
     std::sort(s.failures_.begin(), s.failures_.end());
+    for (const auto& f : j.at("fallback").at("per_drive")) {
+      s.fallbacks_.push_back({f.at("seed").get<std::uint64_t>(), f.at("cycles").get<int>(),
+                              f.at("longest").get<int>()});
+    }
+    std::sort(s.fallbacks_.begin(), s.fallbacks_.end());
     s.primitives_ = j.at("primitives_used").get<std::set<std::string>>();
     s.sets_ = j.at("mpc_sets").get<std::set<std::string>>();
     const auto& h = j.at("histograms");

@@ -22,6 +22,14 @@ struct DriveFailure {
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
+/// A drive that spent cycles on the minimal-risk manoeuvre (no trusted plan).
+struct DriveFallback {
+  std::uint64_t seed = 0;
+  int cycles = 0;   ///< cycles on the fallback
+  int longest = 0;  ///< the longest stretch of consecutive ones
+  bool operator<(const DriveFallback& o) const { return seed < o.seed; }
+};
+
 /// Per state dimension: how many cycles, mean and max build and solve time, and the solver's
 /// work (evaluations per cycle).
 struct DimensionTimes {
@@ -40,12 +48,16 @@ class ScenarioSummary {
   /// The end of a drive.
   void add_drive(std::uint64_t seed, bool success, const std::string& reason,
                  const std::set<std::string>& primitives, const std::set<std::string>& sets);
+  /// The fallback cycles of a drive (nothing is kept for a drive without any).
+  void add_fallback(std::uint64_t seed, int cycles, int longest);
   void merge(const ScenarioSummary& other);
 
   std::uint64_t drives() const { return drives_; }
   std::uint64_t successes() const { return successes_; }
   double success_rate() const { return drives_ ? static_cast<double>(successes_) / static_cast<double>(drives_) : 0.0; }
   const std::vector<DriveFailure>& failures() const { return failures_; }
+  const std::vector<DriveFallback>& fallbacks() const { return fallbacks_; }
+  std::uint64_t fallback_cycles() const;
   const std::set<std::string>& primitives_used() const { return primitives_; }
   const std::set<std::string>& mpc_sets() const { return sets_; }
   const std::map<int, DimensionTimes>& by_state_dim() const { return by_dim_; }
@@ -62,6 +74,7 @@ class ScenarioSummary {
  private:
   std::uint64_t drives_ = 0, successes_ = 0;
   std::vector<DriveFailure> failures_;  // sorted by seed
+  std::vector<DriveFallback> fallbacks_;  // sorted by seed
   std::set<std::string> primitives_, sets_;
   std::map<int, DimensionTimes> by_dim_;
   TimingHistogram build_, solve_, cycle_;

@@ -11,8 +11,9 @@
 
 namespace mpcb::sim {
 
-/// kFailed ends the drive with "solver_failure"; kNotConverged is only logged.
-enum class ControlStatus { kOk, kNotConverged, kFailed };
+/// kFailed ends the drive with "solver_failure"; kFallback (the plan was not trusted and the
+/// minimal-risk manoeuvre applied instead) is logged and counted.
+enum class ControlStatus { kOk, kFallback, kFailed };
 const char* to_string(ControlStatus status);
 
 /// A predicted trajectory of one state block (the ego's or an agent's), in the Frenet frame of

@@ -54,7 +54,7 @@ json task_json(const builder::TaskCommand& t) {
 const char* to_string(ControlStatus s) {
   switch (s) {
     case ControlStatus::kOk: return "ok";
-    case ControlStatus::kNotConverged: return "not_converged";
+    case ControlStatus::kFallback: return "fallback";
     case ControlStatus::kFailed: return "failed";
   }
   return "?";

@@ -9,7 +9,7 @@ MpcController::MpcController(MpcControllerSettings settings)
 
 void MpcController::reset() {
   builder_.reset();
-  failed_in_a_row_ = 0;
+  fallback_in_a_row_ = 0;
 }
 
 void MpcController::engage(const builder::Observation& observation,
@@ -30,15 +30,14 @@ ControlOutput MpcController::step(const builder::Observation& observation,
   out.residual = r.residual;
   out.evaluations = r.evaluations;
 
-  if (r.status == solver::Status::kFailed) {
-    ++failed_in_a_row_;
-    out.status = failed_in_a_row_ > settings_.max_failed_cycles ? ControlStatus::kFailed
-                                                                : ControlStatus::kNotConverged;
-    out.message = "C/GMRES failed " + std::to_string(failed_in_a_row_) +
-                  " cycle(s) in a row (residual " + std::to_string(r.residual) +
-                  "); applying the shifted previous solution";
+  if (r.fallback != builder::FallbackKind::kNone) {
+    ++fallback_in_a_row_;
+    out.status = fallback_in_a_row_ > settings_.max_fallback_cycles ? ControlStatus::kFailed
+                                                                    : ControlStatus::kFallback;
+    out.message = std::string(builder::to_string(r.fallback)) + " for " +
+                  std::to_string(fallback_in_a_row_) + " cycle(s): " + r.fallback_reason;
   } else {
-    failed_in_a_row_ = 0;
+    fallback_in_a_row_ = 0;
   }
   if (!std::isfinite(out.ddelta) || !std::isfinite(out.da)) {
     out.status = ControlStatus::kFailed;

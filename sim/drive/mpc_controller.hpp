@@ -3,11 +3,11 @@
 /// the problem of the situation and returns (δ̇, ȧ), the predicted trajectories of every block,
 /// the primitive set, the state dimension, timings and the residual.
 ///
-/// A solver failure (non-finite or exploding residual) is not the end of the drive by itself:
-/// the solver then applies its documented fallback (the previous solution shifted by one stage)
-/// and the cycle is reported as not converged. Only when it fails for more than
-/// `max_failed_cycles` consecutive cycles, or the input it returns is not finite, is the cycle a
-/// failure (the drive ends with "solver_failure").
+/// A plan the builder does not trust (builder/plan_check.hpp: a failing solver, a residual too
+/// large, a predicted intrusion) is not applied: the builder returns its minimal-risk manoeuvre
+/// instead and the cycle is reported as kFallback, with the reason. Only when the fallback has
+/// been applied for more than `max_fallback_cycles` consecutive cycles, or the input is not
+/// finite, is the cycle a failure (the drive ends with "solver_failure").
 
 #include "builder/mpc_builder.hpp"
 #include "sim/drive/controller.hpp"
@@ -16,7 +16,7 @@ namespace mpcb::sim {
 
 struct MpcControllerSettings {
   builder::MpcBuilderSettings builder;
-  int max_failed_cycles = 10;     ///< consecutive solver failures tolerated (0.1 s at 100 Hz)
+  int max_fallback_cycles = 500;  ///< consecutive cycles on the fallback tolerated (5 s at 100 Hz)
   int prediction_stride = 10;     ///< stages between returned prediction points
 };
 
@@ -36,7 +36,7 @@ class MpcController final : public Controller {
  private:
   MpcControllerSettings settings_;
   builder::MpcBuilder builder_;
-  int failed_in_a_row_ = 0;
+  int fallback_in_a_row_ = 0;
 };
 
 }  // namespace mpcb::sim

@@ -66,6 +66,12 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
   std::size_t next_prediction = 0;
   for (std::size_t i = 0; i < log.cycles.size(); i += static_cast<std::size_t>(every)) {
     const CycleRecord& c = log.cycles[i];
+    // Cycles of this frame's period on the fallback: short stretches must not vanish between
+    // frames.
+    int fallback = 0;
+    for (std::size_t k = i; k < std::min(i + static_cast<std::size_t>(every), log.cycles.size()); ++k) {
+      fallback += log.cycles[k].status != ControlStatus::kOk ? 1 : 0;
+    }
     json ag = json::array();
     for (std::size_t k = 0; k < c.agents.size() && k < log.agents.size(); ++k) {
       const AgentState& s = c.agents[k];
@@ -103,7 +109,8 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
                       {"residual", c.residual},
                       {"build_ms", c.build_time * 1e3},
                       {"solve_ms", c.solve_time * 1e3},
-                      {"evaluations", c.evaluations}});
+                      {"evaluations", c.evaluations},
+                      {"fallback", fallback}});
   }
   return {{"scenario", sc.name},
           {"seed", log.seed},

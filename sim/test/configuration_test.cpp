@@ -48,7 +48,7 @@ TEST(Configuration, DefaultFileEqualsTheStructDefaultsInEveryKey) {
   EXPECT_EQ(file.builder.solver.restart_residual, 1e4);
   EXPECT_EQ(file.builder.solver.constraint_curvature, ocp::ConstraintCurvature::kExact);
   EXPECT_TRUE(file.builder.gap_acceptance.enabled);
-  EXPECT_EQ(file.max_failed_cycles, 10);
+  EXPECT_EQ(file.max_fallback_cycles, 500);
   EXPECT_EQ(file.builder.primitives.source, MPCB_DEFAULT_CONFIG);
 }
 
@@ -61,7 +61,7 @@ TEST(Configuration, EveryKeyIsListedOnce) {
   for (const char* k : {"solver.zeta", "solver.constraint_curvature", "aggregator.kbm_max_speed",
                         "aggregator.hysteresis", "gap_acceptance.enabled", "gap_acceptance.zones.time_after",
                         "gap_acceptance.lane_change.min_gap", "builder.task_change_newton_iterations",
-                        "controller.max_failed_cycles", "controller.prediction_stride", "primitives.lk.q_y"}) {
+                        "controller.max_fallback_cycles", "controller.prediction_stride", "primitives.lk.q_y"}) {
     EXPECT_TRUE(std::binary_search(keys.begin(), keys.end(), std::string(k))) << k;
   }
   // Derived by the builder, not configured.
@@ -86,8 +86,8 @@ TEST(Configuration, NewSectionsAreRead) {
   EXPECT_TRUE(s.builder.gap_acceptance.zones.enabled);
   s = parse_configuration(edited("kbm_max_speed: 5.0", "kbm_max_speed: 6.5", line), "x.yaml");
   EXPECT_EQ(s.builder.aggregator.kbm_max_speed, 6.5);
-  s = parse_configuration(edited("max_failed_cycles: 10", "max_failed_cycles: 3", line), "x.yaml");
-  EXPECT_EQ(s.max_failed_cycles, 3);
+  s = parse_configuration(edited("max_fallback_cycles: 500", "max_fallback_cycles: 3", line), "x.yaml");
+  EXPECT_EQ(s.max_fallback_cycles, 3);
 }
 
 TEST(Configuration, BadValuesNameFileLineAndKey) {
@@ -158,7 +158,7 @@ TEST(Configuration, SetOverridesAValueBeforeItIsChecked) {
   EXPECT_EQ(s.builder.primitives.lk.q_y, 2.5);
   EXPECT_EQ(s.builder.solver.constraint_curvature, ocp::ConstraintCurvature::kGaussNewton);
   // On the built-in defaults too.
-  EXPECT_EQ(load_configuration("", {"controller.max_failed_cycles=4"}).max_failed_cycles, 4);
+  EXPECT_EQ(load_configuration("", {"controller.max_fallback_cycles=4"}).max_fallback_cycles, 4);
 }
 
 TEST(Configuration, SetErrorsNameTheAssignment) {

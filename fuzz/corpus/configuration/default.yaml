@@ -12,7 +12,7 @@
 
 # Prediction horizon (paper: N = 300, Δτ = 0.01 s, so 3 s ahead).
 horizon:
-  steps: 300            # N, number of Euler steps (integer ≥ 1)
+  steps: 300            # N, number of Euler steps (integer, 1 … 10000)
   dt: 0.01              # Δτ, step length [s] (> 0)
 
 # Ego vehicle (docs/scenarios.md, "Common rules"). The ego state's (x, y) is its centre of gravity.
@@ -199,9 +199,25 @@ gap_acceptance:
 builder:
   task_change_newton_iterations: 2  # Newton iterations when the task changes a reference (d_ref,
                                     #   v_ref, gap, s_stop) or its kind on the same problem (integer ≥ 0)
+  # When a plan is trusted (builder/plan_check.hpp); an untrusted plan is never applied.
+  plan_check:
+    enabled: true         # false: every plan is applied, as the paper does
+    max_residual: 1000.0  # a plan whose optimality residual ‖F‖ is above this is not trusted (> 0)
+    horizon: 1.0          # [s] of the plan whose safety rows (distance, road bounds, obstacle) are checked (≥ 0)
+    stage_stride: 5       # every how many stages they are evaluated (integer ≥ 1)
+    max_violation: 0.3    # [m] a safety row (margins included) may exceed 0 by this much (≥ 0)
+  # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, then braking in lane.
+  minimal_risk:
+    hold_time: 0.3        # [s] the last trusted plan, shifted, is followed this long (≥ 0)
+    deceleration: 4.0     # [m/s²] braking target in lane (> 0; bounded by limits.a_min)
+    lane_capture: 1.0     # [m] within this of the task's lane centre the ego holds that centre,
+                          #   otherwise the lateral offset it had when braking began (> 0)
+    lateral_gain: 1.0     # [1/s] lateral error to steering (Stanley law) (> 0)
+    steering_time: 0.2    # [s] time constant of δ towards its target (> 0)
+    accel_time: 0.3       # [s] time constant of a towards the braking target (> 0)
 
 # The MPC Builder as the simulator's controller (sim/drive/mpc_controller.hpp).
 controller:
-  max_failed_cycles: 10 # consecutive failed solver updates tolerated before the drive ends with
-                        #   solver_failure (integer ≥ 0; 10 = 0.1 s at 100 Hz)
+  max_fallback_cycles: 500 # consecutive cycles on the minimal-risk manoeuvre (no trusted plan) before
+                           #   the drive ends with solver_failure (integer ≥ 0; 500 = 5 s at 100 Hz)
   prediction_stride: 10 # stages between the predicted points returned for the replay (integer ≥ 1)

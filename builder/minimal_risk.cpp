@@ -1,0 +1,176 @@
+#include "builder/minimal_risk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "primitives/ego_state.hpp"
+
+namespace mpcb::builder {
+
+namespace ego = primitives::ego;
+
+const char* to_string(FallbackKind kind) {
+  switch (kind) {
+    case FallbackKind::kNone: return "none";
+    case FallbackKind::kShiftedPlan: return "shifted_plan";
+    case FallbackKind::kBrakeInLane: return "brake_in_lane";
+    case FallbackKind::kBrakeHard: return "brake_hard";
+    case FallbackKind::kSolverPlan: return "solver_plan";
+  }
+  return "?";
+}
+
+void MinimalRiskSettings::validate() const {
+  const auto positive = [](double v, const char* name) {
+    if (!(v > 0.0 && std::isfinite(v))) {
+      throw std::invalid_argument(std::string("[mpcb::builder::MinimalRiskSettings] ") + name +
+                                  " must be finite and > 0");
+    }
+  };
+  if (!(hold_time >= 0.0 && std::isfinite(hold_time))) {
+    throw std::invalid_argument("[mpcb::builder::MinimalRiskSettings] hold_time must be finite and >= 0 s");
+  }
+  positive(deceleration, "deceleration");
+  positive(lane_capture, "lane_capture");
+  positive(lateral_gain, "lateral_gain");
+  positive(steering_time, "steering_time");
+  positive(accel_time, "accel_time");
+}
+
+MinimalRiskManoeuvre::MinimalRiskManoeuvre(MinimalRiskSettings settings,
+                                           const primitives::Config& config)
+    : settings_(settings), limits_(config.limits), wheelbase_(config.vehicle.wheelbase) {
+  settings_.validate();
+}
+
+void MinimalRiskManoeuvre::trust(std::span<const double> inputs, int nu, double time) {
+  plan_.assign(inputs.begin(), inputs.end());
+  nu_ = nu;
+  trusted_time_ = time;
+  have_plan_ = nu >= 2 && !plan_.empty();
+  engaged_ = false;
+}
+
+void MinimalRiskManoeuvre::reset() {
+  plan_.clear();
+  have_plan_ = false;
+  engaged_ = false;
+}
+
+std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservation& e,
+                                                              const Observation& obs,
+                                                              double deceleration,
+                                                              double accel_time) const {
+  // Longitudinal: towards the braking target; once (nearly) stopped, a small holding deceleration
+  // keeps the ego standing without a jerk into reverse (the plant does not reverse).
+  const double a_target = std::max(e.v > 0.1 ? -deceleration : -0.5, limits_.a_min);
+  const double da = std::clamp((a_target - e.a) / accel_time, -limits_.jerk_max, limits_.jerk_max);
+  // Lateral: feed-forward of the line's curvature plus a Stanley term on the heading relative to
+  // the line and the lateral error (slow speeds floored at 1 m/s).
+  const double error = e.d - held_d_;
+  double delta_target = std::atan(wheelbase_ * obs.curvature.kappa_at(e.s)) - e.heading -
+                        std::atan(settings_.lateral_gain * error / std::max(e.v, 1.0));
+  delta_target = std::clamp(delta_target, limits_.delta_min, limits_.delta_max);
+  const double ddelta = std::clamp((delta_target - e.delta) / settings_.steering_time,
+                                   -limits_.ddelta_max, limits_.ddelta_max);
+  return {ddelta, da};
+}
+
+template <class Policy>
+void MinimalRiskManoeuvre::roll_out(const ocp::Problem& problem, std::span<const double> x0,
+                                    double stage_dt, Policy&& policy, std::vector<double>& z) {
+  const int nx = problem.nx(), nz = problem.nz(), steps = problem.horizon().steps;
+  z.assign(static_cast<std::size_t>((steps + 1) * nz), 0.0);
+  f_.resize(static_cast<std::size_t>(nx));
+  std::copy(x0.begin(), x0.begin() + nx, z.begin());
+  for (int k = 0; k <= steps; ++k) {
+    double* zk = z.data() + static_cast<std::ptrdiff_t>(k) * nz;
+    policy(k, zk, zk + nx);
+    if (k == steps) break;
+    problem.dynamics(zk, f_.data());
+    double* next = zk + nz;
+    for (int i = 0; i < nx; ++i) next[i] = zk[i] + stage_dt * f_[static_cast<std::size_t>(i)];
+  }
+}
+
+FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck& check,
+                                          std::span<const double> x0, double stage_dt,
+                                          const Observation& obs, const TaskCommand& task,
+                                          std::span<const double> solver_plan) {
+  if (!engaged_) {
+    engaged_ = true;
+    held_d_ = std::abs(obs.ego.d - task.d_ref) <= settings_.lane_capture ? task.d_ref : obs.ego.d;
+  }
+  const double whole = problem.horizon().steps * stage_dt;
+  const double limit = check.settings().max_violation;
+  const int iu = problem.nx();  // u_k follows x_k in z_k; δ̇ then ȧ (primitives/ego_state.hpp)
+  const int nz = problem.nz();
+  const int is = problem.index_of(ego::var(ego::kX)), id = problem.index_of(ego::var(ego::kY)),
+            ih = problem.index_of(ego::var(ego::kTheta)), iv = problem.index_of(ego::var(ego::kV)),
+            ia = problem.index_of(ego::var(ego::kA)), idelta = problem.index_of(ego::var(ego::kDelta));
+  struct Candidate {
+    FallbackKind kind;
+    double ddelta, da;
+    double worst;   ///< largest safety row over the horizon
+    double impact;  ///< the ego's speed where it first intrudes further (0: it does not)
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(4);
+
+  const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
+    // "Further": beyond the check's limit, and 5 cm beyond where the ego already is.
+    const double now = check.worst_violation(problem, z, stage_dt, 0.0);
+    const int k = check.first_exceeding(problem, z, stage_dt, whole, std::max(limit, now + 0.05));
+    return Candidate{kind, z[static_cast<std::size_t>(iu)], z[static_cast<std::size_t>(iu + 1)],
+                     check.worst_violation(problem, z, stage_dt, whole),
+                     k < 0 ? 0.0 : std::abs(z[static_cast<std::size_t>(k * nz + iv)])};
+  };
+  const double age = obs.time - trusted_time_;
+  if (have_plan_ && age <= settings_.hold_time + 1e-9) {
+    const int stages = static_cast<int>(plan_.size()) / nu_;
+    const int shift = std::max(0, static_cast<int>(std::lround(age / stage_dt)));
+    roll_out(problem, x0, stage_dt, [&](int k, const double*, double* u) {
+      const int j = std::min(shift + k, stages - 1);
+      for (int i = 0; i < nu_; ++i) u[i] = plan_[static_cast<std::size_t>(j * nu_ + i)];
+    }, shifted_z_);
+    candidates.push_back(candidate(FallbackKind::kShiftedPlan, shifted_z_));
+  }
+  const auto brake = [&](double deceleration, double accel_time) {
+    return [&, deceleration, accel_time](int, const double* x, double* u) {
+      EgoObservation e;
+      e.s = x[is];
+      e.d = x[id];
+      e.heading = x[ih];
+      e.v = x[iv];
+      e.a = x[ia];
+      e.delta = x[idelta];
+      const auto [ddelta, da] = brake_in_lane(e, obs, deceleration, accel_time);
+      u[0] = ddelta;
+      u[1] = da;
+    };
+  };
+  roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time), brake_z_);
+  candidates.push_back(candidate(FallbackKind::kBrakeInLane, brake_z_));
+  // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
+  roll_out(problem, x0, stage_dt, brake(-limits_.a_min, 0.02), hard_z_);
+  candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
+
+  for (const Candidate& c : candidates) {
+    if (c.worst <= limit) return {c.kind, c.ddelta, c.da, c.worst};
+  }
+  if (!solver_plan.empty()) {
+    candidates.push_back(candidate(FallbackKind::kSolverPlan, solver_plan));
+  }
+  // The shifted plan is there for continuity, not as a way into a collision: not among these.
+  const Candidate* best = nullptr;
+  for (const Candidate& c : candidates) {
+    if (c.kind == FallbackKind::kShiftedPlan) continue;
+    const bool tie = best && std::abs(c.impact - best->impact) <= 0.05;
+    if (!best || (tie ? c.da < best->da : c.impact < best->impact)) best = &c;
+  }
+  return {best->kind, best->ddelta, best->da, best->worst};
+}
+
+}  // namespace mpcb::builder

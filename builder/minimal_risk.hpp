@@ -1,0 +1,95 @@
+#pragma once
+/// What the builder applies while no plan is trusted (builder/plan_check.hpp): the minimal-risk
+/// manoeuvre (docs/builder.md, "Trusting a plan"). Candidates, each rolled out over the horizon
+/// through the current problem's own model (the ego's dynamics and its prediction of every agent)
+/// and judged by the plan check's safety rows over the whole horizon:
+///
+///  1. the last trusted plan's inputs, shifted by the time elapsed, for up to `hold_time` after
+///     it was solved (U = {δ̇, ȧ} is the same in every problem, so a problem switch does not void
+///     it): a short glitch does not interrupt a manoeuvre that was safe a moment ago;
+///  2. brake in lane: ȧ drives a towards −`deceleration` (a small holding deceleration once
+///     stopped); δ̇ drives δ towards a Stanley steering angle that holds the lane the ego is in
+///     (the task's lane centre when within `lane_capture` of it, otherwise the lateral offset it
+///     had when the fallback began). Both within the plant's input limits;
+///  3. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
+///  4. the solver's own plan, when it converged and was refused only for a predicted intrusion.
+///
+/// The first of 1–3 whose rollout keeps every safety row within the check's max_violation is
+/// applied; when none does, the candidate among 2–4 whose ego is slowest where it first intrudes
+/// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
+/// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the
+/// least impact speed. (A converged plan under the relaxed barrier may speed up to get *through* an
+/// unavoidable intrusion sooner; this rule never prefers it for that.)
+
+#include <span>
+#include <vector>
+
+#include "builder/observation.hpp"
+#include "builder/plan_check.hpp"
+#include "builder/task_command.hpp"
+#include "ocp/problem.hpp"
+#include "primitives/config.hpp"
+
+namespace mpcb::builder {
+
+struct MinimalRiskSettings {
+  double hold_time = 0.3;       ///< [s] the last trusted plan is a candidate this long
+  double deceleration = 4.0;    ///< [m/s²] braking target (within the vehicle's a_min)
+  double lane_capture = 1.0;    ///< [m] within this of the task's lane centre the ego holds it
+  double lateral_gain = 1.0;    ///< [1/s] lateral error to steering (Stanley gain)
+  double steering_time = 0.2;   ///< [s] time constant of δ towards its target
+  double accel_time = 0.3;      ///< [s] time constant of a towards its target
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kBrakeHard, kSolverPlan };
+const char* to_string(FallbackKind kind);
+
+struct FallbackInput {
+  FallbackKind kind = FallbackKind::kNone;
+  double ddelta = 0.0, da = 0.0;
+  double worst_violation = 0.0;  ///< [m] the chosen candidate's largest safety row over the horizon
+};
+
+class MinimalRiskManoeuvre {
+ public:
+  MinimalRiskManoeuvre(MinimalRiskSettings settings, const primitives::Config& config);
+
+  /// A trusted plan: its inputs per stage (nu per stage, stage 0 first, δ̇ and ȧ first) and the
+  /// time it was solved at.
+  void trust(std::span<const double> inputs, int nu, double time);
+
+  /// The input to apply now, no plan being trusted. `x0`: the problem's initial state this
+  /// cycle; `solver_plan`: the solver's trajectory when it is a candidate (3.), else empty.
+  FallbackInput input(const ocp::Problem& problem, PlanCheck& check, std::span<const double> x0,
+                      double stage_dt, const Observation& observation, const TaskCommand& task,
+                      std::span<const double> solver_plan);
+
+  /// Brake in lane for an ego state, towards a deceleration of `deceleration` [m/s², > 0]
+  /// (bounded by limits.a_min) with time constant `accel_time` [s]: (δ̇, ȧ).
+  std::pair<double, double> brake_in_lane(const EgoObservation& ego, const Observation& observation,
+                                          double deceleration, double accel_time) const;
+
+  /// A new drive: no trusted plan.
+  void reset();
+
+ private:
+  /// z_k = [x_k; u_k], k = 0 … N, from x0 with u_k = policy(k, x_k), x_{k+1} = x_k + Δτ f(z_k).
+  template <class Policy>
+  void roll_out(const ocp::Problem& problem, std::span<const double> x0, double stage_dt,
+                Policy&& policy, std::vector<double>& z);
+
+  MinimalRiskSettings settings_;
+  primitives::LimitsConfig limits_;
+  double wheelbase_;
+  std::vector<double> plan_;  ///< inputs of the last trusted plan
+  int nu_ = 0;
+  double trusted_time_ = 0.0;
+  bool have_plan_ = false;
+  bool engaged_ = false;  ///< on the fallback since the last trusted plan
+  double held_d_ = 0.0;   ///< the lateral offset braking in lane holds
+  std::vector<double> shifted_z_, brake_z_, hard_z_, f_;
+};
+
+}  // namespace mpcb::builder

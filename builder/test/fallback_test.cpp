@@ -1,0 +1,204 @@
+// The plan check and the minimal-risk manoeuvre: an untrusted plan is never applied, the
+// fallback takes over, and the builder returns to its own plans once they are trusted again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+#include <vector>
+
+#include "builder/minimal_risk.hpp"
+#include "builder/mpc_builder.hpp"
+#include "builder/plan_check.hpp"
+#include "builder/test/test_agents.hpp"
+
+namespace mpcb::builder {
+namespace {
+
+/// A straight road; the ego moves by the input the builder returned (kinematic bicycle), so what
+/// the test sees is what was applied, not the plan.
+struct StraightRoad {
+  Observation o;
+  double wheelbase = primitives::Config{}.vehicle.wheelbase;
+  void apply(double ddelta, double da, double period) {
+    EgoObservation& e = o.ego;
+    e.s += e.v * std::cos(e.heading) * period;
+    e.d += e.v * std::sin(e.heading) * period;
+    e.heading += e.v / wheelbase * std::tan(e.delta) * period;
+    e.v = std::max(0.0, e.v + e.a * period);
+    e.a += da * period;
+    e.delta += ddelta * period;
+    for (AgentObservation& a : o.agents) {
+      a.s += a.vs * period;
+      a.d += a.vd * period;
+    }
+    o.time += period;
+  }
+};
+
+AgentObservation pedestrian(int id, double s, double d) {
+  AgentObservation a;
+  a.id = id;
+  a.kind = AgentKind::kPedestrian;
+  a.s = s;
+  a.d = d;
+  a.length = a.width = 0.6;
+  return a;
+}
+
+TEST(PlanCheck, RejectsAFailedSolverAResidualAboveItsBoundAndNonFiniteValues) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 10.0;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  const StepResult& r = b.step(road.o, t);
+  ASSERT_EQ(r.fallback, FallbackKind::kNone) << r.fallback_reason;
+  std::vector<double> z(b.trajectory().begin(), b.trajectory().end());
+  PlanCheck check{PlanCheckSettings{}};
+  EXPECT_TRUE(check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk).trusted);
+
+  PlanVerdict v = check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kFailed);
+  EXPECT_FALSE(v.trusted);
+  EXPECT_NE(v.reason.find("solver failed"), std::string::npos) << v.reason;
+  v = check.check(*b.problem(), z, 0.01, 5e3, solver::Status::kOk);
+  EXPECT_FALSE(v.trusted);
+  EXPECT_NE(v.reason.find("residual 5e+03"), std::string::npos) << v.reason;
+  v = check.check(*b.problem(), z, 0.01, std::numeric_limits<double>::quiet_NaN(), solver::Status::kOk);
+  EXPECT_FALSE(v.trusted);
+  z[z.size() / 2] = std::numeric_limits<double>::infinity();
+  v = check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk);
+  EXPECT_FALSE(v.trusted);
+  EXPECT_NE(v.reason.find("non-finite"), std::string::npos) << v.reason;
+
+  PlanCheckSettings off;
+  off.enabled = false;
+  EXPECT_TRUE(PlanCheck{off}.check(*b.problem(), z, 0.01, 5e3, solver::Status::kFailed).trusted);
+  off.max_residual = 0.0;
+  EXPECT_THROW(PlanCheck{off}, std::invalid_argument);
+}
+
+TEST(PlanCheck, RejectsAPlanThatDrivesIntoAPredictedAgent) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 10.0;
+  road.o.agents = {pedestrian(4, 40.0, 0.0)};
+  TaskCommand t;
+  t.v_ref = 10.0;
+  b.step(road.o, t);
+  // The plan brakes for the pedestrian 40 m ahead: it is trusted, its distance rows inside.
+  std::vector<double> z(b.trajectory().begin(), b.trajectory().end());
+  PlanCheck check{PlanCheckSettings{}};
+  const PlanVerdict ok = check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk);
+  ASSERT_TRUE(ok.trusted) << ok.reason;
+  EXPECT_LT(ok.worst_violation, 0.0);
+  // The same plan with the ego moved onto the pedestrian from 0.50 to 0.54 s (the check reads
+  // every fifth stage: 0.50 s is the only one of them).
+  const int nz = b.stage_size();
+  for (int k = 50; k < 55; ++k) z[static_cast<std::size_t>(k * nz)] = 40.0;
+  const PlanVerdict v = check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk);
+  EXPECT_FALSE(v.trusted);
+  EXPECT_NE(v.reason.find("PED(0)/distance"), std::string::npos) << v.reason;
+  EXPECT_NE(v.reason.find("at 0.50 s"), std::string::npos) << v.reason;
+  EXPECT_GT(v.worst_violation, 1.0);
+  EXPECT_TRUE(v.intrusion);
+}
+
+TEST(MinimalRisk, BrakesInLaneWithinThePlantsLimits) {
+  primitives::Config config;
+  MinimalRiskSettings s;  // 4 m/s², lane centre d = 0 until a fallback latches another
+  MinimalRiskManoeuvre m(s, config);
+  Observation o;
+  EgoObservation e;
+  e.v = 12.0;
+  e.d = 0.4;
+  auto [ddelta, da] = m.brake_in_lane(e, o, s.deceleration, s.accel_time);
+  EXPECT_DOUBLE_EQ(da, (-s.deceleration - e.a) / s.accel_time);
+  EXPECT_LT(ddelta, 0.0) << "left of the lane centre: steer right";
+  e.d = -0.4;
+  EXPECT_GT(m.brake_in_lane(e, o, s.deceleration, s.accel_time).first, 0.0);
+  e.a = 3.0;
+  e.d = -3.0;
+  std::tie(ddelta, da) = m.brake_in_lane(e, o, s.deceleration, s.accel_time);
+  EXPECT_DOUBLE_EQ(da, -config.limits.jerk_max);
+  EXPECT_DOUBLE_EQ(ddelta, config.limits.ddelta_max);
+  e = {};
+  e.a = -4.0;  // standing: a small holding deceleration, no jerk into reverse
+  EXPECT_DOUBLE_EQ(m.brake_in_lane(e, o, s.deceleration, s.accel_time).second, (-0.5 + 4.0) / s.accel_time);
+}
+
+TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 10.0;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  b.step(road.o, t);
+  const ocp::Problem& p = *b.problem();
+  const std::vector<double> x0(b.trajectory().begin(), b.trajectory().begin() + p.nx());
+  MinimalRiskSettings s;  // hold 0.3 s
+  MinimalRiskManoeuvre m(s, primitives::Config{});
+  PlanCheck check{PlanCheckSettings{}};
+  std::vector<double> plan;
+  for (int k = 0; k < 300; ++k) plan.insert(plan.end(), {1e-6 * k, -1e-3 * k});  // braking gently
+  m.trust(plan, 2, 5.0);
+  road.o.time = 5.2;
+  FallbackInput f = m.input(p, check, x0, 0.01, road.o, t, {});
+  EXPECT_EQ(f.kind, FallbackKind::kShiftedPlan);
+  EXPECT_DOUBLE_EQ(f.ddelta, 1e-6 * 20);  // stage 20: 0.2 s after it was solved
+  EXPECT_DOUBLE_EQ(f.da, -1e-3 * 20);
+  EXPECT_LE(f.worst_violation, check.settings().max_violation) << "its rollout keeps every margin";
+  road.o.time = 5.31;
+  f = m.input(p, check, x0, 0.01, road.o, t, {});
+  EXPECT_EQ(f.kind, FallbackKind::kBrakeInLane);
+  EXPECT_LT(f.da, 0.0);
+}
+
+TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhenItIsGone) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 10.0;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  for (int k = 0; k < 100; ++k) {
+    const StepResult& r = b.step(road.o, t);
+    ASSERT_EQ(r.fallback, FallbackKind::kNone) << "cycle " << k << ": " << r.fallback_reason;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+  // A pedestrian 4 m ahead of the front bumper, out of nowhere: no plan can keep its distance.
+  road.o.agents = {pedestrian(9, road.o.ego.s + 7.0, 0.0)};
+  int shifted = 0, fallback = 0;
+  const double v_before = road.o.ego.v;
+  for (int k = 0; k < 60; ++k) {
+    const StepResult& r = b.step(road.o, t);
+    ASSERT_TRUE(std::isfinite(r.ddelta) && std::isfinite(r.da));
+    if (k == 0) {
+      EXPECT_NE(r.fallback, FallbackKind::kNone) << "the intruding plan was trusted";
+      EXPECT_FALSE(r.fallback_reason.empty());
+    }
+    shifted += r.fallback == FallbackKind::kShiftedPlan ? 1 : 0;
+    fallback += r.fallback != FallbackKind::kNone ? 1 : 0;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+  EXPECT_GT(fallback, 20);
+  EXPECT_EQ(shifted, 0) << "the plan made before the pedestrian appeared drives into it";
+  EXPECT_LT(road.o.ego.v, v_before - 1.0) << "the fallback brakes";
+  EXPECT_LT(std::abs(road.o.ego.d), 0.3) << "in its lane";
+  // The pedestrian is gone: the builder's own plans are trusted again.
+  road.o.agents.clear();
+  int first_trusted = -1;
+  for (int k = 0; k < 300 && first_trusted < 0; ++k) {
+    const StepResult& r = b.step(road.o, t);
+    if (r.fallback == FallbackKind::kNone) first_trusted = k;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+  ASSERT_GE(first_trusted, 0) << "no trusted plan within 3 s";
+  for (int k = 0; k < 100; ++k) {
+    const StepResult& r = b.step(road.o, t);
+    EXPECT_EQ(r.fallback, FallbackKind::kNone) << "cycle " << k << ": " << r.fallback_reason;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+}
+
+}  // namespace
+}  // namespace mpcb::builder
