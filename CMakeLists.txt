@@ -14,9 +14,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # A compiler cache when the machine has one (scripts/setup.sh installs it): rebuilds of the same
 # sources (CI on a fresh clone, a second worktree) reuse the objects; results are unchanged.
+# Paths are hashed relative to the source tree, so another clone or worktree hits the same entries.
 find_program(MPCB_CCACHE ccache)
 if(MPCB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${MPCB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                                  CCACHE_NOHASHDIR=1 ${MPCB_CCACHE})
 endif()
 
 option(MPCB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

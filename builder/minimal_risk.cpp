@@ -104,7 +104,6 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     held_d_ = std::abs(obs.ego.d - task.d_ref) <= settings_.lane_capture ? task.d_ref : obs.ego.d;
   }
   const double whole = problem.horizon().steps * stage_dt;
-  const double limit = check.settings().max_violation;
   const int iu = problem.nx();  // u_k follows x_k in z_k; δ̇ then ȧ (primitives/ego_state.hpp)
   const int nz = problem.nz();
   const int is = problem.index_of(ego::var(ego::kX)), id = problem.index_of(ego::var(ego::kY)),
@@ -113,6 +112,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   struct Candidate {
     FallbackKind kind;
     double ddelta, da;
+    bool keeps_clear;  ///< no further intrusion over the whole horizon
     double worst;   ///< largest safety row over the horizon
     double impact;  ///< the ego's speed where it first intrudes further (0: it does not)
   };
@@ -120,11 +120,9 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   candidates.reserve(4);
 
   const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
-    // "Further": beyond the check's limit, and 5 cm beyond where the ego already is.
-    const double now = check.worst_violation(problem, z, stage_dt, 0.0);
-    const int k = check.first_exceeding(problem, z, stage_dt, whole, std::max(limit, now + 0.05));
+    const int k = check.further_intrusion(problem, z, stage_dt, whole).stage;
     return Candidate{kind, z[static_cast<std::size_t>(iu)], z[static_cast<std::size_t>(iu + 1)],
-                     check.worst_violation(problem, z, stage_dt, whole),
+                     k < 0, check.worst_violation(problem, z, stage_dt, whole),
                      k < 0 ? 0.0 : std::abs(z[static_cast<std::size_t>(k * nz + iv)])};
   };
   const double age = obs.time - trusted_time_;
@@ -158,7 +156,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
   for (const Candidate& c : candidates) {
-    if (c.worst <= limit) return {c.kind, c.ddelta, c.da, c.worst};
+    if (c.keeps_clear) return {c.kind, c.ddelta, c.da, c.worst};
   }
   if (!solver_plan.empty()) {
     candidates.push_back(candidate(FallbackKind::kSolverPlan, solver_plan));

@@ -14,8 +14,8 @@
 ///  3. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
 ///  4. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
-/// The first of 1–3 whose rollout keeps every safety row within the check's max_violation is
-/// applied; when none does, the candidate among 2–4 whose ego is slowest where it first intrudes
+/// The first of 1–3 whose rollout does not intrude further (PlanCheck::further_intrusion) over
+/// the whole horizon is applied; when none does, the candidate among 2–4 whose ego is slowest where it first intrudes
 /// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
 /// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the
 /// least impact speed. (A converged plan under the relaxed barrier may speed up to get *through* an
@@ -33,7 +33,7 @@
 namespace mpcb::builder {
 
 struct MinimalRiskSettings {
-  double hold_time = 0.3;       ///< [s] the last trusted plan is a candidate this long
+  double hold_time = 1.0;       ///< [s] the last trusted plan is a candidate this long
   double deceleration = 4.0;    ///< [m/s²] braking target (within the vehicle's a_min)
   double lane_capture = 1.0;    ///< [m] within this of the task's lane centre the ego holds it
   double lateral_gain = 1.0;    ///< [1/s] lateral error to steering (Stanley gain)

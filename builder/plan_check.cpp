@@ -78,20 +78,30 @@ double PlanCheck::worst_violation(const ocp::Problem& problem, std::span<const d
   return worst;
 }
 
-int PlanCheck::first_exceeding(const ocp::Problem& problem, std::span<const double> z,
-                               double stage_dt, double horizon, double threshold) {
+PlanCheck::Intrusion PlanCheck::further_intrusion(const ocp::Problem& problem,
+                                                  std::span<const double> z, double stage_dt,
+                                                  double horizon) {
+  Intrusion found;
   const CheckedRows& rows = rows_of(problem);
+  if (rows.rows.empty()) return found;
   const int nz = problem.nz();
   const int stages = static_cast<int>(z.size()) / std::max(nz, 1);
   const int last = std::min(stages - 1, static_cast<int>(std::floor(horizon / stage_dt + 1e-9)));
   g_.resize(static_cast<std::size_t>(problem.ng()));
-  for (int k = 0; k <= last && !rows.rows.empty(); k += settings_.stage_stride) {
+  threshold_.resize(g_.size());
+  problem.inequalities(z.data(), g_.data());
+  for (const int i : rows.rows) {
+    const auto r = static_cast<std::size_t>(i);
+    threshold_[r] = std::max(settings_.max_violation, g_[r] + 0.05);
+  }
+  for (int k = settings_.stage_stride; k <= last; k += settings_.stage_stride) {
     problem.inequalities(z.data() + static_cast<std::ptrdiff_t>(k) * nz, g_.data());
     for (const int i : rows.rows) {
-      if (g_[static_cast<std::size_t>(i)] > threshold) return k;
+      const auto r = static_cast<std::size_t>(i);
+      if (g_[r] > threshold_[r]) return {k, i, g_[r]};
     }
   }
-  return -1;
+  return found;
 }
 
 const std::string& PlanCheck::label(const ocp::Problem& problem, int row) {
@@ -119,14 +129,14 @@ PlanVerdict PlanCheck::check(const ocp::Problem& problem, std::span<const double
       return v;
     }
   }
-  int row = -1, stage = 0;
-  const double worst = worst_violation(problem, z, stage_dt, settings_.horizon, &row, &stage);
+  const double worst = worst_violation(problem, z, stage_dt, settings_.horizon);
   v.worst_violation = std::isfinite(worst) ? worst : 0.0;
-  if (worst > settings_.max_violation) {
+  const Intrusion in = further_intrusion(problem, z, stage_dt, settings_.horizon);
+  if (in.stage >= 0) {
     v.trusted = false;
     v.intrusion = true;
-    v.reason = label(problem, row) +
-               format(" exceeded by %.2f m at %.2f s of the plan", worst, stage * stage_dt);
+    v.reason = label(problem, in.row) +
+               format(" exceeded by %.2f m at %.2f s of the plan", in.value, in.stage * stage_dt);
   }
   return v;
 }

@@ -6,7 +6,8 @@
 ///  - the residual ‖F‖ it tracks is at most `max_residual` (a plan far from optimal is a guess),
 ///  - over the first `horizon` seconds, no geometric safety row (term labels in `terms`: distance
 ///    to other road users, road bounds, obstacles; metres, margins included) exceeds zero by more
-///    than `max_violation`: the plan does not drive into what the problem itself predicts.
+///    than `max_violation`, nor by 5 cm more than it already does now: the plan does not drive
+///    into what the problem itself predicts.
 /// What to apply instead is builder/minimal_risk.hpp's business; it judges its candidates with
 /// the same rows (worst_violation).
 
@@ -25,7 +26,7 @@ struct PlanCheckSettings {
   double max_residual = 1e3;
   double horizon = 1.0;        ///< [s] of the plan whose safety rows are checked
   int stage_stride = 5;        ///< every how many stages the rows are evaluated
-  double max_violation = 0.3;  ///< [m] a checked row may exceed 0 by this much
+  double max_violation = 0.5;  ///< [m] a checked row may exceed 0 by this much (the margins' 0.5 m)
   std::vector<std::string> terms = {"distance", "bounds", "obstacle"};
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -51,10 +52,16 @@ class PlanCheck {
   /// stages); −∞ when the problem has none. `row`, `stage` (optional): where.
   double worst_violation(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
                          double horizon, int* row = nullptr, int* stage = nullptr);
-  /// The first checked stage (every stage_stride stages, within `horizon` seconds) at which a
-  /// checked safety row exceeds `threshold`; −1 when there is none.
-  int first_exceeding(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
-                      double horizon, double threshold);
+  /// Where a plan first intrudes further into a safety row: beyond max_violation, and more than
+  /// 5 cm beyond where its stage 0 (the current state) already is (an ego already inside a margin
+  /// is not condemned for being there, only for going deeper).
+  struct Intrusion {
+    int stage = -1;  ///< −1: none within the horizon
+    int row = -1;
+    double value = 0.0;
+  };
+  Intrusion further_intrusion(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
+                              double horizon);
   /// The label of inequality row `row` of `problem` (after a worst_violation on it).
   const std::string& label(const ocp::Problem& problem, int row);
   const PlanCheckSettings& settings() const { return settings_; }
@@ -68,7 +75,7 @@ class PlanCheck {
 
   PlanCheckSettings settings_;
   std::map<const ocp::Problem*, CheckedRows> rows_;  ///< problems are cached: so are their rows
-  std::vector<double> g_;
+  std::vector<double> g_, threshold_;
 };
 
 }  // namespace mpcb::builder

@@ -205,10 +205,11 @@ builder:
     max_residual: 1000.0  # a plan whose optimality residual ‖F‖ is above this is not trusted (> 0)
     horizon: 1.0          # [s] of the plan whose safety rows (distance, road bounds, obstacle) are checked (≥ 0)
     stage_stride: 5       # every how many stages they are evaluated (integer ≥ 1)
-    max_violation: 0.3    # [m] a safety row (margins included) may exceed 0 by this much (≥ 0)
+    max_violation: 0.5    # [m] a safety row (margins included) may exceed 0 by this much, and by 5 cm more
+                          #   than at the current state (≥ 0)
   # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, then braking in lane.
   minimal_risk:
-    hold_time: 0.3        # [s] the last trusted plan, shifted, is followed this long (≥ 0)
+    hold_time: 1.0        # [s] the last trusted plan, shifted, is a candidate this long (≥ 0)
     deceleration: 4.0     # [m/s²] braking target in lane (> 0; bounded by limits.a_min)
     lane_capture: 1.0     # [m] within this of the task's lane centre the ego holds that centre,
                           #   otherwise the lateral offset it had when braking began (> 0)

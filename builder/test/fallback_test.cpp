@@ -136,7 +136,7 @@ TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {
   b.step(road.o, t);
   const ocp::Problem& p = *b.problem();
   const std::vector<double> x0(b.trajectory().begin(), b.trajectory().begin() + p.nx());
-  MinimalRiskSettings s;  // hold 0.3 s
+  MinimalRiskSettings s;
   MinimalRiskManoeuvre m(s, primitives::Config{});
   PlanCheck check{PlanCheckSettings{}};
   std::vector<double> plan;
@@ -148,7 +148,7 @@ TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {
   EXPECT_DOUBLE_EQ(f.ddelta, 1e-6 * 20);  // stage 20: 0.2 s after it was solved
   EXPECT_DOUBLE_EQ(f.da, -1e-3 * 20);
   EXPECT_LE(f.worst_violation, check.settings().max_violation) << "its rollout keeps every margin";
-  road.o.time = 5.31;
+  road.o.time = 5.0 + s.hold_time + 0.01;
   f = m.input(p, check, x0, 0.01, road.o, t, {});
   EXPECT_EQ(f.kind, FallbackKind::kBrakeInLane);
   EXPECT_LT(f.da, 0.0);
