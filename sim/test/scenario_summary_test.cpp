@@ -37,6 +37,7 @@ ScenarioSummary shard(int first_seed, int drives) {
     const bool ok = i % 4 != 1;
     s.add_drive(static_cast<std::uint64_t>(i), ok, ok ? "" : "timeout", {"KBM", "LK"},
                 {"{KBM, LK, CS}", i % 2 ? "{KBM, LK, CS, PV}" : "{KBM, LK, CS}"});
+    s.add_fallback(static_cast<std::uint64_t>(i), i % 3 == 0 ? 0 : 10 * i, 3 * i);  // none when 0
   }
   return s;
 }
@@ -47,9 +48,14 @@ TEST(ScenarioSummary, ShardsMergeIntoTheWholeRun) {
   merged.merge(ScenarioSummary::from_json(shard(0, 4).to_json(true)));  // through JSON, as mpcb merge does
   // Counts and sets merge exactly; sums of timings up to the order of addition.
   nlohmann::json a = merged.to_json(false), b = whole.to_json(false);
-  for (const char* key : {"drives", "successes", "success_rate", "failures", "primitives_used", "mpc_sets"}) {
+  for (const char* key : {"drives", "successes", "success_rate", "failures", "fallback", "primitives_used", "mpc_sets"}) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
+  // Fallback cycles: drives 1, 2, 4, 5, 7 had some (seeds 0, 3, 6 none).
+  EXPECT_EQ(b["fallback"]["drives"], 5);
+  EXPECT_EQ(b["fallback"]["cycles"], 10 * (1 + 2 + 4 + 5 + 7));
+  EXPECT_EQ(b["fallback"]["longest_cycles"], 21);
+  EXPECT_EQ(b["fallback"]["per_drive"][2], (nlohmann::json{{"seed", 4}, {"cycles", 40}, {"longest", 12}}));
   // Work per cycle is counted exactly: merged statistics equal the whole run's.
   EXPECT_EQ(a["work_per_cycle"], b["work_per_cycle"]);
   EXPECT_EQ(b["work_per_cycle"]["max"], 6);
