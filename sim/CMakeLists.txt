@@ -11,6 +11,7 @@ add_library(mpcb_sim
   scenario/success.cpp
   # drive/: the plant, the observation, one closed-loop drive and its log and replay
   drive/plant.cpp drive/observation_builder.cpp drive/drive_log.cpp drive/drive_runner.cpp
+  drive/failure_explanation.cpp
   drive/replay_export.cpp
   # batch/: many drives on many threads, their summaries and histograms
   batch/batch_runner.cpp batch/results_dir.cpp batch/atomic_file.cpp batch/scenario_summary.cpp
@@ -26,6 +27,7 @@ target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
   test/collision_test.cpp
+  test/failure_explanation_test.cpp
   test/conflict_zone_test.cpp
   test/reference_path_test.cpp
   test/plant_test.cpp

@@ -92,7 +92,7 @@
       return;
     }
     const ft = el("table", { id: "failures-table" }, [
-      el("tr", {}, ["Scenario", "Seed", "Reason", "Replay"].map((h) => el("th", { text: h }))),
+      el("tr", {}, ["Scenario", "Seed", "Reason", "What happened", "Replay"].map((h) => el("th", { text: h }))),
     ]);
     for (const [name, f] of failures) {
       const id = `${name}_${f.seed}`;
@@ -101,7 +101,8 @@
         : el("span", { class: "note", text: "not embedded" });
       ft.appendChild(el("tr", { "data-failure": id }, [
         el("td", { class: "rowhead", text: name }), el("td", { text: String(f.seed), "data-field": "seed" }),
-        el("td", { text: f.reason, "data-field": "reason", class: "mono" }), el("td", {}, [watch]),
+        el("td", { text: f.reason, "data-field": "reason", class: "mono" }),
+        el("td", { text: f.explanation || "", "data-field": "explanation" }), el("td", {}, [watch]),
       ]));
     }
     $("failures").appendChild(ft);

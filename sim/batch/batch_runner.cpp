@@ -1,5 +1,7 @@
 #include "sim/batch/batch_runner.hpp"
 
+#include "sim/drive/failure_explanation.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -110,7 +112,7 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
       for (const std::string& p : primitives_of_set(c.primitive_set)) primitives.insert(p);
     }
   }
-  rec.summary.add_drive(seed, r.success, r.reason, primitives, sets);
+  rec.summary.add_drive(seed, r.success, r.reason, primitives, sets, explain_failure(r));
   rec.summary.add_fallback(seed, fallback, longest);
   rec.success = r.success;
   rec.reason = r.reason;

@@ -24,12 +24,13 @@ void ScenarioSummary::add_cycle(int state_dim, double build_ms, double solve_ms,
 
 void ScenarioSummary::add_drive(std::uint64_t seed, bool success, const std::string& reason,
                                 const std::set<std::string>& primitives,
-                                const std::set<std::string>& sets) {
+                                const std::set<std::string>& sets,
+                                const std::string& explanation) {
   ++drives_;
   if (success) {
     ++successes_;
   } else {
-    const DriveFailure f{seed, reason};
+    const DriveFailure f{seed, reason, explanation};
     failures_.insert(std::upper_bound(failures_.begin(), failures_.end(), f), f);
   }
   primitives_.insert(primitives.begin(), primitives.end());
@@ -77,7 +78,9 @@ void ScenarioSummary::merge(const ScenarioSummary& o) {
 
 nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
   nlohmann::json failures = nlohmann::json::array();
-  for (const DriveFailure& f : failures_) failures.push_back({{"seed", f.seed}, {"reason", f.reason}});
+  for (const DriveFailure& f : failures_) {
+    failures.push_back({{"seed", f.seed}, {"reason", f.reason}, {"explanation", f.explanation}});
+  }
   nlohmann::json fallback_drives = nlohmann::json::array();
   int longest = 0;
   for (const DriveFallback& f : fallbacks_) {
@@ -131,7 +134,8 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
     s.drives_ = j.at("drives").get<std::uint64_t>();
     s.successes_ = j.at("successes").get<std::uint64_t>();
     for (const auto& f : j.at("failures")) {
-      s.failures_.push_back({f.at("seed").get<std::uint64_t>(), f.at("reason").get<std::string>()});
+      s.failures_.push_back({f.at("seed").get<std::uint64_t>(), f.at("reason").get<std::string>(),
+                             f.at("explanation").get<std::string>()});
     }
     std::sort(s.failures_.begin(), s.failures_.end());
     for (const auto& f : j.at("fallback").at("per_drive")) {

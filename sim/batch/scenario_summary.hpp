@@ -19,6 +19,7 @@ namespace mpcb::sim {
 struct DriveFailure {
   std::uint64_t seed = 0;
   std::string reason;  ///< collision:<kind>/<id>, off_road, timeout, solver_failure
+  std::string explanation;  ///< what happened, in words (sim/drive/failure_explanation.hpp)
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
@@ -47,7 +48,8 @@ class ScenarioSummary {
   void add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms, int work);
   /// The end of a drive.
   void add_drive(std::uint64_t seed, bool success, const std::string& reason,
-                 const std::set<std::string>& primitives, const std::set<std::string>& sets);
+                 const std::set<std::string>& primitives, const std::set<std::string>& sets,
+                 const std::string& explanation = "");
   /// The fallback cycles of a drive (nothing is kept for a drive without any).
   void add_fallback(std::uint64_t seed, int cycles, int longest);
   void merge(const ScenarioSummary& other);

@@ -1,0 +1,104 @@
+#include "sim/drive/failure_explanation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mpcb::sim {
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0.0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+/// What the controller did over the last second of the drive.
+std::string last_second(const DriveLog& log) {
+  const std::size_t n = log.cycles.size();
+  const auto window = static_cast<std::size_t>(std::lround(1.0 / log.control_period));
+  const std::size_t from = n > window ? n - window : 0;
+  int fallback = 0;
+  double residual = 0.0;
+  bool lane_change = false, stop = false;
+  for (std::size_t i = from; i < n; ++i) {
+    const CycleRecord& c = log.cycles[i];
+    fallback += c.status != ControlStatus::kOk ? 1 : 0;
+    residual = std::max(residual, std::isfinite(c.residual) ? c.residual : 1e300);
+    lane_change = lane_change || c.task.lateral == builder::LateralTask::kLaneChange;
+    stop = stop || c.task.longitudinal == builder::LongitudinalTask::kStop;
+  }
+  std::string s;
+  if (lane_change) s += ", during a lane change";
+  if (stop) s += ", with a stop task";
+  if (fallback > 0) {
+    s += format(", the plan untrusted (minimal-risk fallback) in %.0f of the last %.0f cycles", fallback,
+                static_cast<double>(n - from));
+  }
+  if (residual > 1e3) s += format(", residual up to %.1e in the last second", residual);
+  return s;
+}
+
+std::string collision(const DriveResult& r) {
+  const DriveLog& log = r.log;
+  const CycleRecord& c = log.cycles.back();
+  std::size_t k = 0;
+  while (k < log.agents.size() && log.agents[k].id != r.agent_id) ++k;
+  const std::string who = r.reason.substr(r.reason.find(':') + 1);
+  if (k == log.agents.size() || k >= c.agents.size()) return "collision with " + who;
+  const AgentState& a = c.agents[k];
+  const PlantState& e = c.ego;
+  // The other's position and velocity in the ego's frame (x forward, y left).
+  const double ce = std::cos(e.yaw), se = std::sin(e.yaw);
+  const Vec2 rel = a.position - Vec2(e.x, e.y);
+  const double ahead = ce * rel.x() + se * rel.y(), left = -se * rel.x() + ce * rel.y();
+  const double vx = ce * a.velocity.x() + se * a.velocity.y(), vy = -se * a.velocity.x() + ce * a.velocity.y();
+  const bool standing = e.v < 0.5;
+  const std::string speed = standing ? "while standing" : format("at %.1f m/s", e.v);
+  std::string what;
+  if (log.agents[k].kind == AgentKind::kPedestrian) {
+    if (standing) {
+      what = who + " walked into the standing ego";
+    } else {
+      const char* from = std::abs(vy) < 0.2 ? "" : (vy < 0.0) == (left > 0.0) ? " crossing towards the ego's path" : " walking away from its path";
+      what = "hit " + who + from + " " + speed;
+    }
+  } else if (log.agents[k].kind == AgentKind::kObstacle) {
+    what = "ran into " + who + " " + speed;
+  } else if (ahead < -0.5 * log.agents[k].length && vx > e.v) {
+    what = "hit from behind by " + who + " " + speed + format(" (it at %.1f m/s)", a.speed());
+  } else if (ahead > 0.5 * log.agents[k].length && vx < e.v) {
+    what = "ran into " + who + " ahead " + speed + format(" (it at %.1f m/s)", a.speed());
+  } else {
+    what = std::string("side collision with ") + who + (left > 0.0 ? " on the left " : " on the right ") + speed;
+  }
+  return what;
+}
+
+}  // namespace
+
+std::string explain_failure(const DriveResult& r) {
+  if (r.success || r.log.cycles.empty()) return "";
+  const CycleRecord& c = r.log.cycles.back();
+  std::string what;
+  if (r.reason.rfind("collision:", 0) == 0) {
+    what = collision(r);
+  } else if (r.reason == "off_road") {
+    what = format("left the road at %.1f m/s", c.ego.v);
+  } else if (r.reason == "timeout") {
+    // How long it stood at the end, or how slowly it went.
+    double stood = 0.0;
+    for (auto it = r.log.cycles.rbegin(); it != r.log.cycles.rend() && it->ego.v < 0.5; ++it) {
+      stood += r.log.control_period;
+    }
+    what = stood > 1.0 ? format("stood still for the last %.1f s", stood)
+                       : format("still on its way at %.1f m/s", c.ego.v);
+  } else if (r.reason == "solver_failure") {
+    what = "no trusted plan: " + r.message;
+  } else {
+    what = r.reason;
+  }
+  return what + last_second(r.log);
+}
+
+}  // namespace mpcb::sim

@@ -1,0 +1,65 @@
+// Failed drives explained from their logs: who hit whom, how, and what the controller was doing.
+#include <gtest/gtest.h>
+
+#include "sim/drive/failure_explanation.hpp"
+
+namespace mpcb::sim {
+namespace {
+
+/// A drive of `cycles` cycles along +x: the ego at (x_ego, 0) at speed v_ego, one agent.
+DriveResult drive(AgentKind kind, double ego_v, Vec2 agent_at, Vec2 agent_velocity, int cycles = 200) {
+  DriveResult r;
+  r.log.agents = {{3, kind, kind == AgentKind::kPedestrian ? 0.6 : 4.5, kind == AgentKind::kPedestrian ? 0.6 : 1.8}};
+  for (int k = 0; k < cycles; ++k) {
+    CycleRecord c;
+    c.time = 0.01 * k;
+    c.ego.v = ego_v;
+    c.agents = {AgentState{agent_at, 0.0, agent_velocity}};
+    r.log.cycles.push_back(c);
+  }
+  return r;
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(FailureExplanation, RearEndWhileStandingOnTheFallback) {
+  DriveResult r = drive(AgentKind::kVehicle, 0.0, Vec2(-4.0, 0.2), Vec2(6.0, 0.0));
+  r.reason = "collision:vehicle/3";
+  r.agent_id = 3;
+  for (std::size_t k = 150; k < r.log.cycles.size(); ++k) r.log.cycles[k].status = ControlStatus::kFallback;
+  const std::string e = explain_failure(r);
+  EXPECT_TRUE(has(e, "hit from behind by vehicle/3 while standing (it at 6.0 m/s)")) << e;
+  EXPECT_TRUE(has(e, "untrusted (minimal-risk fallback) in 50 of the last 100 cycles")) << e;
+}
+
+TEST(FailureExplanation, RunningIntoTheLeadAndAPedestrianCrossing) {
+  DriveResult r = drive(AgentKind::kVehicle, 12.0, Vec2(4.6, 0.0), Vec2(3.0, 0.0));
+  r.reason = "collision:vehicle/3";
+  r.agent_id = 3;
+  r.log.cycles.back().task.lateral = builder::LateralTask::kLaneChange;
+  EXPECT_TRUE(has(explain_failure(r), "ran into vehicle/3 ahead at 12.0 m/s (it at 3.0 m/s), during a lane change"))
+      << explain_failure(r);
+  // A pedestrian on the right walking left, into the ego's path.
+  r = drive(AgentKind::kPedestrian, 5.0, Vec2(2.5, -1.0), Vec2(0.0, 1.4));
+  r.reason = "collision:pedestrian/3";
+  r.agent_id = 3;
+  EXPECT_TRUE(has(explain_failure(r), "hit pedestrian/3 crossing towards the ego's path at 5.0 m/s")) << explain_failure(r);
+  r.log.cycles.back().ego.v = 0.1;
+  EXPECT_TRUE(has(explain_failure(r), "pedestrian/3 walked into the standing ego")) << explain_failure(r);
+}
+
+TEST(FailureExplanation, TimeoutOffRoadAndSuccess) {
+  DriveResult r = drive(AgentKind::kVehicle, 0.0, Vec2(50.0, 0.0), Vec2(0.0, 0.0), 300);
+  r.reason = "timeout";
+  r.log.cycles.back().residual = 2.5e4;
+  EXPECT_TRUE(has(explain_failure(r), "stood still for the last 3.0 s, residual up to 2.5e+04")) << explain_failure(r);
+  r.reason = "off_road";
+  r.log.cycles.back().ego.v = 8.25;
+  EXPECT_TRUE(has(explain_failure(r), "left the road at 8.2 m/s")) << explain_failure(r);
+  r.success = true;
+  r.reason.clear();
+  EXPECT_EQ(explain_failure(r), "");
+}
+
+}  // namespace
+}  // namespace mpcb::sim
