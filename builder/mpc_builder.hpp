@@ -37,10 +37,13 @@ namespace mpcb::builder {
 /// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step), the restart (still
 /// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations) and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
-/// newton_kmax = 50 iterations; docs/tuning.md §6), and at most 12 evaluations per control cycle
-/// (the continuation step's 2, a recovery's two Newton iterations and a restart; docs/solver.md).
+/// newton_kmax = 50 iterations; docs/tuning.md §6), four Newton iterations after a problem switch
+/// (two left a lane change's first second diverged in a third of the AL drives: docs/results.md),
+/// and at most 12 evaluations per control cycle (the continuation step's 2, a recovery's two
+/// Newton iterations and a restart; docs/solver.md).
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
+  s.switch_newton_iterations = 4;
   s.recovery_residual = 10.0;
   s.recovery_newton_iterations = 2;
   s.restart_residual = 1e4;
