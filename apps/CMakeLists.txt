@@ -4,8 +4,8 @@ add_library(mpcb_driving_bench driving_bench_problem.cpp)
 target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver_reference)
 
 add_executable(mpcb mpcb.cpp run_command.cpp stop_signal.cpp merge_command.cpp summary_file.cpp compose_command.cpp
-                    verify_command.cpp bench_command.cpp report_command.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
+                    verify_command.cpp bench_command.cpp report_command.cpp commonroad_command.cpp)
+target_link_libraries(mpcb PRIVATE mpcb_commonroad mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's

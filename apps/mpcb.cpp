@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   mpcb::apps::add_verify_command(app);
   mpcb::apps::add_bench_command(app);
   mpcb::apps::add_report_command(app);
+  mpcb::apps::add_commonroad_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -59,8 +59,29 @@ AgentState Agent::state_at(double t) const {
             st.position = p.position;
             st.yaw = p.yaw;
             return st;
+          },
+          [&](const RecordedMotion& m) {
+            const std::size_t n = m.positions.size();
+            const double u = std::clamp((t - m.t0) / m.dt, 0.0, static_cast<double>(n - 1));
+            const std::size_t k = std::min(static_cast<std::size_t>(u), n > 1 ? n - 2 : 0);
+            const std::size_t k1 = std::min(k + 1, n - 1);
+            const double f = u - static_cast<double>(k);
+            AgentState st;
+            st.position = (1.0 - f) * m.positions[k] + f * m.positions[k1];
+            st.yaw = m.yaws[k] + f * wrap_angle(m.yaws[k1] - m.yaws[k]);
+            const double speed = (1.0 - f) * m.speeds[k] + f * m.speeds[k1];
+            st.velocity = speed * heading_vector(st.yaw);
+            return st;
           }},
       motion);
+}
+
+bool Agent::present_at(double t) const {
+  if (const auto* m = std::get_if<RecordedMotion>(&motion)) {
+    constexpr double kEps = 1e-9;
+    return t >= m->t0 - kEps && t <= m->t_last() + kEps;
+  }
+  return true;
 }
 
 Footprint footprint_of(const Agent& agent, const AgentState& st) {

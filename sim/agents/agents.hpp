@@ -5,11 +5,14 @@
 ///  - pedestrians stand at their start point until their start time, then walk in a straight line
 ///    at constant speed; optionally they stop once, after walking `stop_after` metres, for
 ///    `stop_duration` seconds (TI), then go on; footprint a circle of radius 0.3 m;
-///  - obstacles are static 1.5 × 1.5 m squares.
+///  - obstacles are static 1.5 × 1.5 m squares;
+///  - recorded road users (CommonRoad files) replay their recorded states and exist only between
+///    their first and last recorded time.
 
 #include <memory>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "builder/observation.hpp"
 #include "sim/agents/collision.hpp"
@@ -48,14 +51,29 @@ struct StaticPose {
   double yaw = 0.0;
 };
 
+/// A recorded trajectory: the state at t0 + k·dt for k = 0 … n − 1. Between samples the position
+/// is interpolated linearly and the yaw along the shorter arc; the speed is the recorded one
+/// (along the heading), interpolated. Outside [t0, t0 + (n − 1)·dt] the agent does not exist
+/// (Agent::present_at); its state there is held at the nearest end.
+struct RecordedMotion {
+  double t0 = 0.0, dt = 0.1;
+  std::vector<Vec2> positions;
+  std::vector<double> yaws;    ///< as recorded (not wrapped)
+  std::vector<double> speeds;  ///< along the heading [m/s]
+  double t_last() const { return t0 + static_cast<double>(positions.size() - 1) * dt; }
+};
+
 using Footprint = std::variant<OrientedBox, Circle>;
 
 struct Agent {
   int id = 0;
   AgentKind kind = AgentKind::kVehicle;
   double length = 4.5, width = 1.8;  ///< a pedestrian: length = width = 2 r
-  std::variant<PathMotion, WalkMotion, StaticPose> motion;
+  std::variant<PathMotion, WalkMotion, StaticPose, RecordedMotion> motion;
   int lane = -1;                     ///< spawn lane index of the scenario (-1: none)
+
+  /// Whether the agent exists at time t (always, except a recorded one outside its record).
+  bool present_at(double t) const;
 
   AgentState state_at(double t) const;
   Footprint footprint_at(double t) const;

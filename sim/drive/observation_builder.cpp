@@ -23,6 +23,7 @@ builder::Observation observe(const Scenario& sc, const World& w) {
 
   std::vector<std::pair<double, builder::AgentObservation>> seen;
   for (const Agent& a : w.agents) {
+    if (!a.present_at(w.time)) continue;
     const AgentState st = a.state_at(w.time);
     const double dist = (st.position - ego_p).norm();
     if (dist > sc.simulation.observation_radius) continue;

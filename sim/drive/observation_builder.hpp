@@ -3,7 +3,7 @@
 /// world with perfect states:
 ///  - ego: Frenet pose of its centre of gravity on the ego's reference path; v, v_y, r, a, δ
 ///    straight from the plant;
-///  - agents: every agent whose centre is within observation_radius of the ego's centre, nearest
+///  - agents: every agent present now (Agent::present_at) whose centre is within observation_radius of the ego's centre, nearest
 ///    first (ties by id), as Frenet position of the centre, Frenet velocity (ṡ, ḋ; see
 ///    sim/road/frenet.hpp), heading relative to the path and footprint;
 ///  - curvature: the reference path's piecewise-constant κ(s) (exact: lines and arcs);

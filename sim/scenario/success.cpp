@@ -12,7 +12,7 @@ constexpr double kTimeEps = 1e-9;
 std::optional<std::size_t> first_collision(const World& w) {
   const OrientedBox ego = w.ego_footprint();
   for (std::size_t i = 0; i < w.agents.size(); ++i) {
-    if (overlaps(ego, w.agents[i].footprint_at(w.time))) return i;
+    if (w.agents[i].present_at(w.time) && overlaps(ego, w.agents[i].footprint_at(w.time))) return i;
   }
   return std::nullopt;
 }
