@@ -63,7 +63,7 @@ DriveOutcome drive_problem(const Scenario& sc, const PlanningProblem& pp, sim::C
   out.last_recorded_step = sc.last_recorded_step();
   out.route = plan_route(sc, road, pp, st.route);
   const std::shared_ptr<sim::ScenarioRoad> ego_road = make_ego_road(sc, out.route, st.reference);
-  GoalTask goal_task(sc, road, pp, *ego_road, st.task);
+  GoalTask goal_task(sc, road, pp, out.route, *ego_road, st.task);
   goal_task.set_ego_length(type.length);
 
   const long cycles_per_step = ratio(sc.dt, st.control_period, "the control period");

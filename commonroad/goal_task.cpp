@@ -4,13 +4,22 @@
 #include <cmath>
 
 #include "commonroad/judge.hpp"
+#include "commonroad/reference_line.hpp"
 
 namespace mpcb::commonroad {
 
-GoalTask::GoalTask(const Scenario& sc, const RoadArea& road, const PlanningProblem& pp, const sim::ScenarioRoad& ego_road,
-                   GoalTaskSettings settings)
+GoalTask::GoalTask(const Scenario& sc, const RoadArea& road, const PlanningProblem& pp, const Route& route,
+                   const sim::ScenarioRoad& ego_road, GoalTaskSettings settings)
     : sc_(sc), pp_(pp), road_(ego_road), st_(settings), v0_(pp.initial.velocity) {
   const sim::ReferencePath& path = *ego_road.ego_path;
+  ReferenceLineSettings fine;
+  fine.passes = 0;  // resampled, not smoothed
+  for (const Vec2& p : smooth(route_centre_line(sc, route), fine)) {
+    const sim::PathProjection pr = path.project(p);
+    if (!centre_s_.empty() && pr.s <= centre_s_.back()) continue;  // keep s increasing
+    centre_s_.push_back(pr.s);
+    centre_d_.push_back(pr.d);
+  }
   const double s0 = path.project(pp.initial.position).s;
   for (const GoalState& g : pp.goals) {
     if (!g.has_position()) continue;
@@ -38,6 +47,16 @@ GoalTask::GoalTask(const Scenario& sc, const RoadArea& road, const PlanningProbl
   }
 }
 
+double GoalTask::centre_offset(double s) const {
+  if (centre_s_.empty()) return 0.0;
+  const auto it = std::lower_bound(centre_s_.begin(), centre_s_.end(), s);
+  if (it == centre_s_.begin()) return centre_d_.front();
+  if (it == centre_s_.end()) return centre_d_.back();
+  const std::size_t i = static_cast<std::size_t>(it - centre_s_.begin());
+  const double f = (s - centre_s_[i - 1]) / (centre_s_[i] - centre_s_[i - 1]);
+  return (1.0 - f) * centre_d_[i - 1] + f * centre_d_[i];
+}
+
 std::optional<double> GoalTask::speed_limit(double s) const {
   std::size_t k = 0;
   while (k + 1 < road_.ego_chain_s.size() && s >= road_.ego_chain_s[k + 1]) ++k;
@@ -53,8 +72,8 @@ std::optional<double> GoalTask::speed_limit(double s) const {
 builder::TaskCommand GoalTask::command(const builder::Observation& obs, int step) const {
   builder::TaskCommand task;
   task.lateral = builder::LateralTask::kLaneKeep;
-  task.d_ref = 0.0;
   const double s = obs.ego.s, v = obs.ego.v;
+  task.d_ref = std::clamp(centre_offset(s + st_.centre_lookahead), -st_.max_centre_offset, st_.max_centre_offset);
   double limit = speed_limit(s).value_or(st_.default_speed_limit);
   {
     const sim::ReferencePath& path = *road_.ego_path;

@@ -1,7 +1,9 @@
 #pragma once
 /// The task command of a CommonRoad drive, derived from the planning problem's goal and the map
 /// (the behaviour layer of these drives):
-///  - lateral: lane keep on the route's reference path (d_ref = 0; lane changes are in the path);
+///  - lateral: lane keep on the route's reference path, with d_ref the offset of the route's
+///    unsmoothed centre line from the path `centre_lookahead` ahead (the smoothed path cuts
+///    corners; the ego keeps to the lane's centre, lane changes included);
 ///  - the desired speed v_des: with a goal position and time, the speed that brings the ego to
 ///    a point `goal_depth` into the goal stretch of the path (at most its middle) at the start
 ///    of the goal time interval (+ up to 1 s, at most half the interval), (s_goal − s)/(t_goal − t); with a velocity interval, its middle once the goal stretch is
@@ -37,7 +39,9 @@ struct GoalTaskSettings {
   double min_gap = 5.0;                 ///< [m]
   double comfortable_deceleration = 4.0;  ///< [m/s²] for red lights
   double goal_depth = 20.0;             ///< [m] into the goal stretch (at most its middle)
-  double lateral_acceleration = 2.0;    ///< [m/s²] in turns
+  double lateral_acceleration = 3.0;    ///< [m/s²] in turns
+  double centre_lookahead = 3.0;        ///< [m]
+  double max_centre_offset = 1.0;       ///< [m] |d_ref| at most
 };
 
 /// A stop line on the path with its traffic lights.
@@ -48,13 +52,15 @@ struct PathStopLine {
 
 class GoalTask {
  public:
-  GoalTask(const Scenario& scenario, const RoadArea& road, const PlanningProblem& problem,
+  GoalTask(const Scenario& scenario, const RoadArea& road, const PlanningProblem& problem, const Route& route,
            const sim::ScenarioRoad& ego_road, GoalTaskSettings settings);
 
   builder::TaskCommand command(const builder::Observation& observation, int step) const;
   /// Speed limit at arc length s of the path [m/s]; nullopt where no sign sets one.
   std::optional<double> speed_limit(double s) const;
   const std::vector<PathStopLine>& stop_lines() const { return stop_lines_; }
+  /// Offset of the route's centre line from the path at arc length s.
+  double centre_offset(double s) const;
   /// The goal stretch of the path [s_lo, s_hi] (none without a position goal).
   std::optional<std::pair<double, double>> goal_stretch() const { return goal_stretch_; }
 
@@ -66,6 +72,7 @@ class GoalTask {
   std::optional<std::pair<double, double>> goal_stretch_;
   const GoalState* goal_ = nullptr;  ///< the goal state aimed at
   std::vector<PathStopLine> stop_lines_;
+  std::vector<double> centre_s_, centre_d_;  ///< the raw centre line on the path, by s
   double v0_ = 0.0;
   double ego_length_ = 4.5;
  public:

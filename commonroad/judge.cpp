@@ -90,7 +90,10 @@ Verdict judge(const Scenario& sc, const RoadArea& road, const PlanningProblem& p
         v.collision_with = *c;
       }
     }
-    if (v.off_road_step < 0 && !road.contains(ego_box(t, s))) v.off_road_step = s.time;
+    if (v.off_road_step < 0 && !road.contains(ego_box(t, s))) {
+      v.off_road_step = s.time;
+      v.off_road_area = road.outside_area(ego_box(t, s));
+    }
   }
   v.feasibility = check_ks_feasibility(traj, t, sc.dt);
   // The first failing check, in the order of the header.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace mpcb::commonroad {
 
@@ -100,6 +101,68 @@ Polyline smooth(const Polyline& line, const ReferenceLineSettings& st) {
   return resample(p, st.spacing);
 }
 
+sim::ReferencePath arc_spline(const Polyline& p, const ReferenceLineSettings& st) {
+  const std::size_t n = p.size();
+  if (n < 2) throw std::invalid_argument("a reference line needs at least 2 points");
+  // Chord headings, unwrapped; tangent at each point = mean of the adjacent chords.
+  std::vector<double> chord(n - 1), len(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Vec2 d = p[i + 1] - p[i];
+    len[i] = d.norm();
+    chord[i] = std::atan2(d.y(), d.x());
+    if (i > 0) chord[i] = chord[i - 1] + sim::wrap_angle(chord[i] - chord[i - 1]);
+  }
+  std::vector<double> tangent(n);
+  tangent[0] = chord[0];
+  tangent[n - 1] = chord[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i) tangent[i] = 0.5 * (chord[i - 1] + chord[i]);
+  std::vector<sim::PathSegment> segments;
+  Vec2 at = p[0];
+  double yaw = tangent[0], s = 0.0;
+  // The arc from (at, yaw) over points i … j (see the header), and whether every point in
+  // between lies within `position_tolerance` of it (compared at equal arc length).
+  auto arc = [&](std::size_t j, double length) {
+    sim::PathSegment seg;
+    seg.start = at;
+    seg.yaw0 = yaw;
+    seg.length = length;
+    seg.kappa = (tangent[j] - yaw) / length;
+    const Vec2 miss = p[j] - seg.point(length);
+    const double lateral = miss.dot(Vec2(-std::sin(seg.yaw(length)), std::cos(seg.yaw(length))));
+    seg.kappa += 0.5 * 2.0 * lateral / (length * length);
+    if (std::fabs(seg.kappa) < 1e-12) seg.kappa = 0.0;
+    return seg;
+  };
+  auto fits = [&](const sim::PathSegment& seg, std::size_t from, std::size_t j) {
+    double u = 0.0;
+    for (std::size_t k = from + 1; k <= j; ++k) {
+      u += len[k - 1];
+      if ((seg.point(u) - p[k]).norm() > st.position_tolerance) return false;
+    }
+    return true;
+  };
+  std::size_t i = 0;
+  while (i + 1 < n) {
+    std::size_t j = i + 1;
+    double length = len[i];
+    sim::PathSegment best = arc(j, length);
+    while (j + 1 < n && length + len[j] <= st.max_segment) {
+      const sim::PathSegment cand = arc(j + 1, length + len[j]);
+      if (!fits(cand, i, j + 1)) break;
+      best = cand;
+      length += len[j];
+      ++j;
+    }
+    best.s0 = s;
+    segments.push_back(best);
+    at = best.point(best.length);
+    yaw = best.yaw(best.length);
+    s += best.length;
+    i = j;
+  }
+  return sim::ReferencePath(std::move(segments));
+}
+
 std::shared_ptr<sim::ScenarioRoad> make_ego_road(const Scenario& sc, const Route& route,
                                                  const ReferenceLineSettings& settings) {
   auto road = std::make_shared<sim::ScenarioRoad>();
@@ -116,7 +179,7 @@ std::shared_ptr<sim::ScenarioRoad> make_ego_road(const Scenario& sc, const Route
   road->map.finalise();
   road->drivable = sim::DrivableArea(road->map);
   road->ego_path = std::make_shared<const sim::ReferencePath>(
-      sim::ReferencePath::fit(smooth(route_centre_line(sc, route), settings), settings.tolerance));
+      arc_spline(smooth(route_centre_line(sc, route), settings), settings));
   for (const RouteStep& step : route.steps) {
     const int from = step.change_from >= 0 ? step.change_from : step.lanelet;
     road->ego_chain.push_back(step.lanelet);

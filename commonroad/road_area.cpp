@@ -74,6 +74,10 @@ std::vector<int> RoadArea::lanelets_at(const Vec2& p) const {
 }
 
 bool RoadArea::contains(const sim::OrientedBox& footprint, double tolerance_area) const {
+  return outside_area(footprint) <= tolerance_area;
+}
+
+double RoadArea::outside_area(const sim::OrientedBox& footprint) const {
   BMultiPolygon outside;
   outside.push_back(box_polygon(footprint));
   BBox b;
@@ -84,9 +88,9 @@ bool RoadArea::contains(const sim::OrientedBox& footprint, double tolerance_area
     BMultiPolygon rest;
     bg::difference(outside, polygons_[i], rest);
     outside = std::move(rest);
-    if (outside.empty()) return true;
+    if (outside.empty()) return 0.0;
   }
-  return bg::area(outside) <= tolerance_area;
+  return bg::area(outside);
 }
 
 const BPolygon& RoadArea::polygon(int lanelet_id) const {

@@ -46,6 +46,8 @@ class RoadArea {
   /// `tolerance_area` [m²] (gaps between lanelets that do not share their bounds exactly are
   /// not a departure from the road).
   bool contains(const sim::OrientedBox& footprint, double tolerance_area = 0.02) const;
+  /// The area of `footprint` outside every lanelet [m²].
+  double outside_area(const sim::OrientedBox& footprint) const;
   const BPolygon& polygon(int lanelet_id) const;
 
  private:

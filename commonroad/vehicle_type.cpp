@@ -46,7 +46,8 @@ std::vector<std::string> configuration_assignments(const VehicleType& t) {
   const double overhang_f = 0.5 * t.length - t.a, overhang_r = 0.5 * t.length - t.b;
   return {"vehicle.length=" + num(t.length), "vehicle.width=" + num(t.width), "vehicle.wheelbase=" + num(t.a + t.b),
           "vehicle.l_f=" + num(t.a), "vehicle.l_r=" + num(t.b), "vehicle.front_overhang=" + num(overhang_f),
-          "vehicle.rear_overhang=" + num(overhang_r), "limits.ddelta_max=" + num(t.delta_rate_max)};
+          "vehicle.rear_overhang=" + num(overhang_r), "limits.ddelta_max=" + num(t.delta_rate_max),
+          "primitives.cv.speed_cost.q=0.05"};
 }
 
 }  // namespace mpcb::commonroad

@@ -30,9 +30,12 @@ VehicleType vehicle_type(int id);
 /// Our plant with the type's geometry and limits (the rest: the project's car).
 sim::VehicleParams plant_params(const VehicleType& type);
 
-/// The configuration values (`--set` form, sim/batch/configuration.hpp) that give the MPC's
-/// prediction model the type's geometry and steering-rate limit: vehicle.length, width,
-/// wheelbase, l_f, l_r, overhangs (the CG centred in the footprint), limits.ddelta_max.
+/// The configuration values (`--set` form, sim/batch/configuration.hpp) of CommonRoad runs: the
+/// MPC's prediction model gets the type's geometry and steering-rate limit (vehicle.length,
+/// width, wheelbase, l_f, l_r, overhangs with the CG centred in the footprint,
+/// limits.ddelta_max), and CV's speed cost weight is 0.05 instead of 0.5: in recorded urban
+/// traffic oncoming vehicles in their own lanes are CVs within the cost's 20 m nearly all the
+/// time, and at 0.5 the ego crawls (docs/commonroad.md, "Configuration", has the measurements).
 std::vector<std::string> configuration_assignments(const VehicleType& type);
 
 }  // namespace mpcb::commonroad

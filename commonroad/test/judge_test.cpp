@@ -174,7 +174,15 @@ TEST(CommonRoadRoute, usaPeachRouteReachesTheGoalLanelets) {
   EXPECT_EQ(road.lanelets_at(Vec2(0, 0)), (std::vector<int>{43624, 43634, 43648}));
   // The smoothed reference: no curvature spike from the map's kinks (|κ| below a 4 m radius).
   const auto ego = make_ego_road(sc, r);
-  for (const sim::PathSegment& seg : ego->ego_path->segments()) EXPECT_LT(std::fabs(seg.kappa), 0.25);
+  for (const sim::PathSegment& seg : ego->ego_path->segments()) EXPECT_LT(std::fabs(seg.kappa), 0.15);
+  // Few segments (the MPC sees 8 at a time) that still follow the smoothed line closely.
+  const ReferenceLineSettings st;
+  const Polyline smoothed = smooth(route_centre_line(sc, r), st);
+  double worst = 0.0;
+  for (const Vec2& p : smoothed) worst = std::max(worst, ego->ego_path->project(p).distance);
+  EXPECT_LT(worst, 0.1);
+  EXPECT_GT(ego->ego_path->segments().size(), 3u);
+  EXPECT_LT(static_cast<double>(ego->ego_path->segments().size()), ego->ego_path->length() / 4.0);
 }
 
 TEST(CommonRoadTrafficSide, fromTheMapAndMirrored) {
