@@ -92,7 +92,7 @@ Verdict judge(const Scenario& sc, const RoadArea& road, const PlanningProblem& p
     }
     if (v.off_road_step < 0 && !road.contains(ego_box(t, s))) {
       v.off_road_step = s.time;
-      v.off_road_area = road.outside_area(ego_box(t, s));
+      v.off_road_length = road.outside_length(ego_box(t, s));
     }
   }
   v.feasibility = check_ks_feasibility(traj, t, sc.dt);

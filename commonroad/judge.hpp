@@ -37,7 +37,7 @@ struct Verdict {
   int collision_step = -1;     ///< first step with an obstacle collision
   std::string collision_with;  ///< "<type>/<id>"
   int off_road_step = -1;      ///< first step off the road
-  double off_road_area = 0.0;  ///< [m²] of the footprint outside the road then
+  double off_road_length = 0.0;  ///< [m] of the footprint's outline outside the road then
   FeasibilityReport feasibility;
 };
 

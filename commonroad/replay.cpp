@@ -102,7 +102,7 @@ json outcome_json(const DriveOutcome& d) {
           {"collision_step", v.collision_step},
           {"collision_with", v.collision_with},
           {"off_road_step", v.off_road_step},
-          {"off_road_area", v.off_road_area},
+          {"off_road_length", v.off_road_length},
           {"feasible", v.feasibility.feasible},
           {"first_infeasible_step", v.feasibility.first_infeasible},
           {"infeasible_transitions", v.feasibility.infeasible_count},

@@ -73,24 +73,33 @@ std::vector<int> RoadArea::lanelets_at(const Vec2& p) const {
   return out;
 }
 
-bool RoadArea::contains(const sim::OrientedBox& footprint, double tolerance_area) const {
-  return outside_area(footprint) <= tolerance_area;
+bool RoadArea::contains(const sim::OrientedBox& footprint, double spacing) const {
+  return outside_length(footprint, spacing) == 0.0;
 }
 
-double RoadArea::outside_area(const sim::OrientedBox& footprint) const {
-  BMultiPolygon outside;
-  outside.push_back(box_polygon(footprint));
+double RoadArea::outside_length(const sim::OrientedBox& footprint, double spacing) const {
+  const BPolygon box = box_polygon(footprint);
   BBox b;
-  bg::envelope(outside, b);
+  bg::envelope(box, b);
   std::vector<std::pair<BBox, std::size_t>> near;
   index_.query(bg::index::intersects(b), std::back_inserter(near));
-  for (const auto& [box, i] : near) {
-    BMultiPolygon rest;
-    bg::difference(outside, polygons_[i], rest);
-    outside = std::move(rest);
-    if (outside.empty()) return 0.0;
+  auto covered = [&](const Vec2& p) {
+    const BPoint q(p.x(), p.y());
+    for (const auto& [nb, i] : near) {
+      if (bg::covered_by(q, nb) && bg::covered_by(q, polygons_[i])) return true;
+    }
+    return false;
+  };
+  const auto c = footprint.corners();
+  double outside = 0.0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec2 a = c[k], e = c[(k + 1) % 4];
+    const int n = std::max(1, static_cast<int>(std::ceil((e - a).norm() / spacing)));
+    for (int i = 0; i < n; ++i) {
+      if (!covered(a + (static_cast<double>(i) / n) * (e - a))) outside += (e - a).norm() / n;
+    }
   }
-  return bg::area(outside);
+  return outside;
 }
 
 const BPolygon& RoadArea::polygon(int lanelet_id) const {

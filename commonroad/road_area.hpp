@@ -42,12 +42,16 @@ class RoadArea {
   /// Ids of every lanelet whose polygon holds `p` (boundary included); several where lanelets
   /// overlap (intersections).
   std::vector<int> lanelets_at(const Vec2& p) const;
-  /// Whether the area of `footprint` outside the union of the lanelets is at most
-  /// `tolerance_area` [m²] (gaps between lanelets that do not share their bounds exactly are
-  /// not a departure from the road).
-  bool contains(const sim::OrientedBox& footprint, double tolerance_area = 0.02) const;
-  /// The area of `footprint` outside every lanelet [m²].
-  double outside_area(const sim::OrientedBox& footprint) const;
+  /// Whether the footprint's outline lies in the union of the lanelets: its corners and points
+  /// every `spacing` metres along its edges are each covered by some lanelet polygon (boundary
+  /// included). A departure narrower than the spacing can pass unseen; gaps between lanelets
+  /// lying inside the footprint do not count (CommonRoad's boundary band runs along the road's
+  /// outer bounds, not between adjacent lanelets). Point-in-polygon tests only: Boost 1.74's
+  /// polygon difference is not robust on lanelets that share edges (it returned 0 and 6.4 m²
+  /// outside for positions 5 mm apart in USA_Peach).
+  bool contains(const sim::OrientedBox& footprint, double spacing = 0.05) const;
+  /// The length of the footprint's outline outside every lanelet [m] (to the spacing).
+  double outside_length(const sim::OrientedBox& footprint, double spacing = 0.05) const;
   const BPolygon& polygon(int lanelet_id) const;
 
  private:
