@@ -61,7 +61,17 @@ DriveOutcome drive_problem(const Scenario& sc, const PlanningProblem& pp, sim::C
   DriveOutcome out;
   out.vehicle = type;
   out.last_recorded_step = sc.last_recorded_step();
-  out.route = plan_route(sc, road, pp, st.route);
+  try {
+    out.route = plan_route(sc, road, pp, st.route);
+  } catch (const std::runtime_error& e) {
+    // Not driven: the written trajectory is the initial state alone.
+    out.end = "no_route";
+    out.message = e.what();
+    out.trajectory.push_back(ks_state(initial_plant_state(pp.initial), pp.initial.time, type));
+    out.verdict = judge(sc, road, pp, out.trajectory, type, excluded);
+    out.verdict.reason = "no_route";
+    return out;
+  }
   const std::shared_ptr<sim::ScenarioRoad> ego_road = make_ego_road(sc, out.route, st.reference);
   GoalTask goal_task(sc, road, pp, out.route, *ego_road, st.task);
   goal_task.set_ego_length(type.length);

@@ -46,7 +46,7 @@ struct DriveOutcome {
   Route route;
   std::vector<KsState> trajectory;  ///< one state per step, from the initial step
   Verdict verdict;                  ///< CommonRoad's, on `trajectory`
-  std::string end;                  ///< why the drive ended: "goal", "collision", "off_road", "time_limit", "solver_failure"
+  std::string end;                  ///< why the drive ended: "goal", "collision", "off_road", "time_limit", "solver_failure", "no_route"
   std::string message;              ///< the controller's failure message, if any
   std::string strict_reason;        ///< first failure of the 1 ms checks ("" none)
   double strict_time = -1.0;        ///< [s] its time
@@ -59,8 +59,9 @@ struct DriveOutcome {
   sim::DriveLog log;
 };
 
-/// Throws std::runtime_error when the problem cannot be set up (no route, periods that do not
-/// divide the step); controller failures end the drive with "solver_failure".
+/// A problem without a route is not driven (end and verdict reason "no_route", the message
+/// says why); periods that do not divide the step throw std::runtime_error; controller failures
+/// end the drive with "solver_failure".
 DriveOutcome drive_problem(const Scenario& scenario, const PlanningProblem& problem, sim::Controller& controller,
                            const DriveSettings& settings, const std::set<int>& excluded_obstacles = {});
 

@@ -43,6 +43,15 @@ std::string TrafficLight::color_at(int step) const {
   return cycle.back().color;
 }
 
+int TrafficLight::steps_until_red(int step) const {
+  int period = 0;
+  for (const TrafficLightPhase& p : cycle) period += p.duration;
+  for (int k = 0; k <= period; ++k) {
+    if (color_at(step + k) == "red") return k;
+  }
+  return -1;
+}
+
 const CrLanelet* Scenario::find_lanelet(int id) const {
   for (const CrLanelet& l : lanelets) {
     if (l.id == id) return &l;

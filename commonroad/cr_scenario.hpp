@@ -96,6 +96,8 @@ struct TrafficLight {
   bool active = true;
   /// The colour at step k: phase (k − offset) mod Σ durations, non-negative modulo.
   std::string color_at(int step) const;
+  /// Steps from `step` until the light next shows red (0 if red now; −1 if it never does).
+  int steps_until_red(int step) const;
 };
 
 struct Obstacle {

@@ -87,7 +87,15 @@ builder::TaskCommand GoalTask::command(const builder::Observation& obs, int step
     const double s_goal = goal_stretch_->first + std::min(st_.goal_depth, 0.5 * (goal_stretch_->second - goal_stretch_->first));
     const double t_goal = goal_->time.lo * sc_.dt + std::min(1.0, 0.5 * (goal_->time.hi - goal_->time.lo) * sc_.dt);
     const double t_left = t_goal - obs.time;
-    if (t_left > 0.5) v_des = std::clamp((s_goal - s) / t_left, 0.0, limit);
+    if (t_left > 0.5) {
+      v_des = std::clamp((s_goal - s) / t_left, 0.0, limit);
+      // Early: rather than crawl, stop at the goal point and wait for its time.
+      if (s < s_goal && v_des < 0.5 * v && s_goal - s < v * v / (2.0 * st_.comfortable_deceleration) + 10.0) {
+        task.longitudinal = builder::LongitudinalTask::kStop;
+        task.s_stop = s_goal + 0.5 * ego_length_;
+        return task;
+      }
+    }
     if (goal_->velocity && s > goal_stretch_->first - 30.0) {
       v_des = std::min(limit, 0.5 * (goal_->velocity->lo + goal_->velocity->hi));
     }
@@ -100,15 +108,17 @@ builder::TaskCommand GoalTask::command(const builder::Observation& obs, int step
   } else if (goal_->velocity) {
     v_des = std::min(limit, 0.5 * (goal_->velocity->lo + goal_->velocity->hi));
   }
-  // A red or yellow light ahead that the ego can still stop for.
+  // A light ahead that will be red when the ego gets there, and that it can still stop for.
   const double front = s + 0.5 * ego_length_;
   for (const PathStopLine& line : stop_lines_) {
     if (line.s < front - 0.5 || line.s > front + 60.0) continue;
+    const double arrival = (line.s - front) / std::max(v, 0.1) / sc_.dt;  // [steps]
     bool stop = false;
     for (int id : line.lights) {
       const TrafficLight* light = sc_.find_light(id);
-      const std::string c = light ? light->color_at(step) : "inactive";
-      stop = stop || c == "red" || c == "yellow" || c == "redYellow";
+      if (!light) continue;
+      const int red_in = light->steps_until_red(step);
+      stop = stop || (red_in >= 0 && red_in <= arrival);
     }
     if (stop && line.s - front >= v * v / (2.0 * st_.comfortable_deceleration)) {
       task.longitudinal = builder::LongitudinalTask::kStop;

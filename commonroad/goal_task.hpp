@@ -13,8 +13,10 @@
 ///    curvature of the path within the next max(15 m, 3 s) (slow in turns: the KS feasibility
 ///    check tolerates 2 cm of tyre slip per step);
 ///  - longitudinal: Stop at the goal where its velocity interval asks to stand (upper end below
-///    `standstill_speed`); Stop at a stop line ahead whose traffic light is red or yellow, while
-///    the ego can still stop before it with `comfortable_deceleration`; adaptive cruise behind
+///    `standstill_speed`), and at the goal point when the ego would get there too early (v_des
+///    below half the speed, the point within stopping distance + 10 m): it waits there; Stop at a stop line ahead whose traffic light will show red by the time
+///    the ego reaches it at its current speed (a yellow it can pass before the red is passed),
+///    while the ego can still stop before it with `comfortable_deceleration`; adaptive cruise behind
 ///    the nearest vehicle ahead in the ego's lane (|d| < lane_half_width, heading within 0.6 rad)
 ///    when it is close or slower than v_des; constant speed v_des otherwise.
 

@@ -96,22 +96,18 @@ Verdict judge(const Scenario& sc, const RoadArea& road, const PlanningProblem& p
     }
   }
   v.feasibility = check_ks_feasibility(traj, t, sc.dt);
-  // The first failing check, in the order of the header.
-  if (!v.goal_reached) {
-    v.reason = "goal_not_reached";
-    v.failing_step = traj.back().time;
-  } else if (!v.correct_start) {
-    v.reason = "bad_start";
-    v.failing_step = s0.time;
-  } else if (v.collision_step >= 0) {
-    v.reason = "collision:" + v.collision_with;
-    v.failing_step = v.collision_step;
-  } else if (v.off_road_step >= 0) {
-    v.reason = "off_road";
-    v.failing_step = v.off_road_step;
-  } else if (!v.feasibility.feasible) {
-    v.reason = "infeasible";
-    v.failing_step = v.feasibility.first_infeasible;
+  // The earliest failure; at equal steps in the order of the header.
+  std::vector<std::pair<int, std::string>> failures;
+  if (!v.correct_start) failures.emplace_back(s0.time, "bad_start");
+  if (v.collision_step >= 0) failures.emplace_back(v.collision_step, "collision:" + v.collision_with);
+  if (v.off_road_step >= 0) failures.emplace_back(v.off_road_step, "off_road");
+  if (!v.feasibility.feasible) failures.emplace_back(v.feasibility.first_infeasible, "infeasible");
+  if (!v.goal_reached) failures.emplace_back(traj.back().time, "goal_not_reached");
+  if (!failures.empty()) {
+    const auto first = std::min_element(failures.begin(), failures.end(),
+                                        [](const auto& a, const auto& b) { return a.first < b.first; });
+    v.failing_step = first->first;
+    v.reason = first->second;
   }
   v.valid = v.reason.empty();
   return v;

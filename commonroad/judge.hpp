@@ -12,8 +12,9 @@
 ///  4. no road-boundary collision: at every step the rectangle lies in the union of all lanelets
 ///     (the rule CommonRoad's boundary band enforces; see RoadArea::contains for the tolerance);
 ///  5. kinematic feasibility of the KS trajectory (commonroad/ks_feasibility.hpp).
-/// The first failing step and reason: "goal_not_reached", "bad_start", "collision:<type>/<id>",
-/// "off_road", "infeasible".
+/// The reason is that of the earliest failing step: "bad_start" (step k0), "collision:<type>/<id>",
+/// "off_road", "infeasible" (the transition's first step), "goal_not_reached" (the last step);
+/// at equal steps in this order.
 
 #include <optional>
 #include <set>
@@ -29,7 +30,7 @@ namespace mpcb::commonroad {
 
 struct Verdict {
   bool valid = false;
-  std::string reason;          ///< "" when valid; else the first failing check (order above)
+  std::string reason;          ///< "" when valid; else the earliest failure (see above)
   int failing_step = -1;       ///< its step (the transition's first step for "infeasible")
   bool goal_reached = false;
   int goal_step = -1;          ///< first step that satisfies a goal state

@@ -21,7 +21,7 @@ struct ReplacementSettings {
   double min_travel = 5.0;     ///< [m] a vehicle that hardly moves is no driving task
   double goal_length = 10.0;   ///< [m] along the last heading (at least the vehicle's length + 4 m)
   double goal_width = 2.0;     ///< [m]
-  int time_tolerance = 5;      ///< [steps]
+  int time_tolerance = 10;     ///< [steps]
   double braking_margin = 0.5; ///< [m/s²] see classify_collision
 };
 

@@ -77,14 +77,20 @@ void extend_straight(const Scenario& sc, Route& route, double length) {
 
 }  // namespace
 
-bool lanelet_in_goal(const Scenario& sc, const RoadArea& road, const GoalState& goal, int id) {
+bool lanelet_in_goal(const Scenario& sc, const RoadArea& road, const GoalState& goal, int id, bool touching) {
   for (int g : goal.position_lanelets) {
     if (g == id) return true;
   }
-  if (goal.position_shapes.empty()) return false;
   (void)sc;
-  const BMultiPolygon shape = place_shape(goal.position_shapes, Vec2::Zero(), 0.0);
-  return bg::intersects(shape, road.polygon(id));
+  if (touching) return !goal.position_shapes.empty() && bg::intersects(place_shape(goal.position_shapes, Vec2::Zero(), 0.0), road.polygon(id));
+  // A shape's lanelets: those holding its centre (a lanelet that only touches the shape's edge
+  // would send the route past it).
+  for (const ShapeElement& e : goal.position_shapes) {
+    BPoint centre(e.center.x(), e.center.y());
+    if (e.kind == ShapeElement::Kind::kPolygon) bg::centroid(make_polygon(e.vertices), centre);
+    if (bg::covered_by(centre, road.polygon(id))) return true;
+  }
+  return false;
 }
 
 Route plan_route(const Scenario& sc, const RoadArea& road, const PlanningProblem& pp, const RouteSettings& settings) {
@@ -128,49 +134,54 @@ Route plan_route(const Scenario& sc, const RoadArea& road, const PlanningProblem
     return route;
   }
 
-  // Dijkstra over (lanelet, lanelet it is entered from by a lane change or -1); the cost of a
-  // node is the length driven to its end.
   using Node = std::pair<int, int>;
-  std::map<Node, double> cost;
-  std::map<Node, Node> parent;
-  using Entry = std::pair<double, Node>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto length = [&](int id) { return polyline_length(sc.lanelet(id).centre_line()); };
-  auto push = [&](const Node& n, double c, const Node& from) {
-    const auto it = cost.find(n);
-    if (it != cost.end() && it->second <= c) return;
-    cost[n] = c;
-    parent[n] = from;
-    open.push({c, n});
-  };
   const Node none{-1, -1};
-  for (const auto& [err, id] : starts) {
-    // A start lanelet other than the best aligned one costs a little more (ties to the aligned).
-    const double bias = 5.0 * err;
-    push({id, -1}, length(id) + bias, none);
-    const CrLanelet& l = sc.lanelet(id);
-    for (const auto& nb : {l.adjacent_left, l.adjacent_right}) {
-      if (nb && nb->same_direction && !forbidden(sc.lanelet(nb->id))) {
-        push({nb->id, id}, length(id) + settings.lane_change_cost + bias, none);
+  Node found = none;
+  std::map<Node, Node> parent;
+  // Lanelets holding a goal shape's centre first; those that only touch it if none is reachable.
+  for (const bool touching : {false, true}) {
+    if (found != none) break;
+    parent.clear();
+    // Dijkstra over (lanelet, lanelet it is entered from by a lane change or -1); the cost of a
+    // node is the length driven to its end.
+    std::map<Node, double> cost;
+    using Entry = std::pair<double, Node>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    auto length = [&](int id) { return polyline_length(sc.lanelet(id).centre_line()); };
+    auto push = [&](const Node& n, double c, const Node& from) {
+      const auto it = cost.find(n);
+      if (it != cost.end() && it->second <= c) return;
+      cost[n] = c;
+      parent[n] = from;
+      open.push({c, n});
+    };
+    for (const auto& [err, id] : starts) {
+      // A start lanelet other than the best aligned one costs a little more (ties to the aligned).
+      const double bias = 5.0 * err;
+      push({id, -1}, length(id) + bias, none);
+      const CrLanelet& l = sc.lanelet(id);
+      for (const auto& nb : {l.adjacent_left, l.adjacent_right}) {
+        if (nb && nb->same_direction && !forbidden(sc.lanelet(nb->id))) {
+          push({nb->id, id}, length(id) + settings.lane_change_cost + bias, none);
+        }
       }
     }
-  }
-  Node found = none;
-  while (!open.empty()) {
-    const auto [c, n] = open.top();
-    open.pop();
-    if (c > cost[n]) continue;
-    if (lanelet_in_goal(sc, road, *goal, n.first)) {
-      found = n;
-      break;
-    }
-    for (int s : sc.lanelet(n.first).successors) {
-      const CrLanelet& next = sc.lanelet(s);
-      if (forbidden(next)) continue;
-      push({s, -1}, c + length(s), n);
-      for (const auto& nb : {next.adjacent_left, next.adjacent_right}) {
-        if (nb && nb->same_direction && !forbidden(sc.lanelet(nb->id))) {
-          push({nb->id, s}, c + length(s) + settings.lane_change_cost, n);
+    while (!open.empty()) {
+      const auto [c, n] = open.top();
+      open.pop();
+      if (c > cost[n]) continue;
+      if (lanelet_in_goal(sc, road, *goal, n.first, touching)) {
+        found = n;
+        break;
+      }
+      for (int s : sc.lanelet(n.first).successors) {
+        const CrLanelet& next = sc.lanelet(s);
+        if (forbidden(next)) continue;
+        push({s, -1}, c + length(s), n);
+        for (const auto& nb : {next.adjacent_left, next.adjacent_right}) {
+          if (nb && nb->same_direction && !forbidden(sc.lanelet(nb->id))) {
+            push({nb->id, s}, c + length(s) + settings.lane_change_cost, n);
+          }
         }
       }
     }

@@ -38,9 +38,11 @@ struct RouteSettings {
 Route plan_route(const Scenario& scenario, const RoadArea& road, const PlanningProblem& problem,
                  const RouteSettings& settings = {});
 
-/// Whether lanelet `id` is part of the goal state's position (its lanelets, or a lanelet whose
-/// polygon meets the goal shapes).
-bool lanelet_in_goal(const Scenario& scenario, const RoadArea& road, const GoalState& goal, int id);
+/// Whether lanelet `id` is part of the goal state's position (one of its lanelets, or a lanelet
+/// that holds the centre of one of its shapes).
+/// With `touching`, a lanelet that meets a shape anywhere (the fallback when none holding a
+/// centre can be reached).
+bool lanelet_in_goal(const Scenario& scenario, const RoadArea& road, const GoalState& goal, int id, bool touching = false);
 
 /// Heading of the lanelet's centre line at the vertex nearest to `p`.
 double lanelet_heading_at(const CrLanelet& lanelet, const Vec2& p);

@@ -100,28 +100,34 @@ TEST(CommonRoadJudge, theRoadIsTheUnionOfAllLanelets) {
   EXPECT_EQ(road.lanelets_at(Vec2(100, 3.5)), (std::vector<int>{1, 2, 3, 4}));
 }
 
-TEST(CommonRoadJudge, verdictNamesTheFirstFailure) {
+TEST(CommonRoadJudge, verdictNamesTheEarliestFailure) {
   const Scenario sc = import_text(two_lane_file(kLaneletGoal), "t.xml");
   const RoadArea road(sc);
   const VehicleType bmw = vehicle_type(2);
-  std::vector<KsState> traj;
-  for (int k = 0; k <= 10; ++k) traj.push_back(at(k, 5 + 7 * k, 1.75));  // x = 47 at step 6: the car is at 46
-  Verdict v = judge(sc, road, sc.problems[0], traj, bmw);
-  EXPECT_FALSE(v.valid);
+  // Straight on at the initial 10 m/s: feasible, no collision (the car is 30 m ahead), no goal.
+  std::vector<KsState> calm;
+  for (int k = 0; k <= 10; ++k) calm.push_back(at(k, 5 + k, 1.75));
+  Verdict v = judge(sc, road, sc.problems[0], calm, bmw);
+  EXPECT_TRUE(v.feasibility.feasible);
   EXPECT_EQ(v.reason, "goal_not_reached");
-  EXPECT_EQ(v.collision_step, 6);
-  EXPECT_EQ(v.collision_with, "car/7");
-  // Into the goal lane at the end: the goal is reached, the collision is now the reason.
-  traj.push_back(at(11, 150, 5.25));
-  v = judge(sc, road, sc.problems[0], traj, bmw);
+  EXPECT_EQ(v.failing_step, 10);
+  // 7 m per step: infeasible from the first transition, and into the car at step 6.
+  std::vector<KsState> fast;
+  for (int k = 0; k <= 10; ++k) fast.push_back(at(k, 5 + 7 * k, 1.75));  // x = 47 at step 6: the car is at 46
+  fast.push_back(at(11, 150, 5.25));  // into the goal lane
+  v = judge(sc, road, sc.problems[0], fast, bmw);
+  EXPECT_FALSE(v.valid);
   EXPECT_TRUE(v.goal_reached);
   EXPECT_EQ(v.goal_step, 11);
-  EXPECT_EQ(v.reason, "collision:car/7");
-  EXPECT_EQ(v.failing_step, 6);
-  EXPECT_FALSE(v.feasibility.feasible);  // 7 m steps at 10 m/s
-  // A wrong start.
-  traj[0].x += 0.2;
-  EXPECT_FALSE(judge(sc, road, sc.problems[0], traj, bmw).correct_start);
+  EXPECT_EQ(v.collision_step, 6);
+  EXPECT_EQ(v.collision_with, "car/7");
+  EXPECT_EQ(v.reason, "infeasible");
+  EXPECT_EQ(v.failing_step, 0);
+  // A wrong start comes first.
+  fast[0].x += 0.2;
+  v = judge(sc, road, sc.problems[0], fast, bmw);
+  EXPECT_FALSE(v.correct_start);
+  EXPECT_EQ(v.reason, "bad_start");
 }
 
 /// A KS trajectory simulated with feasible inputs passes the check; a lateral jump of 5 cm fails it.
@@ -204,7 +210,7 @@ TEST(CommonRoadReplacement, everyVehicleRecordedLongEnoughIsAProblem) {
     const Obstacle* o = sc.find_obstacle(r.obstacle_id);
     ASSERT_TRUE(o);
     EXPECT_GE(o->last_step() - o->first_step() + 1, 20);
-    EXPECT_EQ(r.problem.goals[0].time.lo, o->last_step() - 5);
+    EXPECT_EQ(r.problem.goals[0].time.lo, o->last_step() - 10);
     EXPECT_TRUE(position_in_goal(RoadArea(sc), r.problem.goals[0], o->states.back().position));
   }
   // 507 (to step 2) and 512 (to step 9) are too short.
