@@ -73,7 +73,10 @@ builder::TaskCommand GoalTask::command(const builder::Observation& obs, int step
   builder::TaskCommand task;
   task.lateral = builder::LateralTask::kLaneKeep;
   const double s = obs.ego.s, v = obs.ego.v;
-  task.d_ref = std::clamp(centre_offset(s + st_.centre_lookahead), -st_.max_centre_offset, st_.max_centre_offset);
+  // Averaged over a few metres ahead: the raw centre line jumps where lanelets do not line up.
+  double d_ref = 0.0;
+  for (int k = 0; k < 5; ++k) d_ref += centre_offset(s + st_.centre_lookahead * (0.5 + 0.5 * k)) / 5.0;
+  task.d_ref = std::clamp(d_ref, -st_.max_centre_offset, st_.max_centre_offset);
   double limit = speed_limit(s).value_or(st_.default_speed_limit);
   {
     const sim::ReferencePath& path = *road_.ego_path;

@@ -2,8 +2,9 @@
 /// The task command of a CommonRoad drive, derived from the planning problem's goal and the map
 /// (the behaviour layer of these drives):
 ///  - lateral: lane keep on the route's reference path, with d_ref the offset of the route's
-///    unsmoothed centre line from the path `centre_lookahead` ahead (the smoothed path cuts
-///    corners; the ego keeps to the lane's centre, lane changes included);
+///    unsmoothed centre line from the path, averaged from 0.5 to 2.5 `centre_lookahead` ahead
+///    and at most `max_centre_offset` (the smoothed path cuts corners; the ego keeps nearer to
+///    the lane's centre, lane changes included);
 ///  - the desired speed v_des: with a goal position and time, the speed that brings the ego to
 ///    a point `goal_depth` into the goal stretch of the path (at most its middle) at the start
 ///    of the goal time interval (+ up to 1 s, at most half the interval), (s_goal − s)/(t_goal − t); with a velocity interval, its middle once the goal stretch is
@@ -43,7 +44,7 @@ struct GoalTaskSettings {
   double goal_depth = 20.0;             ///< [m] into the goal stretch (at most its middle)
   double lateral_acceleration = 3.0;    ///< [m/s²] in turns
   double centre_lookahead = 3.0;        ///< [m]
-  double max_centre_offset = 1.0;       ///< [m] |d_ref| at most
+  double max_centre_offset = 0.5;       ///< [m] |d_ref| at most
 };
 
 /// A stop line on the path with its traffic lights.
