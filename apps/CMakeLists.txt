@@ -103,3 +103,24 @@ add_test(NAME mpcb.parallel_shards_merge_to_one_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/parallel_shards_test.sh $<TARGET_FILE:mpcb>
                  ${CMAKE_BINARY_DIR}/parallel_test ${CMAKE_CURRENT_SOURCE_DIR}/test/outcome.jq ${PROJECT_SOURCE_DIR})
 set_tests_properties(mpcb.parallel_shards_merge_to_one_run PROPERTIES LABELS closed_loop)
+
+# CommonRoad (docs/commonroad.md): the three shared files driven, judged and written; every
+# solution file valid against the solution XSD; a file of another version refused before driving.
+set(cr_data ${PROJECT_SOURCE_DIR}/commonroad/data)
+add_test(NAME mpcb.commonroad_shared_files
+         COMMAND mpcb commonroad ${cr_data}/FRA_Anglet-1_1_T-1.xml ${cr_data}/USA_Peach-4_8_T-1.xml
+                 ${cr_data}/ARG_Carcarana-4_5_T-1.xml --out ${CMAKE_BINARY_DIR}/commonroad_test)
+set_tests_properties(mpcb.commonroad_shared_files PROPERTIES LABELS closed_loop FIXTURES_SETUP commonroad_run
+                     PASS_REGULAR_EXPRESSION "planning problems: 3 of 3 valid")
+add_test(NAME mpcb.commonroad_solutions_match_the_schema
+         COMMAND sh -c "xmllint --noout --schema ${cr_data}/CommonRoadSolution_schema.xsd ${CMAKE_BINARY_DIR}/commonroad_test/solutions/*.xml")
+set_tests_properties(mpcb.commonroad_solutions_match_the_schema PROPERTIES LABELS closed_loop FIXTURES_REQUIRED commonroad_run)
+add_test(NAME mpcb.commonroad_report COMMAND mpcb report ${CMAKE_BINARY_DIR}/commonroad_test
+                                            --out ${CMAKE_BINARY_DIR}/commonroad_test/report.html)
+set_tests_properties(mpcb.commonroad_report PROPERTIES LABELS closed_loop FIXTURES_REQUIRED commonroad_run
+                     PASS_REGULAR_EXPRESSION "report: wrote .*report.html")
+add_test(NAME mpcb.commonroad_rejects_2018b
+         COMMAND mpcb commonroad ${PROJECT_SOURCE_DIR}/commonroad/test/data/version_2018b.xml
+                 --out ${CMAKE_BINARY_DIR}/commonroad_refused)
+set_tests_properties(mpcb.commonroad_rejects_2018b PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION
+  "mpcb: .*version_2018b.xml:2: commonRoad: commonRoadVersion 2018b is the older, different layout")
