@@ -41,7 +41,7 @@ test-sanitize: setup
 # (docs/fuzzing.md): the corpus grows in $(BUILD)-fuzz/corpus/<name>, seeded from fuzz/corpus/;
 # crash inputs land in $(BUILD)-fuzz/crashes/<name>/ (keep each in fuzz/crashes/<name>/).
 FUZZ_SECONDS ?= 600
-FUZZ_TARGETS ?= configuration scenario results replay
+FUZZ_TARGETS ?= configuration scenario results replay commonroad
 fuzz: setup
 	CXX=clang++-14 cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DMPCB_FUZZ=ON -DMPCB_NATIVE=OFF -DMPCB_BUILD_BENCHMARKS=OFF

@@ -2,11 +2,12 @@
 # reader. With MPCB_FUZZ (clang): libFuzzer executables fuzz_<name> (`make fuzz` runs them). In
 # every other build: fuzz_<name>_inputs runs the same function over the seed corpus and every
 # crash input kept in crashes/<name>/, as a test, so a fixed finding stays fixed.
-set(fuzz_names configuration scenario results replay)
+set(fuzz_names configuration scenario results replay commonroad)
 set(fuzz_libs_configuration mpcb_sim_mpc)
 set(fuzz_libs_scenario mpcb_sim)
 set(fuzz_libs_results mpcb_sim)
 set(fuzz_libs_replay mpcb_report)
+set(fuzz_libs_commonroad mpcb_commonroad)
 set(fuzz_sources_results ${PROJECT_SOURCE_DIR}/apps/summary_file.cpp)
 
 foreach(name ${fuzz_names})
