@@ -60,7 +60,7 @@ void write_file(const fs::path& path, const std::string& text) {
 
 std::string line_of(const std::string& what, const cr::DriveOutcome& d) {
   std::ostringstream s;
-  s << "  " << std::left << std::setw(34) << what << std::setw(28) << (d.verdict.valid ? "valid" : d.verdict.reason)
+  s << "  " << std::left << std::setw(50) << what << std::setw(28) << (d.verdict.valid ? "valid" : d.verdict.reason)
     << " step " << std::setw(4) << (d.verdict.valid ? d.verdict.goal_step : d.verdict.failing_step) << " feasible "
     << (d.verdict.feasibility.feasible ? "yes" : "no ") << " (max " << std::fixed << std::setprecision(4)
     << d.verdict.feasibility.max_dx << "/" << d.verdict.feasibility.max_dy << "/" << d.verdict.feasibility.max_dpsi << ")"

@@ -59,6 +59,8 @@ class GoalTask {
            const sim::ScenarioRoad& ego_road, GoalTaskSettings settings);
 
   builder::TaskCommand command(const builder::Observation& observation, int step) const;
+  /// The ego's length (bumpers are centre ± length/2 along the path).
+  void set_ego_length(double length) { ego_length_ = length; }
   /// Speed limit at arc length s of the path [m/s]; nullopt where no sign sets one.
   std::optional<double> speed_limit(double s) const;
   const std::vector<PathStopLine>& stop_lines() const { return stop_lines_; }
@@ -78,8 +80,6 @@ class GoalTask {
   std::vector<double> centre_s_, centre_d_;  ///< the raw centre line on the path, by s
   double v0_ = 0.0;
   double ego_length_ = 4.5;
- public:
-  void set_ego_length(double length) { ego_length_ = length; }
 };
 
 }  // namespace mpcb::commonroad

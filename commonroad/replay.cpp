@@ -24,8 +24,11 @@ json points(const Polyline& line) {
 json replay_json(const Scenario& sc, const DriveOutcome& d, const std::string& name, std::int64_t seed,
                  const std::set<int>& excluded, double frame_period) {
   const sim::DriveLog& log = d.log;
-  json lanes = json::array(), stop_lines = json::array();
+  json lanes = json::array(), stop_lines = json::array(), drivable = json::array();
   for (const CrLanelet& l : sc.lanelets) {
+    Polyline ring = l.right;
+    ring.insert(ring.end(), l.left.rbegin(), l.left.rend());
+    drivable.push_back(points(ring));
     lanes.push_back({{"id", std::to_string(l.id)}, {"left", points(l.left)}, {"right", points(l.right)}, {"centre", points(l.centre_line())}});
     if (l.stop_line) {
       const auto ends = l.stop_line->points ? *l.stop_line->points : std::make_pair(l.left.back(), l.right.back());
@@ -84,7 +87,7 @@ json replay_json(const Scenario& sc, const DriveOutcome& d, const std::string& n
           {"outcome", d.verdict.valid ? std::string("success") : d.verdict.reason},
           {"frame_dt", every * log.control_period},
           {"engage_ms", d.engage_time * 1e3},
-          {"map", {{"lanes", lanes}, {"drivable", json::array()}, {"crosswalks", json::array()}, {"stop_lines", stop_lines},
+          {"map", {{"lanes", lanes}, {"drivable", drivable}, {"crosswalks", json::array()}, {"stop_lines", stop_lines},
                    {"reference_path", points(log.ego_path)}}},
           {"ego", {{"length", type.length}, {"width", type.width}}},
           {"agents", agent_list},
