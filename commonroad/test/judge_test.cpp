@@ -10,9 +10,11 @@
 
 #include "commonroad/importer.hpp"
 #include "commonroad/judge.hpp"
+#include "commonroad/recorded_agents.hpp"
 #include "commonroad/reference_line.hpp"
 #include "commonroad/replacement.hpp"
 #include "commonroad/route.hpp"
+#include "sim/drive/observation_builder.hpp"
 #include "commonroad/solution_writer.hpp"
 #include "commonroad/traffic_side.hpp"
 
@@ -156,6 +158,36 @@ TEST(CommonRoadFeasibility, feasibleAndInfeasibleTransitions) {
   const FeasibilityReport bad = check_ks_feasibility(traj, t, dt);
   EXPECT_FALSE(bad.feasible);
   EXPECT_EQ(bad.first_infeasible, 11);
+}
+
+// The car of two_lane_file is recorded from step 5 to 8 (x = 45 … 48): an agent only then, in
+// between interpolated, its speed the recorded one; excluded when replaced.
+TEST(CommonRoadAgents, recordedObstaclesExistOnlyWhileRecorded) {
+  const Scenario sc = import_text(two_lane_file(kLaneletGoal), "t.xml");
+  const std::vector<sim::Agent> agents = make_agents(sc);
+  ASSERT_EQ(agents.size(), 1u);
+  const sim::Agent& car = agents[0];
+  EXPECT_EQ(car.kind, sim::AgentKind::kVehicle);
+  EXPECT_DOUBLE_EQ(car.length, 4.0);
+  EXPECT_FALSE(car.present_at(0.49));
+  EXPECT_TRUE(car.present_at(0.5));
+  EXPECT_TRUE(car.present_at(0.8));
+  EXPECT_FALSE(car.present_at(0.81));
+  EXPECT_NEAR(car.state_at(0.65).position.x(), 46.5, 1e-9);
+  EXPECT_NEAR(car.state_at(0.65).speed(), 10.0, 1e-9);
+  EXPECT_TRUE(make_agents(sc, {7}).empty());
+  // The controller's observation holds it only while it is recorded (late entry, early exit).
+  const RoadArea road(sc);
+  sim::World w;
+  w.road = make_ego_road(sc, plan_route(sc, road, sc.problems[0]));
+  w.agents = agents;
+  w.ego.x = 5.0;
+  w.ego.y = 1.75;
+  const sim::Scenario settings = sim::default_scenario(sim::ScenarioKind::kAL);
+  for (const auto& [t, seen] : {std::pair{0.3, 0u}, std::pair{0.6, 1u}, std::pair{0.9, 0u}}) {
+    w.time = t;
+    EXPECT_EQ(sim::observe(settings, w).agents.size(), seen) << "t = " << t;
+  }
 }
 
 TEST(CommonRoadRoute, changesLanesWhereTheGoalNeedsIt) {
