@@ -46,7 +46,13 @@ void add_to_summary(RunSummary& s, const std::string& name, std::int64_t seed, c
       for (const std::string& p : sim::primitives_of_set(c.primitive_set)) primitives.insert(p);
     }
   }
-  one.add_drive(static_cast<std::uint64_t>(seed), d.verdict.valid, d.verdict.reason, primitives, sets);
+  std::string why;
+  if (!d.verdict.valid) {
+    why = "CommonRoad step " + std::to_string(d.verdict.failing_step) + ": " + d.verdict.reason + "; the drive ended: " + d.end;
+    if (!d.strict_reason.empty()) why += "; 1 ms check: " + d.strict_reason + " at " + std::to_string(d.strict_time) + " s";
+    if (!d.message.empty()) why += "; " + d.message;
+  }
+  one.add_drive(static_cast<std::uint64_t>(seed), d.verdict.valid, d.verdict.reason, primitives, sets, why);
   auto it = s.scenarios.find(name);
   if (it == s.scenarios.end()) s.scenarios.emplace(name, one);
   else it->second.merge(one);

@@ -35,7 +35,9 @@ sim::VehicleParams plant_params(const VehicleType& type);
 /// width, wheelbase, l_f, l_r, overhangs with the CG centred in the footprint,
 /// limits.ddelta_max), and CV's speed cost weight is 0.05 instead of 0.5: in recorded urban
 /// traffic oncoming vehicles in their own lanes are CVs within the cost's 20 m nearly all the
-/// time, and at 0.5 the ego crawls (docs/commonroad.md, "Configuration", has the measurements).
+/// time, and at 0.5 the ego crawls; and the plan check is off (builder.plan_check.enabled=false):
+/// its minimal-risk stop, in front of recorded followers that cannot react, is rear-ended
+/// (docs/commonroad.md, "Configuration", has the measurements).
 std::vector<std::string> configuration_assignments(const VehicleType& type);
 
 }  // namespace mpcb::commonroad

@@ -19,7 +19,16 @@ namespace mpcb::sim {
 struct DriveFailure {
   std::uint64_t seed = 0;
   std::string reason;  ///< collision:<kind>/<id>, off_road, timeout, solver_failure
+  std::string explanation;  ///< what happened, in words (sim/drive/failure_explanation.hpp)
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
+};
+
+/// A drive that spent cycles on the minimal-risk manoeuvre (no trusted plan).
+struct DriveFallback {
+  std::uint64_t seed = 0;
+  int cycles = 0;   ///< cycles on the fallback
+  int longest = 0;  ///< the longest stretch of consecutive ones
+  bool operator<(const DriveFallback& o) const { return seed < o.seed; }
 };
 
 /// Per state dimension: how many cycles, mean and max build and solve time, and the solver's
@@ -39,13 +48,18 @@ class ScenarioSummary {
   void add_cycle(int state_dim, double build_ms, double solve_ms, double cycle_ms, int work);
   /// The end of a drive.
   void add_drive(std::uint64_t seed, bool success, const std::string& reason,
-                 const std::set<std::string>& primitives, const std::set<std::string>& sets);
+                 const std::set<std::string>& primitives, const std::set<std::string>& sets,
+                 const std::string& explanation = "");
+  /// The fallback cycles of a drive (nothing is kept for a drive without any).
+  void add_fallback(std::uint64_t seed, int cycles, int longest);
   void merge(const ScenarioSummary& other);
 
   std::uint64_t drives() const { return drives_; }
   std::uint64_t successes() const { return successes_; }
   double success_rate() const { return drives_ ? static_cast<double>(successes_) / static_cast<double>(drives_) : 0.0; }
   const std::vector<DriveFailure>& failures() const { return failures_; }
+  const std::vector<DriveFallback>& fallbacks() const { return fallbacks_; }
+  std::uint64_t fallback_cycles() const;
   const std::set<std::string>& primitives_used() const { return primitives_; }
   const std::set<std::string>& mpc_sets() const { return sets_; }
   const std::map<int, DimensionTimes>& by_state_dim() const { return by_dim_; }
@@ -62,6 +76,7 @@ class ScenarioSummary {
  private:
   std::uint64_t drives_ = 0, successes_ = 0;
   std::vector<DriveFailure> failures_;  // sorted by seed
+  std::vector<DriveFallback> fallbacks_;  // sorted by seed
   std::set<std::string> primitives_, sets_;
   std::map<int, DimensionTimes> by_dim_;
   TimingHistogram build_, solve_, cycle_;
