@@ -4,8 +4,8 @@ add_library(mpcb_driving_bench driving_bench_problem.cpp)
 target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver_reference)
 
 add_executable(mpcb mpcb.cpp run_command.cpp stop_signal.cpp merge_command.cpp summary_file.cpp compose_command.cpp
-                    verify_command.cpp bench_command.cpp report_command.cpp)
-target_link_libraries(mpcb PRIVATE mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
+                    verify_command.cpp bench_command.cpp report_command.cpp commonroad_command.cpp)
+target_link_libraries(mpcb PRIVATE mpcb_commonroad mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The paper's worked example: KBM ⊕ LK ⊕ CS ⊕ PED gives X_ego × X_ped, J = J_LK + J_CS (+ PED's
@@ -103,3 +103,24 @@ add_test(NAME mpcb.parallel_shards_merge_to_one_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/parallel_shards_test.sh $<TARGET_FILE:mpcb>
                  ${CMAKE_BINARY_DIR}/parallel_test ${CMAKE_CURRENT_SOURCE_DIR}/test/outcome.jq ${PROJECT_SOURCE_DIR})
 set_tests_properties(mpcb.parallel_shards_merge_to_one_run PROPERTIES LABELS closed_loop)
+
+# CommonRoad (docs/commonroad.md): the three shared files driven, judged and written; every
+# solution file valid against the solution XSD; a file of another version refused before driving.
+set(cr_data ${PROJECT_SOURCE_DIR}/commonroad/data)
+add_test(NAME mpcb.commonroad_shared_files
+         COMMAND mpcb commonroad ${cr_data}/FRA_Anglet-1_1_T-1.xml ${cr_data}/USA_Peach-4_8_T-1.xml
+                 ${cr_data}/ARG_Carcarana-4_5_T-1.xml --out ${CMAKE_BINARY_DIR}/commonroad_test)
+set_tests_properties(mpcb.commonroad_shared_files PROPERTIES LABELS closed_loop FIXTURES_SETUP commonroad_run
+                     PASS_REGULAR_EXPRESSION "planning problems: 3 of 3 valid")
+add_test(NAME mpcb.commonroad_solutions_match_the_schema
+         COMMAND sh -c "xmllint --noout --schema ${cr_data}/CommonRoadSolution_schema.xsd ${CMAKE_BINARY_DIR}/commonroad_test/solutions/*.xml")
+set_tests_properties(mpcb.commonroad_solutions_match_the_schema PROPERTIES LABELS closed_loop FIXTURES_REQUIRED commonroad_run)
+add_test(NAME mpcb.commonroad_report COMMAND mpcb report ${CMAKE_BINARY_DIR}/commonroad_test
+                                            --out ${CMAKE_BINARY_DIR}/commonroad_test/report.html)
+set_tests_properties(mpcb.commonroad_report PROPERTIES LABELS closed_loop FIXTURES_REQUIRED commonroad_run
+                     PASS_REGULAR_EXPRESSION "report: wrote .*report.html")
+add_test(NAME mpcb.commonroad_rejects_2018b
+         COMMAND mpcb commonroad ${PROJECT_SOURCE_DIR}/commonroad/test/data/version_2018b.xml
+                 --out ${CMAKE_BINARY_DIR}/commonroad_refused)
+set_tests_properties(mpcb.commonroad_rejects_2018b PROPERTIES WILL_FAIL FALSE PASS_REGULAR_EXPRESSION
+  "mpcb: .*version_2018b.xml:2: commonRoad: commonRoadVersion 2018b is the older, different layout")
