@@ -28,7 +28,8 @@ jq -e '.format == "mpcb-drive/1"' "$work"/killed/records/*.json >/dev/null || fa
 grep -q "1 of 2 drives were recorded in $work/killed by an earlier run" "$work/killed2.err" ||
   fail "resume after kill -9 did not say it continued: $(cat "$work/killed2.err")"
 
-# SIGINT during the first drive: it ends, no other starts, the run says what it kept.
+# SIGINT during the first drive: it ends, no other starts, the run says what it kept. (On a loaded
+# machine the signal can arrive before the first drive has started: then none is kept.)
 "${run[@]}" --out "$work/stopped" >"$work/stopped.out" 2>"$work/stopped.err" &
 pid=$!
 wait_for grep -q "^mpcb run:" "$work/stopped.err"
@@ -36,8 +37,9 @@ kill -INT $pid
 status=0
 wait $pid || status=$?
 [[ $status == 130 ]] || fail "SIGINT: exit $status, expected 130; $(cat "$work/stopped.err")"
-grep -q "stopped; 1 of 2 drives are kept in $work/stopped/records" "$work/stopped.err" ||
-  fail "SIGINT: $(cat "$work/stopped.err")"
+kept=$(sed -n 's/.*stopped; \([0-9]*\) of 2 drives are kept in .*/\1/p' "$work/stopped.err")
+[[ $kept == 0 || $kept == 1 ]] || fail "SIGINT: $(cat "$work/stopped.err")"
+[[ $(records "$work/stopped") == "$kept" ]] || fail "SIGINT: said $kept kept, found $(records "$work/stopped") records"
 [[ ! -e $work/stopped/summary.json ]] || fail "SIGINT left a summary of an unfinished run"
 "${run[@]}" --resume --out "$work/stopped" >/dev/null 2>"$work/stopped2.err" || fail "--resume failed"
 
