@@ -146,36 +146,7 @@ DriveOutcome drive_problem(const Scenario& sc, const PlanningProblem& pp, sim::C
     const double delta_cmd = obs.ego.delta + c.ddelta * st.control_period;
     const double a_cmd = obs.ego.a + c.da * st.control_period;
     if (st.record_log) {
-      sim::CycleRecord r;
-      r.time = w.time;
-      r.ego = w.ego;
-      for (const sim::Agent& a : w.agents) r.agents.push_back(a.state_at(w.time));
-      r.task = task;
-      r.ddelta = c.ddelta;
-      r.da = c.da;
-      r.delta_cmd = delta_cmd;
-      r.a_cmd = a_cmd;
-      r.status = c.status;
-      r.primitive_set = c.primitive_set;
-      r.state_dimension = c.state_dimension;
-      r.build_time = c.build_time;
-      r.solve_time = c.solve_time;
-      r.residual = c.residual;
-      r.evaluations = c.evaluations;
-      log.cycles.push_back(std::move(r));
-      if (st.prediction_log_every > 0 && (out.cycles - 1) % st.prediction_log_every == 0 && !c.predictions.empty()) {
-        sim::PredictionRecord p;
-        p.time = w.time;
-        p.dt = c.prediction_dt;
-        p.trajectories = c.predictions;
-        const sim::ReferencePath& path = *ego_road->ego_path;
-        for (const sim::PredictedTrajectory& t : c.predictions) {
-          sim::Polyline xy;
-          for (std::size_t i = 0; i < std::min(t.s.size(), t.d.size()); ++i) xy.push_back(path.point(t.s[i]) + t.d[i] * path.normal(t.s[i]));
-          p.world.push_back(std::move(xy));
-        }
-        log.predictions.push_back(std::move(p));
-      }
+      sim::record_cycle(log, w, task, c, delta_cmd, a_cmd, st.prediction_log_every, out.cycles - 1);
     }
     if (c.status == sim::ControlStatus::kFailed || !std::isfinite(c.ddelta) || !std::isfinite(c.da)) {
       out.end = "solver_failure";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "commonroad/recorded_agents.hpp"
+#include "sim/drive/replay_export.hpp"
 
 namespace mpcb::commonroad {
 
@@ -13,11 +14,7 @@ using nlohmann::json;
 
 double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-json points(const Polyline& line) {
-  json a = json::array();
-  for (const Vec2& p : line) a.push_back({r3(p.x()), r3(p.y())});
-  return a;
-}
+json points(const Polyline& line) { return sim::replay_points(line); }
 
 }  // namespace
 
@@ -40,47 +37,19 @@ json replay_json(const Scenario& sc, const DriveOutcome& d, const std::string& n
   for (const sim::AgentInfo& a : log.agents) {
     agent_list.push_back({{"id", a.id}, {"kind", sim::to_string(a.kind)}, {"length", a.length}, {"width", a.width}});
   }
-  const int every = std::max(1, static_cast<int>(std::lround(frame_period / log.control_period)));
-  json frames = json::array();
-  std::size_t next_prediction = 0;
-  for (std::size_t i = 0; i < log.cycles.size(); i += static_cast<std::size_t>(every)) {
-    const sim::CycleRecord& c = log.cycles[i];
-    json ag = json::array();
-    for (std::size_t k = 0; k < c.agents.size() && k < agents.size(); ++k) {
-      if (!agents[k].present_at(c.time)) continue;
-      const sim::AgentState& s = c.agents[k];
-      ag.push_back({{"id", agents[k].id}, {"x", r3(s.position.x())}, {"y", r3(s.position.y())}, {"yaw", r3(s.yaw)}});
-    }
-    while (next_prediction + 1 < log.predictions.size() && log.predictions[next_prediction + 1].time <= c.time + 1e-9) ++next_prediction;
-    json predicted = json::object();
-    if (next_prediction < log.predictions.size() && log.predictions[next_prediction].time <= c.time + 1e-9) {
-      const sim::PredictionRecord& p = log.predictions[next_prediction];
-      for (std::size_t k = 0; k < p.trajectories.size() && k < p.world.size(); ++k) {
-        // Blocks are named "ego", "pv/330", ...: the replay keys agents by id.
-        std::string key = p.trajectories[k].name;
-        const auto slash = key.find('/');
-        if (slash != std::string::npos) key = key.substr(slash + 1);
-        predicted[key] = points(p.world[k]);
-      }
-    }
-    frames.push_back({{"t", r3(c.time)},
-                      {"ego", {{"x", r3(c.ego.x)}, {"y", r3(c.ego.y)}, {"yaw", r3(c.ego.yaw)}, {"v", r3(c.ego.v)},
-                               {"delta", r3(c.ego.delta)}, {"a", r3(c.ego.a)}}},
-                      {"agents", ag},
-                      {"predicted", predicted},
-                      {"primitives", c.primitive_set},
-                      {"nx", c.state_dimension},
-                      {"ddelta", c.ddelta},
-                      {"da", c.da},
-                      {"residual", c.residual},
-                      {"build_ms", c.build_time * 1e3},
-                      {"solve_ms", c.solve_time * 1e3},
-                      {"evaluations", c.evaluations},
-                      {"task", {{"longitudinal", c.task.longitudinal == builder::LongitudinalTask::kStop             ? "stop"
-                                                 : c.task.longitudinal == builder::LongitudinalTask::kAdaptiveCruise ? "acc"
-                                                                                                                     : "cs"},
-                                {"v_ref", r3(c.task.v_ref)}, {"lead", c.task.lead_id}, {"s_stop", r3(c.task.s_stop)}}}});
-  }
+  sim::ReplayFrameOptions frame_options;
+  frame_options.present = [&agents](std::size_t k, double t) { return k < agents.size() && agents[k].present_at(t); };
+  frame_options.extra = [](const sim::CycleRecord& c, json& frame) {
+    const auto kind = c.task.longitudinal;
+    frame["task"] = {{"longitudinal", kind == builder::LongitudinalTask::kStop             ? "stop"
+                                      : kind == builder::LongitudinalTask::kAdaptiveCruise ? "acc"
+                                                                                           : "cs"},
+                     {"v_ref", r3(c.task.v_ref)},
+                     {"lead", c.task.lead_id},
+                     {"s_stop", r3(c.task.s_stop)}};
+  };
+  const json frames = sim::replay_frames(log, frame_period, frame_options);
+  const int every = sim::frame_stride(log, frame_period);
   const VehicleType& type = d.vehicle;
   return {{"scenario", name},
           {"seed", seed},

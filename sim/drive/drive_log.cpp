@@ -1,5 +1,6 @@
 #include "sim/drive/drive_log.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -114,6 +115,42 @@ json to_json(const DriveLog& log) {
   }
   j["predictions"] = preds;
   return j;
+}
+
+void record_cycle(DriveLog& log, const World& w, const builder::TaskCommand& task,
+                  const ControlOutput& out, double delta_cmd, double a_cmd, int prediction_every,
+                  long cycle) {
+  CycleRecord c;
+  c.time = w.time;
+  c.ego = w.ego;
+  for (const Agent& a : w.agents) c.agents.push_back(a.state_at(w.time));
+  c.task = task;
+  c.ddelta = out.ddelta;
+  c.da = out.da;
+  c.delta_cmd = delta_cmd;
+  c.a_cmd = a_cmd;
+  c.status = out.status;
+  c.primitive_set = out.primitive_set;
+  c.state_dimension = out.state_dimension;
+  c.build_time = out.build_time;
+  c.solve_time = out.solve_time;
+  c.residual = out.residual;
+  c.evaluations = out.evaluations;
+  log.cycles.push_back(std::move(c));
+  if (prediction_every <= 0 || cycle % prediction_every != 0 || out.predictions.empty()) return;
+  PredictionRecord p;
+  p.time = w.time;
+  p.dt = out.prediction_dt;
+  p.trajectories = out.predictions;
+  const ReferencePath& path = *w.road->ego_path;
+  for (const PredictedTrajectory& t : out.predictions) {
+    Polyline xy;
+    for (std::size_t i = 0; i < std::min(t.s.size(), t.d.size()); ++i) {
+      xy.push_back(path.point(t.s[i]) + t.d[i] * path.normal(t.s[i]));
+    }
+    p.world.push_back(std::move(xy));
+  }
+  log.predictions.push_back(std::move(p));
 }
 
 void write_json(const DriveLog& log, const std::string& path) {

@@ -12,6 +12,7 @@
 #include "sim/agents/agents.hpp"
 #include "sim/drive/controller.hpp"
 #include "sim/drive/plant.hpp"
+#include "sim/drive/world.hpp"
 #include "sim/scenario/scenario.hpp"
 
 namespace mpcb::sim {
@@ -59,6 +60,14 @@ struct DriveLog {
   double end_time = 0.0;
   double engage_time = 0.0;  ///< [s] the controller's cold start, before the clock started
 };
+
+/// Appends the cycle the controller just ran in `world`: the observed states, the task, its
+/// output and the commands handed to the plant; and for cycle numbers (from 0) divisible by
+/// `prediction_every` (> 0) its predicted trajectories, in the Frenet frame and on the world's ego
+/// path.
+void record_cycle(DriveLog& log, const World& world, const builder::TaskCommand& task,
+                  const ControlOutput& out, double delta_cmd, double a_cmd, int prediction_every,
+                  long cycle);
 
 nlohmann::json to_json(const DriveLog& log);
 void write_json(const DriveLog& log, const std::string& path);

@@ -72,39 +72,7 @@ DriveResult run_drive(const Scenario& sc, std::uint64_t seed, Controller& contro
     const double delta_cmd = obs.ego.delta + out.ddelta * period;
     const double a_cmd = obs.ego.a + out.da * period;
     if (options.record_log) {
-      CycleRecord c;
-      c.time = w.time;
-      c.ego = w.ego;
-      for (const Agent& a : w.agents) c.agents.push_back(a.state_at(w.time));
-      c.task = task;
-      c.ddelta = out.ddelta;
-      c.da = out.da;
-      c.delta_cmd = delta_cmd;
-      c.a_cmd = a_cmd;
-      c.status = out.status;
-      c.primitive_set = out.primitive_set;
-      c.state_dimension = out.state_dimension;
-      c.build_time = out.build_time;
-      c.solve_time = out.solve_time;
-      c.residual = out.residual;
-      c.evaluations = out.evaluations;
-      log.cycles.push_back(std::move(c));
-      const int every = sc.simulation.prediction_log_every;
-      if (every > 0 && result.cycles % every == 0 && !out.predictions.empty()) {
-        PredictionRecord p;
-        p.time = w.time;
-        p.dt = out.prediction_dt;
-        p.trajectories = out.predictions;
-        for (const PredictedTrajectory& t : out.predictions) {
-          Polyline xy;
-          const ReferencePath& path = *w.road->ego_path;
-          for (std::size_t i = 0; i < std::min(t.s.size(), t.d.size()); ++i) {
-            xy.push_back(path.point(t.s[i]) + t.d[i] * path.normal(t.s[i]));
-          }
-          p.world.push_back(std::move(xy));
-        }
-        log.predictions.push_back(std::move(p));
-      }
+      record_cycle(log, w, task, out, delta_cmd, a_cmd, sc.simulation.prediction_log_every, result.cycles);
     }
     ++result.cycles;
     if (out.status == ControlStatus::kFailed) {

@@ -15,11 +15,7 @@ using nlohmann::json;
 /// Values rounded to millimetres / milliradians keep the replay small.
 double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-json points(const Polyline& line) {
-  json a = json::array();
-  for (const Vec2& p : line) a.push_back({r3(p.x()), r3(p.y())});
-  return a;
-}
+json points(const Polyline& line) { return replay_points(line); }
 
 json box(double x0, double x1, double y0, double y1) {
   return json::array({{r3(x0), r3(y0)}, {r3(x1), r3(y0)}, {r3(x1), r3(y1)}, {r3(x0), r3(y1)}});
@@ -56,12 +52,18 @@ json map_json(const DriveLog& log, const Scenario& sc) {
 
 }  // namespace
 
-json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
-  json agents = json::array();
-  for (const AgentInfo& a : log.agents) {
-    agents.push_back({{"id", a.id}, {"kind", to_string(a.kind)}, {"length", a.length}, {"width", a.width}});
-  }
-  const int every = std::max(1, static_cast<int>(std::lround(frame_period / log.control_period)));
+json replay_points(const Polyline& line) {
+  json a = json::array();
+  for (const Vec2& p : line) a.push_back({r3(p.x()), r3(p.y())});
+  return a;
+}
+
+int frame_stride(const DriveLog& log, double frame_period) {
+  return std::max(1, static_cast<int>(std::lround(frame_period / log.control_period)));
+}
+
+json replay_frames(const DriveLog& log, double frame_period, const ReplayFrameOptions& options) {
+  const int every = frame_stride(log, frame_period);
   json frames = json::array();
   std::size_t next_prediction = 0;
   for (std::size_t i = 0; i < log.cycles.size(); i += static_cast<std::size_t>(every)) {
@@ -74,6 +76,7 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
     }
     json ag = json::array();
     for (std::size_t k = 0; k < c.agents.size() && k < log.agents.size(); ++k) {
+      if (options.present && !options.present(k, c.time)) continue;
       const AgentState& s = c.agents[k];
       ag.push_back({{"id", log.agents[k].id},
                     {"x", r3(s.position.x())},
@@ -92,26 +95,38 @@ json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
         predicted[p.trajectories[k].name] = points(p.world[k]);
       }
     }
-    frames.push_back({{"t", r3(c.time)},
-                      {"ego",
-                       {{"x", r3(c.ego.x)},
-                        {"y", r3(c.ego.y)},
-                        {"yaw", r3(c.ego.yaw)},
-                        {"v", r3(c.ego.v)},
-                        {"delta", r3(c.ego.delta)},
-                        {"a", r3(c.ego.a)}}},
-                      {"agents", ag},
-                      {"predicted", predicted},
-                      {"primitives", c.primitive_set},
-                      {"nx", c.state_dimension},
-                      {"ddelta", c.ddelta},
-                      {"da", c.da},
-                      {"residual", c.residual},
-                      {"build_ms", c.build_time * 1e3},
-                      {"solve_ms", c.solve_time * 1e3},
-                      {"evaluations", c.evaluations},
-                      {"fallback", fallback}});
+    json frame = {{"t", r3(c.time)},
+                  {"ego",
+                   {{"x", r3(c.ego.x)},
+                    {"y", r3(c.ego.y)},
+                    {"yaw", r3(c.ego.yaw)},
+                    {"v", r3(c.ego.v)},
+                    {"delta", r3(c.ego.delta)},
+                    {"a", r3(c.ego.a)}}},
+                  {"agents", ag},
+                  {"predicted", predicted},
+                  {"primitives", c.primitive_set},
+                  {"nx", c.state_dimension},
+                  {"ddelta", c.ddelta},
+                  {"da", c.da},
+                  {"residual", c.residual},
+                  {"build_ms", c.build_time * 1e3},
+                  {"solve_ms", c.solve_time * 1e3},
+                  {"evaluations", c.evaluations},
+                  {"fallback", fallback}};
+    if (options.extra) options.extra(c, frame);
+    frames.push_back(std::move(frame));
   }
+  return frames;
+}
+
+json replay_json(const DriveLog& log, const Scenario& sc, double frame_period) {
+  json agents = json::array();
+  for (const AgentInfo& a : log.agents) {
+    agents.push_back({{"id", a.id}, {"kind", to_string(a.kind)}, {"length", a.length}, {"width", a.width}});
+  }
+  const json frames = replay_frames(log, frame_period);
+  const int every = frame_stride(log, frame_period);
   return {{"scenario", sc.name},
           {"seed", log.seed},
           {"outcome", log.success ? std::string("success") : log.reason},
