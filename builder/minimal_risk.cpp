@@ -120,9 +120,10 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   candidates.reserve(4);
 
   const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
-    const int k = check.further_intrusion(problem, z, stage_dt, whole).stage;
+    const PlanCheck::Scan scanned = check.scan(problem, z, stage_dt, whole);
+    const int k = scanned.first.stage;
     return Candidate{kind, z[static_cast<std::size_t>(iu)], z[static_cast<std::size_t>(iu + 1)],
-                     k < 0, check.worst_violation(problem, z, stage_dt, whole),
+                     k < 0, scanned.worst,
                      k < 0 ? 0.0 : std::abs(z[static_cast<std::size_t>(k * nz + iv)])};
   };
   const double age = obs.time - trusted_time_;

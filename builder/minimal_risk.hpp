@@ -14,7 +14,7 @@
 ///  3. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
 ///  4. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
-/// The first of 1–3 whose rollout does not intrude further (PlanCheck::further_intrusion) over
+/// The first of 1–3 whose rollout does not intrude further (PlanCheck::scan) over
 /// the whole horizon is applied; when none does, the candidate among 2–4 whose ego is slowest where it first intrudes
 /// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
 /// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the

@@ -55,53 +55,30 @@ const PlanCheck::CheckedRows& PlanCheck::rows_of(const ocp::Problem& problem) {
   return r;
 }
 
-double PlanCheck::worst_violation(const ocp::Problem& problem, std::span<const double> z,
-                                  double stage_dt, double horizon, int* row, int* stage) {
+PlanCheck::Scan PlanCheck::scan(const ocp::Problem& problem, std::span<const double> z,
+                                double stage_dt, double horizon) {
+  Scan out;
+  out.worst = -std::numeric_limits<double>::infinity();
   const CheckedRows& rows = rows_of(problem);
-  double worst = -std::numeric_limits<double>::infinity();
-  if (rows.rows.empty()) return worst;
-  const int nz = problem.nz();
-  const int stages = static_cast<int>(z.size()) / std::max(nz, 1);
-  const int last = std::min(stages - 1, static_cast<int>(std::floor(horizon / stage_dt + 1e-9)));
-  g_.resize(static_cast<std::size_t>(problem.ng()));
-  for (int k = 0; k <= last; k += settings_.stage_stride) {
-    problem.inequalities(z.data() + static_cast<std::ptrdiff_t>(k) * nz, g_.data());
-    for (const int i : rows.rows) {
-      const double g = g_[static_cast<std::size_t>(i)];
-      if (g > worst) {
-        worst = g;
-        if (row) *row = i;
-        if (stage) *stage = k;
-      }
-    }
-  }
-  return worst;
-}
-
-PlanCheck::Intrusion PlanCheck::further_intrusion(const ocp::Problem& problem,
-                                                  std::span<const double> z, double stage_dt,
-                                                  double horizon) {
-  Intrusion found;
-  const CheckedRows& rows = rows_of(problem);
-  if (rows.rows.empty()) return found;
+  if (rows.rows.empty()) return out;
   const int nz = problem.nz();
   const int stages = static_cast<int>(z.size()) / std::max(nz, 1);
   const int last = std::min(stages - 1, static_cast<int>(std::floor(horizon / stage_dt + 1e-9)));
   g_.resize(static_cast<std::size_t>(problem.ng()));
   threshold_.resize(g_.size());
-  problem.inequalities(z.data(), g_.data());
-  for (const int i : rows.rows) {
-    const auto r = static_cast<std::size_t>(i);
-    threshold_[r] = std::max(settings_.max_violation, g_[r] + 0.05);
-  }
-  for (int k = settings_.stage_stride; k <= last; k += settings_.stage_stride) {
+  for (int k = 0; k <= last; k += settings_.stage_stride) {
     problem.inequalities(z.data() + static_cast<std::ptrdiff_t>(k) * nz, g_.data());
     for (const int i : rows.rows) {
       const auto r = static_cast<std::size_t>(i);
-      if (g_[r] > threshold_[r]) return {k, i, g_[r]};
+      out.worst = std::max(out.worst, g_[r]);
+      if (k == 0) {
+        threshold_[r] = std::max(settings_.max_violation, g_[r] + 0.05);
+      } else if (out.first.stage < 0 && g_[r] > threshold_[r]) {
+        out.first = {k, i, g_[r]};
+      }
     }
   }
-  return found;
+  return out;
 }
 
 const std::string& PlanCheck::label(const ocp::Problem& problem, int row) {
@@ -129,9 +106,9 @@ PlanVerdict PlanCheck::check(const ocp::Problem& problem, std::span<const double
       return v;
     }
   }
-  const double worst = worst_violation(problem, z, stage_dt, settings_.horizon);
-  v.worst_violation = std::isfinite(worst) ? worst : 0.0;
-  const Intrusion in = further_intrusion(problem, z, stage_dt, settings_.horizon);
+  const Scan scanned = scan(problem, z, stage_dt, settings_.horizon);
+  v.worst_violation = std::isfinite(scanned.worst) ? scanned.worst : 0.0;
+  const Intrusion& in = scanned.first;
   if (in.stage >= 0) {
     v.trusted = false;
     v.intrusion = true;

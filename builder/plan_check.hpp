@@ -9,7 +9,7 @@
 ///    than `max_violation`, nor by 5 cm more than it already does now: the plan does not drive
 ///    into what the problem itself predicts.
 /// What to apply instead is builder/minimal_risk.hpp's business; it judges its candidates with
-/// the same rows (worst_violation).
+/// the same rows (scan).
 
 #include <map>
 #include <span>
@@ -48,10 +48,6 @@ class PlanCheck {
   PlanVerdict check(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
                     double residual, solver::Status status);
 
-  /// The largest checked safety row of `z` over its first `horizon` seconds (every stage_stride
-  /// stages); −∞ when the problem has none. `row`, `stage` (optional): where.
-  double worst_violation(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
-                         double horizon, int* row = nullptr, int* stage = nullptr);
   /// Where a plan first intrudes further into a safety row: beyond max_violation, and more than
   /// 5 cm beyond where its stage 0 (the current state) already is (an ego already inside a margin
   /// is not condemned for being there, only for going deeper).
@@ -60,9 +56,14 @@ class PlanCheck {
     int row = -1;
     double value = 0.0;
   };
-  Intrusion further_intrusion(const ocp::Problem& problem, std::span<const double> z, double stage_dt,
-                              double horizon);
-  /// The label of inequality row `row` of `problem` (after a worst_violation on it).
+  /// One pass over the checked safety rows of `z` in its first `horizon` seconds (every
+  /// stage_stride stages).
+  struct Scan {
+    double worst = 0.0;  ///< the largest of them; −∞ when the problem has none
+    Intrusion first;     ///< the first further intrusion
+  };
+  Scan scan(const ocp::Problem& problem, std::span<const double> z, double stage_dt, double horizon);
+  /// The label of inequality row `row` of `problem` (after a scan of it).
   const std::string& label(const ocp::Problem& problem, int row);
   const PlanCheckSettings& settings() const { return settings_; }
 
