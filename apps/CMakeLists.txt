@@ -104,6 +104,13 @@ add_test(NAME mpcb.parallel_shards_merge_to_one_run
                  ${CMAKE_BINARY_DIR}/parallel_test ${CMAKE_CURRENT_SOURCE_DIR}/test/outcome.jq ${PROJECT_SOURCE_DIR})
 set_tests_properties(mpcb.parallel_shards_merge_to_one_run PROPERTIES LABELS closed_loop)
 
+# The soak's checker (docs/batch.md): passes a clean run, fails a missing record, a non-finite
+# value, growing memory.
+add_test(NAME mpcb.soak_check_judges_a_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/soak_check_test.sh $<TARGET_FILE:mpcb>
+                 ${PROJECT_SOURCE_DIR}/scripts/soak_check.py ${CMAKE_BINARY_DIR}/soak_check_test)
+set_tests_properties(mpcb.soak_check_judges_a_run PROPERTIES LABELS closed_loop)
+
 # CommonRoad (docs/commonroad.md): the three shared files driven, judged and written; every
 # solution file valid against the solution XSD; a file of another version refused before driving.
 set(cr_data ${PROJECT_SOURCE_DIR}/commonroad/data)

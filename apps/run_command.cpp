@@ -78,6 +78,19 @@ int run(const RunOptions& o) {
                 << std::flush;
     }
   };
+  // Drives that take minutes (long time limits) say where they are every half minute.
+  b.heartbeat_s = 30.0;
+  b.heartbeat = [tty](const std::vector<sim::RunningDrive>& running) {
+    std::string line;
+    for (const sim::RunningDrive& d : running) {
+      if (d.wall_s < 30.0) continue;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s seed %llu at %.0f s of %.0f s (%.0f s running)", line.empty() ? "" : ", ",
+                    d.scenario.c_str(), static_cast<unsigned long long>(d.seed), d.time, d.time_limit, d.wall_s);
+      line += buf;
+    }
+    if (!line.empty()) std::cerr << (tty ? "\r" : "") << "  in progress: " << line << "\n" << std::flush;
+  };
   std::cerr << "mpcb run: " << scenarios.size() << " scenario(s), drives " << shard_range_text(o.drives, shard, shards)
             << " of " << o.drives << " each, seed " << o.seed << ", " << o.jobs << " job(s)\n";
   std::cerr << "  configuration " << settings.builder.primitives.source;

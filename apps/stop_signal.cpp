@@ -18,7 +18,8 @@ extern "C" void on_stop_signal(int sig) {
   g_stop = true;
   std::signal(sig, SIG_DFL);  // the second one ends the process
   constexpr char message[] =
-      "\nmpcb: stopping after the drives in progress; finished drives are kept (again to quit now)\n";
+      "\nmpcb: stopping; drives in progress have 10 s to end, or are driven again next time; finished drives "
+      "are kept (again to quit now)\n";
   const ssize_t unused = ::write(STDERR_FILENO, message, sizeof message - 1);
   (void)unused;
 }

@@ -16,7 +16,7 @@ add_library(mpcb_sim
   # batch/: many drives on many threads, their summaries and histograms
   batch/batch_runner.cpp batch/results_dir.cpp batch/atomic_file.cpp batch/scenario_summary.cpp
   batch/timing_histogram.cpp
-  batch/work_histogram.cpp
+  batch/work_histogram.cpp batch/process_memory.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_sim PUBLIC mpcb_config_io Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

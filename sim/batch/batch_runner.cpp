@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -82,7 +85,7 @@ nlohmann::json identity_of(const std::vector<Scenario>& scenarios, const BatchOp
 /// One drive, to its record. A world that cannot be spawned is the drive's outcome, not the
 /// batch's end: the batch's other drives are still worth having.
 DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactory& make_controller,
-                  DriveLog& log) {
+                  const std::function<bool(double)>& on_cycle, DriveLog& log) {
   DriveRecord rec;
   rec.scenario = sc.name;
   rec.seed = seed;
@@ -93,7 +96,7 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
   const std::unique_ptr<Controller> controller = make_controller();
   DriveResult r;
   try {
-    r = run_drive(sc, seed, *controller, DriveOptions{true});
+    r = run_drive(sc, seed, *controller, DriveOptions{true, on_cycle});
   } catch (const SpawnError& e) {
     r = DriveResult{};
     r.reason = "spawn_error";
@@ -117,6 +120,7 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
   rec.success = r.success;
   rec.reason = r.reason;
   rec.message = r.message;
+  rec.memory = process_memory();
   log = std::move(r.log);
   return rec;
 }
@@ -166,14 +170,45 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
   std::mutex mutex;  // progress, the best successes, the first error
   std::exception_ptr error;
 
-  auto drive_all = [&] {
+  // The drive each worker is in, for the heartbeat; and when a stop was first seen.
+  using Clock = std::chrono::steady_clock;
+  struct Slot {
+    std::atomic<bool> busy{false};
+    std::atomic<std::size_t> item{0};
+    std::atomic<double> time{0.0};
+    std::atomic<Clock::rep> started{0};
+  };
+  std::vector<Slot> slots(static_cast<std::size_t>(std::max(1, o.jobs)));
+  std::atomic<Clock::rep> stop_seen{0};  // 0: not yet
+  const auto keep_driving = [&](Slot& slot, double t) {
+    slot.time.store(t, std::memory_order_relaxed);
+    if (!o.stop || !o.stop->load(std::memory_order_relaxed)) return true;
+    Clock::rep seen = 0;
+    const Clock::rep now = Clock::now().time_since_epoch().count();
+    stop_seen.compare_exchange_strong(seen, now);  // leaves in `seen` the time of the first stop seen
+    const Clock::rep since = seen == 0 ? now : seen;
+    return std::chrono::duration<double>(Clock::duration(now - since)).count() < o.stop_grace_s;
+  };
+
+  auto drive_all = [&](Slot& slot) {
     for (std::size_t t = next++; t < todo.size(); t = next++) {
       if (o.stop && o.stop->load()) break;
       const std::size_t k = todo[t];
       const Scenario& sc = scenarios[items[k].scenario];
       const std::uint64_t seed = items[k].seed;
+      slot.item = k;
+      slot.time = 0.0;
+      slot.started = Clock::now().time_since_epoch().count();
+      slot.busy = true;
       DriveLog log;
-      DriveRecord rec = drive(sc, seed, make_controller, log);
+      DriveRecord rec;
+      try {
+        rec = drive(sc, seed, make_controller, [&](double time) { return keep_driving(slot, time); }, log);
+      } catch (const DriveAbandoned&) {
+        slot.busy = false;
+        break;  // stopping: the drive is not recorded, the next run drives it again
+      }
+      slot.busy = false;
       bool write_replay = dir && !log.cycles.empty() && (o.save_all || !rec.success);
       if (dir && rec.success && !o.save_all) {
         const std::lock_guard<std::mutex> lock(mutex);
@@ -199,19 +234,54 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
       ++result.driven;
     }
   };
-  auto worker = [&] {
+  auto worker = [&](Slot& slot) {
     try {
-      drive_all();
+      drive_all(slot);
     } catch (...) {
+      slot.busy = false;
       const std::lock_guard<std::mutex> lock(mutex);
       if (!error) error = std::current_exception();
       next = todo.size();  // the others stop after their current drive
     }
   };
+
+  // The heartbeat: a thread that wakes every heartbeat_s until the workers are done.
+  std::mutex beat_mutex;
+  std::condition_variable beat_wake;
+  bool workers_done = false;
+  std::thread beat;
+  if (o.heartbeat && !todo.empty()) {
+    beat = std::thread([&] {
+      std::unique_lock<std::mutex> lock(beat_mutex);
+      const auto period = std::chrono::duration<double>(std::max(o.heartbeat_s, 0.01));
+      while (!beat_wake.wait_for(lock, period, [&] { return workers_done; })) {
+        std::vector<RunningDrive> running;
+        for (const Slot& slot : slots) {
+          if (!slot.busy) continue;
+          const Scenario& sc = scenarios[items[slot.item].scenario];
+          const double wall =
+              std::chrono::duration<double>(Clock::now() - Clock::time_point(Clock::duration(slot.started.load())))
+                  .count();
+          running.push_back({sc.name, items[slot.item].seed, slot.time.load(), sc.time_limit(), wall});
+        }
+        if (!running.empty()) o.heartbeat(running);
+      }
+    });
+  }
   std::vector<std::thread> threads;
-  for (int j = 1; j < o.jobs && static_cast<std::size_t>(j) < todo.size(); ++j) threads.emplace_back(worker);
-  worker();
+  for (int j = 1; j < o.jobs && static_cast<std::size_t>(j) < todo.size(); ++j) {
+    threads.emplace_back(worker, std::ref(slots[static_cast<std::size_t>(j)]));
+  }
+  worker(slots[0]);
   for (std::thread& t : threads) t.join();
+  if (beat.joinable()) {
+    {
+      const std::lock_guard<std::mutex> lock(beat_mutex);
+      workers_done = true;
+    }
+    beat_wake.notify_all();
+    beat.join();
+  }
   if (error) std::rethrow_exception(error);
   for (const std::optional<DriveRecord>& r : records) {
     if (!r) return result;  // stopped: what is recorded stays, nothing is summarised

@@ -41,8 +41,24 @@ struct BatchOptions {
   /// Which replays to write: every failure and the success with the lowest seed per scenario,
   /// or every drive.
   bool save_all = false;
-  /// When it becomes true (a signal handler sets it), no further drive starts; those running end.
+  /// When it becomes true (a signal handler sets it), no further drive starts; those running
+  /// may go on for `stop_grace_s` of wall time to end and be recorded, then they are abandoned
+  /// (not recorded: the next run of the batch drives them again).
   const std::atomic<bool>* stop = nullptr;
+  double stop_grace_s = 10.0;
+  /// Called every `heartbeat_s` of wall time while drives run, with the drives in progress: a
+  /// progress display for drives that take minutes. Null: none.
+  std::function<void(const std::vector<struct RunningDrive>&)> heartbeat;
+  double heartbeat_s = 30.0;
+};
+
+/// A drive in progress, for the heartbeat.
+struct RunningDrive {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double time = 0.0;        ///< simulated time reached [s]
+  double time_limit = 0.0;  ///< the scenario's [s]
+  double wall_s = 0.0;      ///< wall time since the drive started [s]
 };
 
 /// What a drive ended with, for the progress display.

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "sim/batch/process_memory.hpp"
 #include "sim/batch/scenario_summary.hpp"
 
 namespace mpcb::sim {
@@ -30,6 +31,9 @@ struct DriveRecord {
   std::string message;  ///< details of a failure
   std::string replay;   ///< the replay written when the drive ended, relative to DIR ("" none)
   ScenarioSummary summary;  ///< of this drive alone
+  /// The process's resident memory as the drive ended (with --jobs > 1, of all drives running);
+  /// machine facts like timings, not compared between runs.
+  ProcessMemory memory;
 };
 
 class ResultsDir {

@@ -96,6 +96,10 @@ DriveResult run_drive(const Scenario& sc, std::uint64_t seed, Controller& contro
       }
       outcome = monitor.check(w, dt);
     }
+    if (options.on_cycle && !outcome.ended && !options.on_cycle(w.time)) {
+      throw DriveAbandoned(sc.name + " seed " + std::to_string(seed) + " abandoned at t = " +
+                           std::to_string(w.time) + " s");
+    }
   }
   result.success = outcome.success;
   result.reason = outcome.reason;

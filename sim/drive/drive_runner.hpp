@@ -10,6 +10,8 @@
 /// throws that is not a std::exception.
 
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "sim/drive/controller.hpp"
@@ -20,6 +22,15 @@ namespace mpcb::sim {
 
 struct DriveOptions {
   bool record_log = true;
+  /// Called after every control cycle with the simulated time [s]; returning false abandons the
+  /// drive (run_drive throws DriveAbandoned). For progress displays and for stopping a batch
+  /// without waiting for a long drive to end.
+  std::function<bool(double)> on_cycle;
+};
+
+/// Thrown by run_drive when DriveOptions::on_cycle asked to abandon the drive: it has no outcome.
+struct DriveAbandoned : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct DriveResult {

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -145,6 +149,91 @@ TEST(BatchRunner, AStoppedRunKeepsItsDrivesAndResumesToTheSameSummary) {
   EXPECT_EQ(again.driven, 0);
   EXPECT_EQ(again.scenarios.at("SD").to_json(true), resumed.scenarios.at("SD").to_json(true));
   EXPECT_EQ(again.saved, resumed.saved);
+}
+
+/// The simple controller with a hook called before every step (to stop or to wait in a drive).
+class HookedController : public testing::SimpleController {
+ public:
+  explicit HookedController(std::function<void(int)> hook)
+      : SimpleController(VehicleParams{}), hook_(std::move(hook)) {}
+  ControlOutput step(const builder::Observation& obs, const builder::TaskCommand& task) override {
+    hook_(cycles());
+    return SimpleController::step(obs, task);
+  }
+
+ private:
+  std::function<void(int)> hook_;
+};
+
+TEST(BatchRunner, AStopAbandonsADriveInProgressAfterTheGrace) {
+  // A drive that would run for minutes must not hold a stopped run: after the grace it is
+  // abandoned, not recorded, and the next run drives it again.
+  const std::filesystem::path dir = fresh_dir("abandon");
+  std::atomic<bool> stop{false};
+  std::atomic<int> steps{0};
+  const ControllerFactory stopping = [&] {
+    return std::make_unique<HookedController>([&](int cycle) {
+      ++steps;
+      if (cycle == 50) stop = true;
+    });
+  };
+  {
+    ResultsDir results(dir);
+    BatchOptions o;
+    o.drives = 2;
+    o.results = &results;
+    o.stop = &stop;
+    o.stop_grace_s = 0.0;
+    const BatchResult r = run_batch(short_scenarios(), o, stopping);
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.driven, 0);
+    EXPECT_LE(steps.load(), 52);  // the drive ended within a cycle of the stop
+    EXPECT_FALSE(results.read_record("SD", 0).has_value());
+  }
+  // With a grace longer than the drive, the drive in progress ends and is recorded.
+  stop = false;
+  ResultsDir results(dir);
+  BatchOptions o;
+  o.drives = 2;
+  o.results = &results;
+  o.stop = &stop;
+  o.stop_grace_s = 600.0;
+  const BatchResult r = run_batch(short_scenarios(), o, stopping);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.driven, 1);
+  ASSERT_TRUE(results.read_record("SD", 0).has_value());
+  EXPECT_GT(results.read_record("SD", 0)->memory.peak_rss_mib, 0.0);
+  EXPECT_GT(results.read_record("SD", 0)->memory.rss_mib, 0.0);
+}
+
+TEST(BatchRunner, TheHeartbeatShowsTheDriveInProgress) {
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<RunningDrive> seen;
+  const ControllerFactory waiting = [&] {
+    return std::make_unique<HookedController>([&](int cycle) {
+      if (cycle != 100) return;
+      std::unique_lock<std::mutex> lock(m);  // hold the drive at cycle 100 until a heartbeat came
+      cv.wait_for(lock, std::chrono::seconds(20), [&] { return !seen.empty(); });
+    });
+  };
+  BatchOptions o;
+  o.drives = 1;
+  o.base_seed = 7;
+  o.heartbeat_s = 0.01;
+  o.heartbeat = [&](const std::vector<RunningDrive>& running) {
+    const std::lock_guard<std::mutex> lock(m);
+    if (seen.empty()) seen = running;
+    cv.notify_all();
+  };
+  const BatchResult r = run_batch(short_scenarios(), o, waiting);
+  EXPECT_TRUE(r.complete);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].scenario, "SD");
+  EXPECT_EQ(seen[0].seed, 7u);
+  EXPECT_GE(seen[0].time, 0.0);
+  EXPECT_LE(seen[0].time, 1.0 + 1e-9);  // held at cycle 100: at most 1 s simulated
+  EXPECT_DOUBLE_EQ(seen[0].time_limit, short_scenarios()[0].time_limit());
 }
 
 TEST(BatchRunner, ADirectoryIsContinuedOnlyByTheSameRun) {

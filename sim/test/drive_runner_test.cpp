@@ -60,7 +60,7 @@ TEST(DriveRunner, AlRammingTheLeadEndsInACollisionWithIt) {
 TEST(DriveRunner, AlLaneChangeOnAnEmptyTargetLaneSucceedsAtThirtySeconds) {
   const Scenario sc = without_agents(ScenarioKind::kAL);
   SimpleController ctl(sc.ego_vehicle);
-  const DriveResult r = run_drive(sc, 3, ctl, DriveOptions{false});
+  const DriveResult r = run_drive(sc, 3, ctl, DriveOptions{false, {}});
   EXPECT_TRUE(r.success) << r.reason;
   EXPECT_NEAR(r.end_time, 30.0, 1e-6);
   EXPECT_TRUE(r.log.cycles.empty());
@@ -78,7 +78,7 @@ TEST(DriveRunner, TimeoutWhenTheTaskIsNotDone) {
   Scenario sc = without_agents(ScenarioKind::kTI);
   std::get<TiSettings>(sc.settings).time_limit = 2.0;
   SimpleController ctl(sc.ego_vehicle);
-  const DriveResult r = run_drive(sc, 4, ctl, DriveOptions{false});
+  const DriveResult r = run_drive(sc, 4, ctl, DriveOptions{false, {}});
   EXPECT_EQ(r.reason, "timeout");
   EXPECT_NEAR(r.end_time, 2.0, 1e-9);
   EXPECT_EQ(r.cycles, 200);
