@@ -27,6 +27,7 @@ target_link_libraries(mpcb_sim_mpc PUBLIC mpcb_sim mpcb_builder)
 
 add_executable(sim_tests
   test/collision_test.cpp
+  test/agents_test.cpp
   test/failure_explanation_test.cpp
   test/conflict_zone_test.cpp
   test/reference_path_test.cpp

@@ -1,6 +1,7 @@
 #include "sim/agents/agents.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mpcb::sim {
 
@@ -22,17 +23,38 @@ const char* to_string(AgentKind kind) {
   return "?";
 }
 
+std::pair<double, double> PathMotion::travelled(double t) const {
+  double time = 0.0, v = speed, distance = 0.0;
+  // Constant speed up to each change's start, then its acceleration until the target or the next
+  // change's start, whichever comes first.
+  for (std::size_t k = 0; k < speed_changes.size() && speed_changes[k].start < t; ++k) {
+    const SpeedChange& c = speed_changes[k];
+    const double from = std::max(c.start, time);
+    distance += v * (from - time);
+    const double until = std::min(t, k + 1 < speed_changes.size() ? speed_changes[k + 1].start : t);
+    const double a = (c.target >= v ? 1.0 : -1.0) * std::abs(c.acceleration);
+    const double reach = a != 0.0 ? (c.target - v) / a : 0.0;  // time to reach the target, ≥ 0
+    const double dt = std::clamp(until - from, 0.0, reach);
+    distance += v * dt + 0.5 * a * dt * dt;
+    v = dt == reach ? c.target : v + a * dt;
+    time = from + dt;
+  }
+  distance += v * std::max(0.0, t - time);
+  return {distance, v};
+}
+
 std::string Agent::name() const { return std::string(to_string(kind)) + "/" + std::to_string(id); }
 
 AgentState Agent::state_at(double t) const {
   return std::visit(
       Overloaded{
           [&](const PathMotion& m) {
-            const double s = m.s0 + m.speed * t;
+            const auto [travelled, speed] = m.travelled(t);
+            const double s = m.s0 + travelled;
             AgentState st;
             st.yaw = m.path->yaw(s);
             st.position = m.path->point(s) + m.d * m.path->normal(s);
-            st.velocity = (1.0 - m.path->curvature(s) * m.d) * m.speed * heading_vector(st.yaw);
+            st.velocity = (1.0 - m.path->curvature(s) * m.d) * speed * heading_vector(st.yaw);
             return st;
           },
           [&](const WalkMotion& m) {
@@ -48,6 +70,13 @@ AgentState Agent::state_at(double t) const {
                 moving = false;
               } else if (tw >= t_stop + m.stop_duration) {
                 walked = m.speed * (tw - m.stop_duration);
+                if (m.turn_back) {
+                  walked = 2.0 * m.stop_after - walked;  // back past the start and on
+                  st.yaw = std::atan2(-m.direction.y(), -m.direction.x());
+                  st.position = m.start + walked * m.direction;
+                  st.velocity = -m.speed * m.direction;
+                  return st;
+                }
               }
             }
             st.position = m.start + walked * m.direction;
@@ -106,7 +135,7 @@ Agent make_vehicle(int id, std::shared_ptr<const ReferencePath> path, double s0,
   a.kind = AgentKind::kVehicle;
   a.length = length;
   a.width = width;
-  a.motion = PathMotion{std::move(path), s0, d, speed};
+  a.motion = PathMotion{std::move(path), s0, d, speed, {}};
   return a;
 }
 

@@ -1,16 +1,18 @@
 #pragma once
 /// The other road users. All are non-reactive: their motion is a fixed function of time.
-///  - vehicles drive at constant speed along a path (their lane's centre line, at a lateral
-///    offset), footprint 4.5 × 1.8 m rectangle;
+///  - vehicles drive along a path (their lane's centre line, at a lateral offset) at constant
+///    speed, or with scheduled speed changes (hard braking, scenario key `erratic`), footprint
+///    4.5 × 1.8 m rectangle;
 ///  - pedestrians stand at their start point until their start time, then walk in a straight line
 ///    at constant speed; optionally they stop once, after walking `stop_after` metres, for
-///    `stop_duration` seconds (TI), then go on; footprint a circle of radius 0.3 m;
+///    `stop_duration` seconds (TI), then go on or turn back; footprint a circle of radius 0.3 m;
 ///  - obstacles are static 1.5 × 1.5 m squares;
 ///  - recorded road users (CommonRoad files) replay their recorded states and exist only between
 ///    their first and last recorded time.
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -30,11 +32,22 @@ struct AgentState {
   double speed() const { return velocity.norm(); }
 };
 
+/// From time `start`, the speed changes at |acceleration| towards `target` until it reaches it;
+/// a later change takes over from wherever the earlier one got to.
+struct SpeedChange {
+  double start = 0.0;         ///< [s]
+  double acceleration = 0.0;  ///< [m/s²] magnitude
+  double target = 0.0;        ///< [m/s], ≥ 0
+};
+
 struct PathMotion {
   std::shared_ptr<const ReferencePath> path;
   double s0 = 0.0;      ///< arc length of the centre at t = 0
   double d = 0.0;       ///< lateral offset from the path
-  double speed = 0.0;   ///< constant [m/s]
+  double speed = 0.0;   ///< [m/s] at t = 0, kept unless speed_changes say otherwise
+  std::vector<SpeedChange> speed_changes;  ///< sorted by start; empty: constant speed
+  /// Arc length travelled since t = 0 and the speed at t ≥ 0.
+  std::pair<double, double> travelled(double t) const;
 };
 
 struct WalkMotion {
@@ -44,6 +57,7 @@ struct WalkMotion {
   double start_time = 0.0;
   double stop_after = -1.0;        ///< walked distance where it stops; < 0: never stops
   double stop_duration = 0.0;
+  bool turn_back = false;          ///< after the stop it walks back the way it came (and on)
 };
 
 struct StaticPose {

@@ -49,7 +49,10 @@ Plant::Vector Plant::derivative(const Vector& x, double delta_rate, double jerk)
 
   // Kinematic single track with relaxation of v_y, r onto their kinematic values.
   const double tan_d = std::tan(delta), cos_d = std::cos(delta);
-  const double dv_kin = (v <= 0.0 && a < 0.0) ? 0.0 : a;  // no reversing
+  // The tyres transmit at most μ·g along the road (no combined slip): on a slippery road the
+  // commanded braking is not all there is.
+  const double a_road = std::clamp(a, -p.mu * 9.81, p.mu * 9.81);
+  const double dv_kin = (v <= 0.0 && a_road < 0.0) ? 0.0 : a_road;  // no reversing
   const double steer_term = dv_kin * tan_d + v * delta_rate / (cos_d * cos_d);
   const double vy_kin = v * p.lr * tan_d / L, r_kin = v * tan_d / L;
   const double dvy_kin = p.lr / L * steer_term + (vy_kin - vy) / p.relax_time;
@@ -70,7 +73,7 @@ Plant::Vector Plant::derivative(const Vector& x, double delta_rate, double jerk)
     const double alpha_f = delta - std::atan2(vy + p.lf * r, v);
     const double alpha_r = -std::atan2(vy - p.lr * r, v);
     const double ff = tyre(p.cf, alpha_f, fzf), fr = tyre(p.cr, alpha_r, fzr);
-    const double dv_dyn = a - ff * std::sin(delta) / p.mass + vy * r;
+    const double dv_dyn = a_road - ff * std::sin(delta) / p.mass + vy * r;
     const double dvy_dyn = (ff * cos_d + fr) / p.mass - v * r;
     const double dr_dyn = (p.lf * ff * cos_d - p.lr * fr) / p.yaw_inertia;
     dv = lambda * dv_dyn + (1.0 - lambda) * dv_kin;

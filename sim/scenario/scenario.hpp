@@ -55,6 +55,22 @@ struct SpawnSettings {
   bool operator==(const SpawnSettings&) const = default;
 };
 
+/// Road users that do not keep their motion (beyond the paper's scenarios; all off by default):
+/// vehicles that brake hard once and later resume, pedestrians that stop and turn back. Drawn
+/// from a random stream of their own, so a probability of 0 leaves every other draw unchanged.
+struct ErraticSettings {
+  double braking_probability = 0.0;    ///< per moving vehicle
+  Range braking_time{5.0, 20.0};       ///< [s] when it starts braking
+  Range braking_deceleration{4.0, 8.0};  ///< [m/s²]
+  Range braking_to_speed{0.0, 3.0};    ///< [m/s] down to this (capped at its speed)
+  Range braking_hold{1.0, 4.0};        ///< [s] at that speed, then back to its speed at
+  double resume_acceleration = 1.5;    ///< [m/s²]
+  double turn_back_probability = 0.0;  ///< per walking pedestrian that does not already pause
+  Range turn_back_after{1.0, 4.0};     ///< [m] walked before it stops
+  Range turn_back_pause{0.0, 2.0};     ///< [s] standing, then it walks back the way it came
+  bool operator==(const ErraticSettings&) const = default;
+};
+
 /// AL: adaptive cruise control, then lane change. Straight road along +X, lane 0 leftmost.
 struct AlSettings {
   int lanes = 2;
@@ -146,6 +162,7 @@ struct Scenario {
   VehicleParams ego_vehicle;
   AgentDimensions agents;
   SpawnSettings spawn;
+  ErraticSettings erratic;
   std::variant<AlSettings, OaSettings, TiSettings, SdSettings> settings;
   /// Zones along the ego's reference line (s, d of that line) that the simulator itself does not
   /// interpret: the observation carries those within observation_radius, for user primitives

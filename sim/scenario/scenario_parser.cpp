@@ -278,6 +278,20 @@ void read_common(Section& top, Scenario& sc) {
     s.integer("max_attempts", sc.spawn.max_attempts, 1, 100000000);
     s.finish();
   }
+  {
+    Section s = top.section("erratic");
+    ErraticSettings& e = sc.erratic;
+    s.probability("braking_probability", e.braking_probability);
+    s.range("braking_time", e.braking_time, 0.0, 600.0);
+    s.range("braking_deceleration", e.braking_deceleration, 0.1, 15.0);
+    s.range("braking_to_speed", e.braking_to_speed, 0.0, 100.0);
+    s.range("braking_hold", e.braking_hold, 0.0, 600.0);
+    s.number("resume_acceleration", e.resume_acceleration, 0.1, 10.0);
+    s.probability("turn_back_probability", e.turn_back_probability);
+    s.range("turn_back_after", e.turn_back_after, 0.0, 1000.0);
+    s.range("turn_back_pause", e.turn_back_pause, 0.0, 600.0);
+    s.finish();
+  }
   sc.zones.clear();
   top.sequence("zones", [&](Section& s) {
     builder::RoadZone z;

@@ -256,6 +256,30 @@ void spawn_sd(const Scenario& sc, World& w, Placer& placer, Random& rng) {
   }
 }
 
+/// Vehicles that brake hard and pedestrians that turn back (scenario key `erratic`), from a
+/// random stream of their own: every agent draws the same numbers whether it is chosen or not,
+/// so the choice of one does not shift another's.
+void make_erratic(const ErraticSettings& e, std::uint64_t seed, World& w) {
+  Random rng(seed ^ 0x6a09e667f3bcc908ULL);
+  for (Agent& a : w.agents) {
+    if (auto* m = std::get_if<PathMotion>(&a.motion)) {
+      const bool chosen = rng.bernoulli(e.braking_probability);
+      const double start = rng.uniform(e.braking_time), decel = rng.uniform(e.braking_deceleration);
+      const double low = std::min(rng.uniform(e.braking_to_speed), m->speed), hold = rng.uniform(e.braking_hold);
+      if (!chosen || m->speed <= 0.0) continue;
+      const double resume = start + (m->speed - low) / decel + hold;
+      m->speed_changes = {{start, decel, low}, {resume, e.resume_acceleration, m->speed}};
+    } else if (auto* walk = std::get_if<WalkMotion>(&a.motion)) {
+      const bool chosen = rng.bernoulli(e.turn_back_probability);
+      const double after = rng.uniform(e.turn_back_after), pause = rng.uniform(e.turn_back_pause);
+      if (!chosen || walk->stop_after >= 0.0 || walk->speed <= 0.0) continue;
+      walk->stop_after = after;
+      walk->stop_duration = pause;
+      walk->turn_back = true;
+    }
+  }
+}
+
 }  // namespace
 
 World spawn(const Scenario& sc, std::uint64_t seed, std::shared_ptr<const ScenarioRoad> road) {
@@ -269,6 +293,9 @@ World spawn(const Scenario& sc, std::uint64_t seed, std::shared_ptr<const Scenar
     case ScenarioKind::kOA: spawn_oa(sc, w, placer, rng); break;
     case ScenarioKind::kTI: spawn_ti(sc, w, placer, rng); break;
     case ScenarioKind::kSD: spawn_sd(sc, w, placer, rng); break;
+  }
+  if (sc.erratic.braking_probability > 0.0 || sc.erratic.turn_back_probability > 0.0) {
+    make_erratic(sc.erratic, seed, w);
   }
   return w;
 }

@@ -34,6 +34,17 @@ TEST(Plant, CommandWithinLimitsIsReachedExactlyAtTheEndOfThePeriod) {
   EXPECT_NEAR(plant.state().a, 0.46, 1e-12);
 }
 
+TEST(Plant, ASlipperyRoadLimitsTheBraking) {
+  VehicleParams slippery;
+  slippery.mu = 0.3;
+  Plant dry(VehicleParams{}, PlantState{0, 0, 0, 20.0, 0, 0, -8.0, 0}),
+      wet(slippery, PlantState{0, 0, 0, 20.0, 0, 0, -8.0, 0});
+  run(dry, 0.0, -8.0, 1.0);
+  run(wet, 0.0, -8.0, 1.0);
+  EXPECT_NEAR(dry.state().v, 12.0, 1e-6);            // the commanded −8 m/s²
+  EXPECT_NEAR(wet.state().v, 20.0 - 0.3 * 9.81, 1e-6);  // at most μ·g
+}
+
 TEST(Plant, KinematicCorneringAtWalkingPace) {
   // Below 1 m/s the plant is the kinematic single track: r = v tan δ / L, v_y = l_r r.
   const VehicleParams p;

@@ -62,6 +62,39 @@ TEST(Spawner, SameSeedSameWorldBitForBit) {
   }
 }
 
+TEST(Spawner, ErraticAgentsChangeOnlyTheirOwnMotion) {
+  // Every moving vehicle brakes, every plain walker turns back; where and how fast each agent
+  // starts is the world without erratic agents, bit for bit (a stream of their own).
+  for (ScenarioKind kind : kAll) {
+    Scenario sc = default_scenario(kind);
+    const World plain = spawn(sc, 77);
+    sc.erratic.braking_probability = 1.0;
+    sc.erratic.turn_back_probability = 1.0;
+    const World erratic = spawn(sc, 77);
+    ASSERT_EQ(plain.agents.size(), erratic.agents.size());
+    for (std::size_t i = 0; i < plain.agents.size(); ++i) {
+      const Agent &a = plain.agents[i], &b = erratic.agents[i];
+      EXPECT_EQ(a.state_at(0.0).position, b.state_at(0.0).position) << a.name();
+      EXPECT_EQ(a.state_at(0.0).velocity, b.state_at(0.0).velocity) << a.name();
+      if (const auto* m = std::get_if<PathMotion>(&b.motion); m && m->speed > 0.0) {
+        ASSERT_EQ(m->speed_changes.size(), 2u) << a.name();
+        const SpeedChange &brake = m->speed_changes[0], &resume = m->speed_changes[1];
+        EXPECT_GE(brake.start, sc.erratic.braking_time.min);
+        EXPECT_LE(brake.start, sc.erratic.braking_time.max);
+        EXPECT_LE(brake.target, std::min(m->speed, sc.erratic.braking_to_speed.max));
+        EXPECT_DOUBLE_EQ(resume.target, m->speed);
+        // At the end of the hold it is at the braked speed; long after, back at its own.
+        EXPECT_NEAR(m->travelled(resume.start).second, brake.target, 1e-9);
+        EXPECT_NEAR(m->travelled(resume.start + 60.0).second, m->speed, 1e-9);
+      }
+      if (const auto* w = std::get_if<WalkMotion>(&b.motion)) {
+        const auto* before = std::get_if<WalkMotion>(&a.motion);
+        EXPECT_TRUE(w->turn_back || before->stop_after >= 0.0) << a.name();
+      }
+    }
+  }
+}
+
 TEST(Spawner, SanityRulesHoldOverManySeeds) {
   for (ScenarioKind kind : kAll) {
     const Scenario sc = default_scenario(kind);
