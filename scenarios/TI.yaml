@@ -46,6 +46,18 @@ spawn:                        # spawn sanity: each agent is redrawn until valid
   min_vehicle_gap: 10.0       # [m] bumper to bumper between vehicles of one lane (ego included)
   max_attempts: 1000          # draws per agent before the spawn fails with an error
 
+erratic:                      # beyond the paper: road users that do not keep their motion (off here;
+                              # scenarios/stress/ turns them on). Own random stream: other draws unchanged.
+  braking_probability: 0.0    # each moving vehicle brakes hard once with this probability ...
+  braking_time: [5.0, 20.0]   # [s]     starting then,
+  braking_deceleration: [4.0, 8.0]  # [m/s^2] at this,
+  braking_to_speed: [0.0, 3.0]      # [m/s]   down to this (capped at its speed),
+  braking_hold: [1.0, 4.0]    # [s]     held this long, then back to its speed at
+  resume_acceleration: 1.5    # [m/s^2]
+  turn_back_probability: 0.0  # each walking pedestrian (without a pause of its own) stops ...
+  turn_back_after: [1.0, 4.0] # [m] after walking this far,
+  turn_back_pause: [0.0, 2.0] # [s] stands this long, then walks back the way it came and on
+
 road:
   lane_width: 3.5             # [m] one lane each way per road
   junction_size: 7.0          # [m] the junction box is junction_size x junction_size

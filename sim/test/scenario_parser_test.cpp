@@ -21,6 +21,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_TRUE(a.ego_vehicle == b.ego_vehicle);
   EXPECT_TRUE(a.agents == b.agents);
   EXPECT_TRUE(a.spawn == b.spawn);
+  EXPECT_TRUE(a.erratic == b.erratic);
   EXPECT_TRUE(a.settings == b.settings);
 }
 
@@ -30,6 +31,33 @@ TEST(ScenarioParser, ShippedFilesHoldExactlyTheDefaults) {
     const Scenario s = load_scenario(std::string(MPCB_SCENARIO_DIR) + "/" + to_string(kind) + ".yaml");
     expect_same(s, default_scenario(kind));
   }
+}
+
+TEST(ScenarioParser, TheStressSetIsHarderThanTheDefaults) {
+  for (ScenarioKind kind : {ScenarioKind::kAL, ScenarioKind::kOA, ScenarioKind::kTI, ScenarioKind::kSD}) {
+    SCOPED_TRACE(to_string(kind));
+    const Scenario s = load_scenario(std::string(MPCB_SCENARIO_DIR) + "/stress/" + to_string(kind) + ".yaml");
+    const Scenario d = default_scenario(kind);
+    EXPECT_EQ(s.kind, kind);
+    EXPECT_EQ(s.name, std::string(to_string(kind)) + "_stress");
+    EXPECT_LT(s.ego_vehicle.mu, d.ego_vehicle.mu);
+    EXPECT_GT(s.erratic.braking_probability + s.erratic.turn_back_probability, 0.0);
+    // Agents brake no harder than the road allows them.
+    EXPECT_LE(s.erratic.braking_deceleration.max, s.ego_vehicle.mu * 9.81);
+  }
+}
+
+TEST(ScenarioParser, ErraticValuesAreRead) {
+  const Scenario s = parse_scenario(
+      "scenario: SD\nerratic:\n  turn_back_probability: 0.25\n  braking_hold: [2.0, 3.0]\n", "t.yaml");
+  EXPECT_DOUBLE_EQ(s.erratic.turn_back_probability, 0.25);
+  EXPECT_DOUBLE_EQ(s.erratic.braking_hold.max, 3.0);
+  EXPECT_NE(error_of("scenario: SD\nerratic:\n  braking_probability: 2\n")
+                .find("t.yaml:3:24: erratic.braking_probability: value 2 is out of range [0, 1]"),
+            std::string::npos)
+      << error_of("scenario: SD\nerratic:\n  braking_probability: 2\n");
+  EXPECT_NE(error_of("scenario: SD\nerratic:\n  braking_deceleration: [0, 5]\n").find("erratic.braking_deceleration"),
+            std::string::npos);
 }
 
 TEST(ScenarioParser, MinimalFileGivesTheDefaultsAndKeysOverrideThem) {
