@@ -85,6 +85,8 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("lane_half_width", l.lane_half_width, Rule::kPositive);
       c.real("follow_gap", l.follow_gap, Rule::kPositive);
       c.real("started_offset", l.started_offset, Rule::kNonNegative);
+      c.real("squeeze_time", l.squeeze_time, Rule::kNonNegative);
+      c.real("drop_speed", l.drop_speed, Rule::kNonNegative);
     });
   });
 }
@@ -112,6 +114,7 @@ void describe(Fields& f, MpcBuilderSettings& s) {
       m.real("lateral_gain", v.lateral_gain, Rule::kPositive);
       m.real("steering_time", v.steering_time, Rule::kPositive);
       m.real("accel_time", v.accel_time, Rule::kPositive);
+      m.real("speed_gain", v.speed_gain, Rule::kPositive);
     });
   });
 }

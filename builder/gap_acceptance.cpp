@@ -39,6 +39,8 @@ void GapAcceptanceSettings::validate() const {
   check(positive(lane_change.lane_half_width), "lane_change.lane_half_width");
   check(positive(lane_change.follow_gap), "lane_change.follow_gap");
   check(non_negative(lane_change.started_offset), "lane_change.started_offset");
+  check(non_negative(lane_change.squeeze_time), "lane_change.squeeze_time");
+  check(non_negative(lane_change.drop_speed), "lane_change.drop_speed");
   check(non_negative(release_extra), "release_extra");
 }
 
@@ -90,7 +92,9 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
     committed_ = true;
     return;
   }
-  if (target_lane_gap_open(obs, task, was_waiting ? 1.0 + settings_.release_extra : 1.0)) return;
+  const AgentObservation* blocker =
+      target_lane_blocker(obs, task, was_waiting ? 1.0 + settings_.release_extra : 1.0);
+  if (!blocker) return;
 
   waiting_ = true;
   effective_.lateral = LateralTask::kLaneKeep;
@@ -110,14 +114,25 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
     effective_.lead_id = lead;
     effective_.gap = s.follow_gap;
   }
+  // Riding beside (or closing on) a vehicle of the target lane that the ego cannot pass (its set
+  // speed, or its lead's, is not clearly faster) keeps the gap shut: fall in behind it instead.
+  const double reachable = lead >= 0 ? std::min(task.v_ref, obs.find_agent(lead)->vs) : task.v_ref;
+  if (blocker->s - obs.ego.s > -0.5 * (ego_length_ + blocker->length) &&
+      reachable < blocker->vs + s.drop_speed) {
+    effective_.v_ref = std::max(0.0, std::min(task.v_ref, blocker->vs - s.drop_speed));
+  }
 }
 
-bool GapAcceptance::target_lane_gap_open(const Observation& obs, const TaskCommand& task,
-                                         double scale) const {
+const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& obs, const TaskCommand& task,
+                                                          double scale) const {
   const LaneChangeGapSettings& s = settings_.lane_change;
   const double v = std::max(obs.ego.v, 0.0);
   const double dv_max = 0.5 * s.merge_acceleration * s.merge_time;
   const double v_merge = v + std::clamp(task.v_ref - v, -dv_max, dv_max);  // mean over the merge
+  // Where the ego and each vehicle are when the merge ends: the vehicles just ahead and behind.
+  const double ego_end = obs.ego.s + v_merge * s.merge_time;
+  const AgentObservation *front = nullptr, *rear = nullptr;
+  const auto end_of = [&](const AgentObservation& a) { return a.s + a.vs * s.merge_time; };
   for (const AgentObservation& a : obs.agents) {
     if (!drives_along(a) || std::abs(a.d - task.d_ref) >= s.lane_half_width) continue;
     const double ds = a.s - obs.ego.s;
@@ -128,9 +143,21 @@ bool GapAcceptance::target_lane_gap_open(const Observation& obs, const TaskComma
     const double gap_end = gap_now - closing * s.merge_time;
     const double need =
         s.min_gap + (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
-    if (gap_now < scale * s.min_gap || gap_end < scale * need) return false;
+    if (gap_now < scale * s.min_gap || gap_end < scale * need) return &a;
+    if (end_of(a) >= ego_end) {
+      if (!front || end_of(a) < end_of(*front)) front = &a;
+    } else if (!rear || end_of(a) > end_of(*rear)) {
+      rear = &a;
+    }
   }
-  return true;
+  // A squeeze: the vehicle behind is faster than the one ahead; the room the ego would hold
+  // between them closes at their speed difference.
+  if (front && rear && rear->vs > front->vs) {
+    const double room = end_of(*front) - end_of(*rear) - 0.5 * (front->length + rear->length) - ego_length_ -
+                        2.0 * s.min_gap;
+    if (room < scale * (rear->vs - front->vs) * s.squeeze_time) return rear;
+  }
+  return nullptr;
 }
 
 // --- Conflict zones ----------------------------------------------------------------------------

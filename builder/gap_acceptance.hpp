@@ -16,7 +16,12 @@
 ///    a time gap), the ego keeps its lane (LK on the lane it started from) and follows the
 ///    vehicle ahead in it (ACC) instead of the commanded constant speed; then LC as commanded.
 ///    Once the ego has left its lane (lateral offset from it above `started_offset`) the change
-///    is committed; before that a gap that closes again sends it back to waiting.
+///    is committed; before that a gap that closes again sends it back to waiting. A gap between a
+///    slower vehicle ahead and a faster one behind is a squeeze: it is taken only if it stays
+///    open for `squeeze_time` after the merge (the ego cannot leave it by braking or by speeding
+///    up). While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
+///    its set speed below that vehicle's by `drop_speed`, so that it falls in behind it instead
+///    of riding beside it.
 
 #include <vector>
 
@@ -45,6 +50,8 @@ struct LaneChangeGapSettings {
   double lane_half_width = 1.75;   ///< [m] a vehicle this close to a lane centre is in the lane
   double follow_gap = 20.0;        ///< [m] ACC's target gap to the vehicle ahead while waiting
   double started_offset = 0.5;     ///< [m] from its lane's centre the ego is committed
+  double squeeze_time = 20.0;      ///< [s] a closing gap must stay open this long after the merge
+  double drop_speed = 2.0;         ///< [m/s] below a blocking vehicle ahead or alongside while waiting
 };
 
 struct GapAcceptanceSettings {
@@ -79,7 +86,9 @@ class GapAcceptance {
  private:
   void zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
-  bool target_lane_gap_open(const Observation& obs, const TaskCommand& task, double scale) const;
+  /// The target-lane vehicle that closes the gap (nullptr: the gap is open).
+  const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,
+                                              double scale) const;
   /// Seconds for the ego to cover `distance` from speed v0 towards v_ref at go_acceleration.
   double time_to_cover(double distance, double v0, double v_ref) const;
 

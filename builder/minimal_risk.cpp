@@ -16,6 +16,7 @@ const char* to_string(FallbackKind kind) {
     case FallbackKind::kNone: return "none";
     case FallbackKind::kShiftedPlan: return "shifted_plan";
     case FallbackKind::kBrakeInLane: return "brake_in_lane";
+    case FallbackKind::kCruiseToLane: return "cruise_to_lane";
     case FallbackKind::kBrakeHard: return "brake_hard";
     case FallbackKind::kSolverPlan: return "solver_plan";
   }
@@ -37,6 +38,7 @@ void MinimalRiskSettings::validate() const {
   positive(lateral_gain, "lateral_gain");
   positive(steering_time, "steering_time");
   positive(accel_time, "accel_time");
+  positive(speed_gain, "speed_gain");
 }
 
 MinimalRiskManoeuvre::MinimalRiskManoeuvre(MinimalRiskSettings settings,
@@ -63,13 +65,19 @@ std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservati
                                                               const Observation& obs,
                                                               double deceleration,
                                                               double accel_time) const {
-  // Longitudinal: towards the braking target; once (nearly) stopped, a small holding deceleration
-  // keeps the ego standing without a jerk into reverse (the plant does not reverse).
-  const double a_target = std::max(e.v > 0.1 ? -deceleration : -0.5, limits_.a_min);
+  // Once (nearly) stopped, a small holding deceleration keeps the ego standing without a jerk
+  // into reverse (the plant does not reverse).
+  return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, held_d_, accel_time);
+}
+
+std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e, const Observation& obs,
+                                                         double a_target, double d_target,
+                                                         double accel_time) const {
+  a_target = std::clamp(a_target, limits_.a_min, limits_.a_max);
   const double da = std::clamp((a_target - e.a) / accel_time, -limits_.jerk_max, limits_.jerk_max);
   // Lateral: feed-forward of the line's curvature plus a Stanley term on the heading relative to
   // the line and the lateral error (slow speeds floored at 1 m/s).
-  const double error = e.d - held_d_;
+  const double error = e.d - d_target;
   double delta_target = std::atan(wheelbase_ * obs.curvature.kappa_at(e.s)) - e.heading -
                         std::atan(settings_.lateral_gain * error / std::max(e.v, 1.0));
   delta_target = std::clamp(delta_target, limits_.delta_min, limits_.delta_max);
@@ -98,7 +106,8 @@ void MinimalRiskManoeuvre::roll_out(const ocp::Problem& problem, std::span<const
 FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck& check,
                                           std::span<const double> x0, double stage_dt,
                                           const Observation& obs, const TaskCommand& task,
-                                          std::span<const double> solver_plan) {
+                                          std::span<const double> solver_plan,
+                                          std::span<const double> lane_centres) {
   if (!engaged_) {
     engaged_ = true;
     held_d_ = std::abs(obs.ego.d - task.d_ref) <= settings_.lane_capture ? task.d_ref : obs.ego.d;
@@ -117,7 +126,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     double impact;  ///< the ego's speed where it first intrudes further (0: it does not)
   };
   std::vector<Candidate> candidates;
-  candidates.reserve(4);
+  candidates.reserve(5 + lane_centres.size());
 
   const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
     const PlanCheck::Scan scanned = check.scan(problem, z, stage_dt, whole);
@@ -136,22 +145,39 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     }, shifted_z_);
     candidates.push_back(candidate(FallbackKind::kShiftedPlan, shifted_z_));
   }
+  const auto ego_at = [&](const double* x) {
+    EgoObservation e;
+    e.s = x[is];
+    e.d = x[id];
+    e.heading = x[ih];
+    e.v = x[iv];
+    e.a = x[ia];
+    e.delta = x[idelta];
+    return e;
+  };
   const auto brake = [&](double deceleration, double accel_time) {
     return [&, deceleration, accel_time](int, const double* x, double* u) {
-      EgoObservation e;
-      e.s = x[is];
-      e.d = x[id];
-      e.heading = x[ih];
-      e.v = x[iv];
-      e.a = x[ia];
-      e.delta = x[idelta];
-      const auto [ddelta, da] = brake_in_lane(e, obs, deceleration, accel_time);
+      const auto [ddelta, da] = brake_in_lane(ego_at(x), obs, deceleration, accel_time);
       u[0] = ddelta;
       u[1] = da;
     };
   };
   roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time), brake_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeInLane, brake_z_));
+  if (task.longitudinal != LongitudinalTask::kStop) {
+    cruise_z_.resize(std::max(cruise_z_.size(), lane_centres.size()));
+    for (std::size_t c = 0; c < lane_centres.size(); ++c) {
+      const double d_target = lane_centres[c];
+      roll_out(problem, x0, stage_dt, [&](int, const double* x, double* u) {
+        const EgoObservation e = ego_at(x);
+        const double a_target = std::max(settings_.speed_gain * (task.v_ref - e.v), -settings_.deceleration);
+        const auto [ddelta, da] = drive_to(e, obs, a_target, d_target, settings_.accel_time);
+        u[0] = ddelta;
+        u[1] = da;
+      }, cruise_z_[c]);
+      candidates.push_back(candidate(FallbackKind::kCruiseToLane, cruise_z_[c]));
+    }
+  }
   // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
   roll_out(problem, x0, stage_dt, brake(-limits_.a_min, 0.02), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
@@ -159,6 +185,9 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   for (const Candidate& c : candidates) {
     if (c.keeps_clear) return {c.kind, c.ddelta, c.da, c.worst};
   }
+  // Least-bad below: cruising is chosen only when it keeps clear (it does not aim at a low
+  // impact speed).
+  std::erase_if(candidates, [](const Candidate& c) { return c.kind == FallbackKind::kCruiseToLane; });
   if (!solver_plan.empty()) {
     candidates.push_back(candidate(FallbackKind::kSolverPlan, solver_plan));
   }

@@ -11,11 +11,16 @@
 ///     stopped); δ̇ drives δ towards a Stanley steering angle that holds the lane the ego is in
 ///     (the task's lane centre when within `lane_capture` of it, otherwise the lateral offset it
 ///     had when the fallback began). Both within the plant's input limits;
-///  3. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
-///  4. the solver's own plan, when it converged and was refused only for a predicted intrusion.
+///  3. cruise to a lane centre, for each lane centre given (the task's target lane, then the lane
+///     a lane change started from), unless the task is to stop: a drives towards the task's speed
+///     (P gain `speed_gain`, within −`deceleration` and limits.a_max), δ towards the Stanley angle
+///     of that centre. Braking is not always the least risk: half-way through a lane change, with
+///     a faster car closing in from behind in the target lane, braking is what makes it hit;
+///  4. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
+///  5. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
-/// The first of 1–3 whose rollout does not intrude further (PlanCheck::scan) over
-/// the whole horizon is applied; when none does, the candidate among 2–4 whose ego is slowest where it first intrudes
+/// The first of 1–4 whose rollout does not intrude further (PlanCheck::scan) over
+/// the whole horizon is applied; when none does, the candidate among 2, 4, 5 whose ego is slowest where it first intrudes
 /// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
 /// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the
 /// least impact speed. (A converged plan under the relaxed barrier may speed up to get *through* an
@@ -39,11 +44,12 @@ struct MinimalRiskSettings {
   double lateral_gain = 1.0;    ///< [1/s] lateral error to steering (Stanley gain)
   double steering_time = 0.2;   ///< [s] time constant of δ towards its target
   double accel_time = 0.3;      ///< [s] time constant of a towards its target
+  double speed_gain = 0.5;      ///< [1/s] cruising: speed error to acceleration target
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
 
-enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kBrakeHard, kSolverPlan };
+enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kCruiseToLane, kBrakeHard, kSolverPlan };
 const char* to_string(FallbackKind kind);
 
 struct FallbackInput {
@@ -61,15 +67,20 @@ class MinimalRiskManoeuvre {
   void trust(std::span<const double> inputs, int nu, double time);
 
   /// The input to apply now, no plan being trusted. `x0`: the problem's initial state this
-  /// cycle; `solver_plan`: the solver's trajectory when it is a candidate (3.), else empty.
+  /// cycle; `solver_plan`: the solver's trajectory when it is a candidate (5.), else empty;
+  /// `lane_centres`: lateral offsets of the lane centres to cruise to (3.), in order of preference.
   FallbackInput input(const ocp::Problem& problem, PlanCheck& check, std::span<const double> x0,
                       double stage_dt, const Observation& observation, const TaskCommand& task,
-                      std::span<const double> solver_plan);
+                      std::span<const double> solver_plan, std::span<const double> lane_centres = {});
 
   /// Brake in lane for an ego state, towards a deceleration of `deceleration` [m/s², > 0]
   /// (bounded by limits.a_min) with time constant `accel_time` [s]: (δ̇, ȧ).
   std::pair<double, double> brake_in_lane(const EgoObservation& ego, const Observation& observation,
                                           double deceleration, double accel_time) const;
+  /// Towards the acceleration `a_target` [m/s²] (time constant `accel_time`) and the Stanley
+  /// steering angle of the lateral offset `d_target`: (δ̇, ȧ) within the input limits.
+  std::pair<double, double> drive_to(const EgoObservation& ego, const Observation& observation,
+                                     double a_target, double d_target, double accel_time) const;
 
   /// A new drive: no trusted plan.
   void reset();
@@ -90,6 +101,7 @@ class MinimalRiskManoeuvre {
   bool engaged_ = false;  ///< on the fallback since the last trusted plan
   double held_d_ = 0.0;   ///< the lateral offset braking in lane holds
   std::vector<double> shifted_z_, brake_z_, hard_z_, f_;
+  std::vector<std::vector<double>> cruise_z_;  ///< one rollout per lane centre
 };
 
 }  // namespace mpcb::builder

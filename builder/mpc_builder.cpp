@@ -140,6 +140,10 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
   }
   last_task_ = task;
   have_task_ = true;
+  if (task.lateral == LateralTask::kLaneKeep) {
+    origin_lane_d_ = task.d_ref;
+    have_origin_lane_ = true;
+  }
   problem_ = &problem;
   const solver::UpdateReport report = solver_->update(obs.time, x0_);
   result_.residual = report.residual;
@@ -161,9 +165,14 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
     result_.fallback = FallbackKind::kNone;
     result_.fallback_reason.clear();
   } else {
+    // Lanes to cruise to: the task's, then the one a lane change started from.
+    const double lanes[2] = {task.d_ref, origin_lane_d_};
+    const bool two = task.lateral == LateralTask::kLaneChange && have_origin_lane_ &&
+                     std::abs(origin_lane_d_ - task.d_ref) > 0.1;
     const FallbackInput f = minimal_risk_.input(
         problem, plan_check_, x0_, stage_dt, obs, task,
-        verdict.intrusion ? solver_->trajectory() : std::span<const double>{});
+        verdict.intrusion ? solver_->trajectory() : std::span<const double>{},
+        std::span<const double>(lanes, two ? 2 : 1));
     result_.ddelta = f.ddelta;
     result_.da = f.da;
     result_.fallback = f.kind;
@@ -185,6 +194,7 @@ void MpcBuilder::reset() {
   have_task_ = false;
   last_task_ = {};
   prepared_task_ = {};
+  have_origin_lane_ = false;
   result_ = {};
   aggregator_.reset();
   gap_acceptance_.reset();

@@ -161,6 +161,9 @@ class MpcBuilder {
   PrimitiveSet set_;
   std::vector<double> x0_;
   TaskCommand last_task_;
+  /// The lane centre of the last lane-keep task: where a lane change started from.
+  double origin_lane_d_ = 0.0;
+  bool have_origin_lane_ = false;
   TaskCommand prepared_task_;  ///< the task of the last prepare(), after gap acceptance
   bool have_task_ = false;
   StepResult result_;

@@ -194,6 +194,10 @@ gap_acceptance:
     lane_half_width: 1.75   # a vehicle this close to a lane centre is in the lane [m] (> 0)
     follow_gap: 20.0        # ACC's target gap to the vehicle ahead while waiting [m] (> 0)
     started_offset: 0.5     # this far from its lane's centre the ego is committed to the change [m] (≥ 0)
+    squeeze_time: 20.0      # a gap between a slower vehicle ahead and a faster one behind must stay open
+                            #   this long after the merge [s] (≥ 0; 0: not checked)
+    drop_speed: 2.0         # while waiting, the set speed drops this far below a blocking vehicle ahead
+                            #   or alongside in the target lane, to fall in behind it [m/s] (≥ 0)
 
 # MPC Builder (builder/mpc_builder.hpp).
 builder:
@@ -207,7 +211,8 @@ builder:
     stage_stride: 5       # every how many stages they are evaluated (integer ≥ 1)
     max_violation: 0.5    # [m] a safety row (margins included) may exceed 0 by this much, and by 5 cm more
                           #   than at the current state (≥ 0)
-  # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, then braking in lane.
+  # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, braking in lane, cruising
+  # to a lane centre, braking hard.
   minimal_risk:
     hold_time: 1.0        # [s] the last trusted plan, shifted, is a candidate this long (≥ 0)
     deceleration: 4.0     # [m/s²] braking target in lane (> 0; bounded by limits.a_min)
@@ -216,6 +221,7 @@ builder:
     lateral_gain: 1.0     # [1/s] lateral error to steering (Stanley law) (> 0)
     steering_time: 0.2    # [s] time constant of δ towards its target (> 0)
     accel_time: 0.3       # [s] time constant of a towards the braking target (> 0)
+    speed_gain: 0.5       # [1/s] cruising to a lane centre: speed error to acceleration (> 0)
 
 # The MPC Builder as the simulator's controller (sim/drive/mpc_controller.hpp).
 controller:
