@@ -81,6 +81,7 @@ def main():
 
     records.sort(key=lambda r: r[0])  # the order the drives ended in
     rss = [r[3].get("memory", {}).get("rss_mib", 0.0) for r in records]
+    heap = [r[3].get("memory", {}).get("heap_mib", 0.0) for r in records]
     peak = [r[3].get("memory", {}).get("peak_rss_mib", 0.0) for r in records]
     report = {"drives": len(records), "outcomes": {}}
     for _, name, _, rec in records:
@@ -98,6 +99,9 @@ def main():
                              "median_second_fifth": early, "median_last_fifth": late,
                              "slope_per_100_drives": 100 * slope}
         report["peak_rss_mib"] = {"after_first_drive": peak[0], "at_end": peak[-1]}
+        report["heap_mib"] = {"first": heap[0], "max": max(heap), "last": heap[-1],
+                              "median_second_fifth": statistics.median(heap[fifth:2 * fifth]),
+                              "median_last_fifth": statistics.median(heap[-fifth:])}
         if late - early > args.max_growth_mib:
             problems.append(f"resident memory grew from {early:.1f} MiB (median, second fifth of the drives) "
                             f"to {late:.1f} MiB (last fifth): more than {args.max_growth_mib} MiB")

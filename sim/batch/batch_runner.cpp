@@ -120,7 +120,6 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
   rec.success = r.success;
   rec.reason = r.reason;
   rec.message = r.message;
-  rec.memory = process_memory();
   log = std::move(r.log);
   return rec;
 }
@@ -146,9 +145,11 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     for (int i = first; i < last; ++i) items.push_back({s, o.base_seed + static_cast<std::uint64_t>(i)});
   }
-  // The outcome of every drive, in drive order: from the directory (drives recorded by an earlier,
-  // interrupted run of this batch) or from driving it now.
-  std::vector<std::optional<DriveRecord>> records(items.size());
+  // Which drives are done, in drive order: recorded by an earlier, interrupted run of this batch
+  // or driven now. Their records are on disk (read again for the summary) or, without a
+  // directory, kept here: a batch of 10 000 drives does not hold 10 000 summaries.
+  std::vector<char> finished(items.size(), 0);
+  std::vector<std::optional<DriveRecord>> kept(dir ? 0 : items.size());
   // Per scenario: the lowest seed of a success whose replay is on disk (all successes' replays
   // but this one's are removed at the end unless save_all).
   std::vector<std::uint64_t> best_seed(scenarios.size(), UINT64_MAX);
@@ -156,10 +157,14 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
   BatchResult result;
   result.total = static_cast<int>(items.size());
   for (std::size_t k = 0; k < items.size(); ++k) {
-    if (dir) records[k] = dir->read_record(scenarios[items[k].scenario].name, items[k].seed);
-    if (!records[k]) {
+    const std::optional<DriveRecord> recorded =
+        dir ? dir->read_record(scenarios[items[k].scenario].name, items[k].seed) : std::nullopt;
+    if (!recorded) {
       todo.push_back(k);
-    } else if (records[k]->success && !records[k]->replay.empty()) {
+      continue;
+    }
+    finished[k] = 1;
+    if (recorded->success && !recorded->replay.empty()) {
       best_seed[items[k].scenario] = std::min(best_seed[items[k].scenario], items[k].seed);
     }
   }
@@ -223,14 +228,19 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
           rec.replay = ResultsDir::replay_name(sc.name, seed);
           dir->write(rec.replay, replay_json(log, sc).dump());
         }
-        dir->write_record(rec);
       }
+      // What the process holds once the drive's log is gone: flat across drives, or a leak.
+      log = DriveLog{};
+      release_free_memory();
+      rec.memory = process_memory();
+      if (dir) dir->write_record(rec);
       const std::lock_guard<std::mutex> lock(mutex);
       if (progress) {
         progress(DriveEvent{sc.name, seed, rec.success, rec.reason, rec.message, ++done,
                             static_cast<int>(items.size())});
       }
-      records[k] = std::move(rec);
+      finished[k] = 1;
+      if (!dir) kept[k] = std::move(rec);
       ++result.driven;
     }
   };
@@ -283,17 +293,17 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
     beat.join();
   }
   if (error) std::rethrow_exception(error);
-  for (const std::optional<DriveRecord>& r : records) {
-    if (!r) return result;  // stopped: what is recorded stays, nothing is summarised
+  for (const char f : finished) {
+    if (!f) return result;  // stopped: what is recorded stays, nothing is summarised
   }
   result.complete = true;
 
   // The summary, from the records in drive order whichever run drove them, through the record's
   // JSON (which reads back exactly) when there is a directory: the same summary either way.
   for (std::size_t k = 0; k < items.size(); ++k) {
-    const DriveRecord& r = *records[k];
     const std::string& name = scenarios[items[k].scenario].name;
-    result.scenarios[name].merge(dir ? dir->read_record(name, items[k].seed)->summary : r.summary);
+    const DriveRecord r = dir ? *dir->read_record(name, items[k].seed) : std::move(*kept[k]);
+    result.scenarios[name].merge(r.summary);
     if (r.replay.empty()) continue;
     if (o.save_all || !r.success || items[k].seed == best_seed[items[k].scenario]) {
       if (!std::filesystem::exists(dir->path() / r.replay)) {
@@ -303,7 +313,12 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
       }
       result.saved[name].push_back(r.replay);
     } else {
-      dir->remove(r.replay);  // a success's replay that a lower seed's replaced
+      // A success's replay that a lower seed's replaced: the record first stops naming it (a
+      // crash in between leaves a stray file, never a record naming a missing one).
+      DriveRecord without = r;
+      without.replay.clear();
+      dir->write_record(without);
+      dir->remove(r.replay);
     }
   }
   for (const Scenario& sc : scenarios) {

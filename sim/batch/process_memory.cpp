@@ -1,6 +1,9 @@
 #include "sim/batch/process_memory.hpp"
 
 #include <sys/resource.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <unistd.h>
 
 #include <fstream>
@@ -16,7 +19,17 @@ ProcessMemory process_memory() {
   }
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) == 0) m.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  const struct mallinfo2 info = mallinfo2();
+  m.heap_mib = static_cast<double>(info.uordblks + info.hblkhd) / (1024.0 * 1024.0);
+#endif
   return m;
+}
+
+void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 }  // namespace mpcb::sim

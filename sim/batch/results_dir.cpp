@@ -136,6 +136,7 @@ DriveRecord ResultsDir::parse_record(const std::string& text, const std::string&
     if (const auto m = j.find("memory"); m != j.end()) {  // absent in records of earlier versions
       r.memory.rss_mib = m->at("rss_mib").get<double>();
       r.memory.peak_rss_mib = m->at("peak_rss_mib").get<double>();
+      r.memory.heap_mib = m->value("heap_mib", 0.0);
     }
     if (r.summary.drives() != 1 || (r.summary.successes() == 1) != r.success) {
       throw std::invalid_argument("its summary is not that of one drive with its outcome");
@@ -161,7 +162,8 @@ void ResultsDir::write_record(const DriveRecord& r) const {
   const nlohmann::json j = {{"format", kRecordFormat}, {"scenario", r.scenario}, {"seed", r.seed},
                             {"success", r.success},    {"reason", r.reason},     {"message", r.message},
                             {"replay", r.replay},      {"summary", r.summary.to_json(true)},
-                            {"memory", {{"rss_mib", r.memory.rss_mib}, {"peak_rss_mib", r.memory.peak_rss_mib}}}};
+                            {"memory", {{"rss_mib", r.memory.rss_mib}, {"peak_rss_mib", r.memory.peak_rss_mib},
+                                        {"heap_mib", r.memory.heap_mib}}}};
   write("records/" + r.scenario + "_" + std::to_string(r.seed) + ".json", j.dump() + "\n");
 }
 

@@ -110,6 +110,11 @@ TEST(BatchRunner, WritesFailuresAndTheFirstSuccessAsReplays) {
   std::size_t replays = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir / "drives")) replays += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(replays, expected);
+  // No record names a replay that is not there (a success's replay replaced by a lower seed's).
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const std::string replay = results.read_record("SD", seed)->replay;
+    if (!replay.empty()) EXPECT_TRUE(std::filesystem::exists(dir / replay)) << replay;
+  }
 }
 
 TEST(BatchRunner, AStoppedRunKeepsItsDrivesAndResumesToTheSameSummary) {
