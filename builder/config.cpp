@@ -88,6 +88,12 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("squeeze_time", l.squeeze_time, Rule::kNonNegative);
       c.real("drop_speed", l.drop_speed, Rule::kNonNegative);
     });
+    g.section("follow", [&](Fields& c) {
+      FollowSettings& l = s.follow;
+      c.boolean("enabled", l.enabled);
+      c.real("gap", l.gap, Rule::kPositive);
+      c.real("look_ahead_time", l.look_ahead_time, Rule::kNonNegative);
+    });
   });
 }
 

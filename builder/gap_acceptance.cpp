@@ -41,6 +41,8 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(lane_change.started_offset), "lane_change.started_offset");
   check(non_negative(lane_change.squeeze_time), "lane_change.squeeze_time");
   check(non_negative(lane_change.drop_speed), "lane_change.drop_speed");
+  check(positive(follow.gap), "follow.gap");
+  check(non_negative(follow.look_ahead_time), "follow.look_ahead_time");
   check(non_negative(release_extra), "release_extra");
 }
 
@@ -51,15 +53,18 @@ GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front,
 
 void GapAcceptance::reset() {
   yielding_ = waiting_ = committed_ = have_lane_ = changing_ = false;
+  following_ = -1;
 }
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
   effective_ = task;
   if (!settings_.enabled) {
     yielding_ = waiting_ = false;
+    following_ = -1;
     return effective_;
   }
   lane_change(obs, task);
+  follow(obs);
   zones(obs, effective_);
   return effective_;
 }
@@ -158,6 +163,37 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     if (room < scale * (rear->vs - front->vs) * s.squeeze_time) return rear;
   }
   return nullptr;
+}
+
+// --- Following ---------------------------------------------------------------------------------
+
+void GapAcceptance::follow(const Observation& obs) {
+  const FollowSettings& f = settings_.follow;
+  const int was = following_;
+  following_ = -1;
+  if (!f.enabled || effective_.longitudinal != LongitudinalTask::kConstantSpeed ||
+      effective_.lateral == LateralTask::kAvoid) {
+    return;
+  }
+  const AgentObservation* lead = nullptr;
+  for (const AgentObservation& a : obs.agents) {
+    if (!drives_along(a) || a.s <= obs.ego.s ||
+        std::abs(a.d - effective_.d_ref) >= settings_.lane_change.lane_half_width) {
+      continue;
+    }
+    if (!lead || a.s < lead->s) lead = &a;
+  }
+  if (!lead) return;
+  const double gap = lead->s - obs.ego.s - 0.5 * (ego_length_ + lead->length);
+  const double closing = std::max(obs.ego.v - lead->vs, 0.0);
+  const double scale = lead->id == was ? 1.0 + settings_.release_extra : 1.0;
+  const bool slower = lead->vs < effective_.v_ref;
+  if (gap < scale * f.gap || (slower && gap < scale * (f.gap + closing * f.look_ahead_time))) {
+    following_ = lead->id;
+    effective_.longitudinal = LongitudinalTask::kAdaptiveCruise;
+    effective_.lead_id = lead->id;
+    effective_.gap = f.gap;
+  }
 }
 
 // --- Conflict zones ----------------------------------------------------------------------------

@@ -22,6 +22,12 @@
 ///    up). While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
 ///    its set speed below that vehicle's by `drop_speed`, so that it falls in behind it instead
 ///    of riding beside it.
+///  - Following. Constant speed is a cruise control that never drives into a slower vehicle:
+///    when a vehicle ahead in the lane of the lateral task (lane keep or lane change) is slower
+///    than the reference and the ego would close to within `gap` of it in `look_ahead_time`, the
+///    longitudinal task becomes ACC on it (the reference speed stays the set speed). Left alone,
+///    the MPC's soft distance rows let it close in at the cruise speed and then swerve out of the
+///    lane around the slower vehicle.
 
 #include <vector>
 
@@ -54,12 +60,19 @@ struct LaneChangeGapSettings {
   double drop_speed = 2.0;         ///< [m/s] below a blocking vehicle ahead or alongside while waiting
 };
 
+struct FollowSettings {
+  bool enabled = true;
+  double gap = 20.0;              ///< [m] ACC's target bumper gap (d_acc)
+  double look_ahead_time = 3.0;   ///< [s] follow when the gap would close to `gap` within this
+};
+
 struct GapAcceptanceSettings {
   /// false: apply() passes the task command through unchanged (both rules off, as in the paper's
   /// set-up, where the MPC alone decides when to turn and to change lanes).
   bool enabled = true;
   ZoneGapSettings zones;
   LaneChangeGapSettings lane_change;
+  FollowSettings follow;
   /// While waiting, a gap must pass with its times and distances × (1 + release_extra) before
   /// the ego goes: a gap at the margin does not toggle the task every cycle.
   double release_extra = 0.3;
@@ -81,11 +94,14 @@ class GapAcceptance {
   bool yielding() const { return yielding_; }
   /// The lane-change rule kept the ego in its lane this cycle.
   bool waiting_for_gap() const { return waiting_; }
+  /// The vehicle the follow rule turned constant speed into ACC on this cycle (-1: none).
+  int following() const { return following_; }
   void reset();
 
  private:
   void zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
+  void follow(const Observation& obs);
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open).
   const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,
                                               double scale) const;
@@ -96,6 +112,7 @@ class GapAcceptance {
   double cg_to_front_, ego_length_;
   bool yielding_ = false;
   bool waiting_ = false;
+  int following_ = -1;                  // the vehicle the follow rule follows (-1: none)
   bool committed_ = false;              // the lane change has left its lane
   bool have_lane_ = false;              // lane_d_ref_ is known
   double lane_d_ref_ = 0.0;             // the lane the last lane keep held

@@ -198,6 +198,10 @@ gap_acceptance:
                             #   this long after the merge [s] (≥ 0; 0: not checked)
     drop_speed: 2.0         # while waiting, the set speed drops this far below a blocking vehicle ahead
                             #   or alongside in the target lane, to fall in behind it [m/s] (≥ 0)
+  follow:               # constant speed becomes ACC on a slower vehicle ahead in the task's lane
+    enabled: true
+    gap: 20.0               # ACC's target bumper gap [m] (> 0)
+    look_ahead_time: 3.0    # ... once the ego would close to within gap in this time [s] (≥ 0)
 
 # MPC Builder (builder/mpc_builder.hpp).
 builder:
