@@ -184,15 +184,28 @@ void GapAcceptance::follow(const Observation& obs) {
     if (!lead || a.s < lead->s) lead = &a;
   }
   if (!lead) return;
+  // Boxed in: a faster vehicle close behind in the lane. Slowing to the lead's speed is what
+  // gets the ego hit (other road users do not react here); the MPC keeps its distances to both.
+  for (const AgentObservation& a : obs.agents) {
+    if (!drives_along(a) || a.s >= obs.ego.s ||
+        std::abs(a.d - effective_.d_ref) >= settings_.lane_change.lane_half_width) {
+      continue;
+    }
+    const double behind = obs.ego.s - a.s - 0.5 * (ego_length_ + a.length);
+    if (behind < f.gap && a.vs > lead->vs) return;
+  }
   const double gap = lead->s - obs.ego.s - 0.5 * (ego_length_ + lead->length);
   const double closing = std::max(obs.ego.v - lead->vs, 0.0);
   const double scale = lead->id == was ? 1.0 + settings_.release_extra : 1.0;
   const bool slower = lead->vs < effective_.v_ref;
   if (gap < scale * f.gap || (slower && gap < scale * (f.gap + closing * f.look_ahead_time))) {
+    // A lead already nearer than the gap: ACC's gap cost would brake hard to open it (with
+    // whoever follows close behind); hold the gap found instead, down to half the target.
+    if (lead->id != was) follow_target_ = std::clamp(gap, 0.5 * f.gap, f.gap);
     following_ = lead->id;
     effective_.longitudinal = LongitudinalTask::kAdaptiveCruise;
     effective_.lead_id = lead->id;
-    effective_.gap = f.gap;
+    effective_.gap = follow_target_;
   }
 }
 

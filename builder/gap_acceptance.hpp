@@ -25,7 +25,9 @@
 ///  - Following. Constant speed is a cruise control that never drives into a slower vehicle:
 ///    when a vehicle ahead in the lane of the lateral task (lane keep or lane change) is slower
 ///    than the reference and the ego would close to within `gap` of it in `look_ahead_time`, the
-///    longitudinal task becomes ACC on it (the reference speed stays the set speed). Left alone,
+///    longitudinal task becomes ACC on it (the reference speed stays the set speed; the ACC gap is
+///    the smaller of `gap` and the gap when following began, at least half of `gap`) — unless a
+///    vehicle faster than that lead is within `gap` behind the ego in the lane. Left alone,
 ///    the MPC's soft distance rows let it close in at the cruise speed and then swerve out of the
 ///    lane around the slower vehicle.
 
@@ -113,6 +115,7 @@ class GapAcceptance {
   bool yielding_ = false;
   bool waiting_ = false;
   int following_ = -1;                  // the vehicle the follow rule follows (-1: none)
+  double follow_target_ = 0.0;          // its ACC gap, fixed while it follows that vehicle
   bool committed_ = false;              // the lane change has left its lane
   bool have_lane_ = false;              // lane_d_ref_ is known
   double lane_d_ref_ = 0.0;             // the lane the last lane keep held
