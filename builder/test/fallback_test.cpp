@@ -154,6 +154,31 @@ TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {
   EXPECT_LT(f.da, 0.0);
 }
 
+TEST(MinimalRisk, WithAFasterCarCloseBehindItCruisesInsteadOfBraking) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 20.0;
+  road.o.agents = {testing::car(3, -11.0, 0.0, 21.0)};  // 6.5 m bumper gap, closing at 1 m/s
+  TaskCommand t;
+  t.v_ref = 24.0;
+  b.step(road.o, t);
+  const ocp::Problem& p = *b.problem();
+  const std::vector<double> x0(b.trajectory().begin(), b.trajectory().begin() + p.nx());
+  MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
+  PlanCheck check{PlanCheckSettings{}};
+  // Braking lets the car behind run into the ego; cruising on towards 24 m/s opens the gap.
+  const double lane[1] = {0.0};
+  const FallbackInput cruise = m.input(p, check, x0, 0.01, road.o, t, {}, lane);
+  EXPECT_EQ(cruise.kind, FallbackKind::kCruiseToLane);
+  EXPECT_GT(cruise.da, 0.0);
+  // Without a lane to cruise to it brakes (the least impact speed), and under a Stop task too.
+  EXPECT_NE(m.input(p, check, x0, 0.01, road.o, t, {}).kind, FallbackKind::kCruiseToLane);
+  TaskCommand stop = t;
+  stop.longitudinal = LongitudinalTask::kStop;
+  stop.s_stop = 200.0;
+  EXPECT_NE(m.input(p, check, x0, 0.01, road.o, stop, {}, lane).kind, FallbackKind::kCruiseToLane);
+}
+
 TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhenItIsGone) {
   MpcBuilder b{MpcBuilderSettings{}};
   StraightRoad road;

@@ -213,6 +213,73 @@ TEST_F(LaneChange, CommittedOnceTheEgoHasLeftItsLane) {
   EXPECT_FALSE(gap.waiting_for_gap());
 }
 
+TEST_F(LaneChange, ASqueezeBetweenASlowerLeaderAndAFasterFollowerIsNoGap) {
+  // Each gap alone is wide enough; at the end of the merge the ego is between them (the leader
+  // at 220 m, the ego at 166 m, the follower behind), and the room between them (less the ego and
+  // 3 m each side) closes at their speed difference.
+  obs.agents = {car(1, 160.0, -3.5, 20.0), car(2, 50.0, -3.5, 21.0)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));  // room 92 m, 1 m/s: 92 s ≥ 20 s
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents = {car(1, 160.0, -3.5, 20.0), car(2, 50.0, -3.5, 26.0)};
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));  // room 77 m, 6 m/s: 13 s < 20 s
+  GapAcceptanceSettings unchecked;
+  unchecked.lane_change.squeeze_time = 0.0;
+  GapAcceptance plain(unchecked, kFront, 4.5);
+  plain.apply(obs, keep);
+  EXPECT_FALSE((plain.apply(obs, change), plain.waiting_for_gap()));
+}
+
+TEST_F(LaneChange, BesideACarItCannotPassItDropsBehindIt) {
+  // Its own lane's lead (15 m/s) keeps it from passing the car alongside (20 m/s).
+  obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 130.0, 0.0, 15.0)};
+  const TaskCommand& t = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_DOUBLE_EQ(t.v_ref, 18.0);  // the car's speed − drop_speed
+  // No lead and 22 m/s against a car at 19 m/s: it passes it instead.
+  obs.agents = {car(1, 101.0, -3.5, 19.0)};
+  const TaskCommand& pass = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_DOUBLE_EQ(pass.v_ref, 22.0);
+  // A faster car passing from behind is not followed down.
+  obs.agents = {car(1, 90.0, -3.5, 25.0), car(2, 130.0, 0.0, 15.0)};
+  const TaskCommand& behind = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_DOUBLE_EQ(behind.v_ref, 22.0);
+}
+
+TEST_F(LaneChange, CruisingBehindASlowerCarFollowsIt) {
+  // Lane keep at 20 m/s: a car 25.5 m ahead (bumper) at 15 m/s would be within 20 m in 3 s.
+  obs.agents = {car(1, 130.0, 0.0, 15.0)};
+  const TaskCommand& t = gap.apply(obs, keep);
+  EXPECT_EQ(gap.following(), 1);
+  EXPECT_EQ(t.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_EQ(t.lead_id, 1);
+  EXPECT_DOUBLE_EQ(t.gap, 20.0);
+  EXPECT_DOUBLE_EQ(t.v_ref, 20.0);
+  // Far ahead, or not slower: constant speed.
+  gap.reset();
+  obs.agents = {car(1, 200.0, 0.0, 15.0)};
+  EXPECT_EQ(gap.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
+  obs.agents = {car(1, 130.0, 0.0, 21.0)};
+  EXPECT_EQ(gap.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
+  // Already nearer than 20 m: the gap found is held (at least 10 m), not opened by braking.
+  gap.reset();
+  obs.agents = {car(1, 117.0, 0.0, 15.0)};
+  EXPECT_DOUBLE_EQ(gap.apply(obs, keep).gap, 12.5);
+  // Boxed in by a faster car close behind: no following.
+  gap.reset();
+  obs.agents = {car(1, 130.0, 0.0, 15.0), car(2, 90.0, 0.0, 22.0)};
+  EXPECT_EQ(gap.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_EQ(gap.following(), -1);
+  // Switched off.
+  GapAcceptanceSettings off;
+  off.follow.enabled = false;
+  GapAcceptance plain(off, kFront, 4.5);
+  obs.agents = {car(1, 130.0, 0.0, 15.0)};
+  EXPECT_EQ(plain.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
 TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
   GapAcceptanceSettings s;
   s.zones.go_acceleration = 0.0;
