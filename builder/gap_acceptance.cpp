@@ -14,6 +14,11 @@ bool drives_along(const AgentObservation& a) {
   return a.kind == AgentKind::kVehicle && std::cos(a.heading) > std::cos(0.6);
 }
 
+/// A vehicle driving along the line in the lane whose centre is at offset `d_ref`.
+bool in_lane(const AgentObservation& a, double d_ref, double half_width) {
+  return drives_along(a) && std::abs(a.d - d_ref) < half_width;
+}
+
 }  // namespace
 
 void GapAcceptanceSettings::validate() const {
@@ -108,7 +113,7 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   int lead = -1;
   double nearest = 1e300;
   for (const AgentObservation& a : obs.agents) {
-    if (!drives_along(a) || std::abs(a.d - lane_d_ref_) >= s.lane_half_width) continue;
+    if (!in_lane(a, lane_d_ref_, s.lane_half_width)) continue;
     if (a.s > obs.ego.s && a.s < nearest) {
       nearest = a.s;
       lead = a.id;
@@ -139,7 +144,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   const AgentObservation *front = nullptr, *rear = nullptr;
   const auto end_of = [&](const AgentObservation& a) { return a.s + a.vs * s.merge_time; };
   for (const AgentObservation& a : obs.agents) {
-    if (!drives_along(a) || std::abs(a.d - task.d_ref) >= s.lane_half_width) continue;
+    if (!in_lane(a, task.d_ref, s.lane_half_width)) continue;
     const double ds = a.s - obs.ego.s;
     const double half = 0.5 * (ego_length_ + a.length);
     const bool ahead = ds >= 0.0;
@@ -177,20 +182,14 @@ void GapAcceptance::follow(const Observation& obs) {
   }
   const AgentObservation* lead = nullptr;
   for (const AgentObservation& a : obs.agents) {
-    if (!drives_along(a) || a.s <= obs.ego.s ||
-        std::abs(a.d - effective_.d_ref) >= settings_.lane_change.lane_half_width) {
-      continue;
-    }
+    if (a.s <= obs.ego.s || !in_lane(a, effective_.d_ref, settings_.lane_change.lane_half_width)) continue;
     if (!lead || a.s < lead->s) lead = &a;
   }
   if (!lead) return;
   // Boxed in: a faster vehicle close behind in the lane. Slowing to the lead's speed is what
   // gets the ego hit (other road users do not react here); the MPC keeps its distances to both.
   for (const AgentObservation& a : obs.agents) {
-    if (!drives_along(a) || a.s >= obs.ego.s ||
-        std::abs(a.d - effective_.d_ref) >= settings_.lane_change.lane_half_width) {
-      continue;
-    }
+    if (a.s >= obs.ego.s || !in_lane(a, effective_.d_ref, settings_.lane_change.lane_half_width)) continue;
     const double behind = obs.ego.s - a.s - 0.5 * (ego_length_ + a.length);
     if (behind < f.gap && a.vs > lead->vs) return;
   }

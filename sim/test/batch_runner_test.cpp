@@ -182,14 +182,17 @@ TEST(BatchRunner, AStopAbandonsADriveInProgressAfterTheGrace) {
       if (cycle == 50) stop = true;
     });
   };
-  {
-    ResultsDir results(dir);
+  const auto options = [&](ResultsDir& results, double grace) {
     BatchOptions o;
     o.drives = 2;
     o.results = &results;
     o.stop = &stop;
-    o.stop_grace_s = 0.0;
-    const BatchResult r = run_batch(short_scenarios(), o, stopping);
+    o.stop_grace_s = grace;
+    return o;
+  };
+  {
+    ResultsDir results(dir);
+    const BatchResult r = run_batch(short_scenarios(), options(results, 0.0), stopping);
     EXPECT_FALSE(r.complete);
     EXPECT_EQ(r.driven, 0);
     EXPECT_LE(steps.load(), 52);  // the drive ended within a cycle of the stop
@@ -198,12 +201,7 @@ TEST(BatchRunner, AStopAbandonsADriveInProgressAfterTheGrace) {
   // With a grace longer than the drive, the drive in progress ends and is recorded.
   stop = false;
   ResultsDir results(dir);
-  BatchOptions o;
-  o.drives = 2;
-  o.results = &results;
-  o.stop = &stop;
-  o.stop_grace_s = 600.0;
-  const BatchResult r = run_batch(short_scenarios(), o, stopping);
+  const BatchResult r = run_batch(short_scenarios(), options(results, 600.0), stopping);
   EXPECT_FALSE(r.complete);
   EXPECT_EQ(r.driven, 1);
   ASSERT_TRUE(results.read_record("SD", 0).has_value());
