@@ -1,5 +1,6 @@
 // config/default.yaml loads and equals the struct's defaults; bad input names file, line and key.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -141,7 +142,7 @@ TEST(Config, SyntaxErrorAndMissingFileNameTheFile) {
 
 TEST(Config, LoadConfigReportsThePathOfTheFile) {
   int line = 0;
-  const auto path = std::filesystem::temp_directory_path() / "mpcb_config_test_bad.yaml";
+  const auto path = std::filesystem::temp_directory_path() / ("mpcb_config_test_bad_" + std::to_string(::getpid()) + ".yaml");
   {
     std::ofstream out(path);
     out << edited("    width: 1.8\n", "    width: 1.8\n    margins: 1\n", line, "  pv:");

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <regex>
@@ -208,7 +209,7 @@ TEST_F(ReportTest, missingFrontEndSaysRunNpmCi) {
 
 TEST(Fixture, drivesAreInTheDocumentedFormatAndMove) {
   for (const char* sc : {"AL", "OA", "TI", "SD"}) {
-    const fs::path f = fs::temp_directory_path() / (std::string("mpcb_fixture_") + sc + ".json");
+    const fs::path f = fs::temp_directory_path() / (std::string("mpcb_fixture_") + sc + "_" + std::to_string(::getpid()) + ".json");
     const json d = fixture::make_drive(sc, 0);
     dump(f, d);
     const json v = load_drive(f, f.string());  // validates

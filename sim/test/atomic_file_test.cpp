@@ -18,8 +18,11 @@ std::string content(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// One directory per test: ctest runs the tests of this file in parallel processes.
 std::filesystem::path fresh_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / "mpcb_atomic_file_test";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("mpcb_atomic_file_test_" + std::string(test->name()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

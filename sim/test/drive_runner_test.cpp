@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -199,7 +200,7 @@ TEST(DriveLog, WritesJsonThatReadsBack) {
   std::get<SdSettings>(sc.settings).time_limit = 0.5;
   SimpleController ctl(sc.ego_vehicle);
   const DriveResult r = run_drive(sc, 5, ctl);
-  const auto path = std::filesystem::temp_directory_path() / "mpcb_sim_drive_log_test.json";
+  const auto path = std::filesystem::temp_directory_path() / ("mpcb_sim_drive_log_test_" + std::to_string(::getpid()) + ".json");
   write_json(r.log, path.string());
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
