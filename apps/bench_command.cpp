@@ -70,8 +70,8 @@ int run_bench(const BenchOptions& opt) {
   const ProblemFactory factory =
       opt.problem == "shape" ? default_problem_factory() : mpcb::apps::driving_problem_factory();
   nlohmann::json rows = nlohmann::json::array();
-  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %6s %6s %9s %11s %8s\n", "nx", "K", "kmax",
-              "mean_us", "p99_us", "max_us", "mean|F|", "max|F|", "fails", "evals", "prods", "eval_us",
+  std::printf("%4s %4s %4s %10s %10s %10s %11s %11s %8s %6s %6s %9s %8s %8s %11s %8s\n", "nx", "K", "kmax",
+              "mean_us", "p99_us", "max_us", "mean|F|", "max|F|", "fails", "evals", "prods", "eval_us", "lin_us", "prod_us",
               "ipopt_us", "ratio");
   for (int nx : opt.dims) {
     const int agents = std::max(0, (nx - 8) / 4);
@@ -118,12 +118,29 @@ int run_bench(const BenchOptions& opt) {
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
         if (!(us >= eval_us) && std::isfinite(norm)) eval_us = us;
       }
+      // The parts of an update, at the same state: the linearising evaluation and one product
+      // F_U v with it (minimum over repetitions each).
+      double linearize_us = std::nan(""), product_us = std::nan("");
+      {
+        std::vector<double> F(static_cast<std::size_t>(solver.num_unknowns())), v(F.size(), 1e-3), Fv(F.size());
+        const auto min_time = [&](double& best, auto&& work) {
+          for (int e = 0; e < opt.evals; ++e) {
+            const auto start = std::chrono::steady_clock::now();
+            work();
+            const double us =
+                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+            if (!(us >= best)) best = us;
+          }
+        };
+        min_time(linearize_us, [&] { solver.linearize(opt.updates * s.sampling_period, x, F); });
+        min_time(product_us, [&] { solver.jacobian_product(v, Fv); });
+      }
       const Stats t = stats(times), res = stats(residuals);
       evaluations /= std::max(1, opt.updates);
       products /= std::max(1, opt.updates);
-      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %6.2f %6.2f %9.1f %11.0f %8.1f\n",
+      std::printf("%4d %4d %4d %10.1f %10.1f %10.1f %11.3e %11.3e %8d %6.2f %6.2f %9.1f %8.1f %8.1f %11.0f %8.1f\n",
                   problem.nx(), agents, kmax, t.mean, t.p99, t.max, res.mean, res.max, fails,
-                  evaluations, products, eval_us, ipopt_us, ipopt_us / t.mean);
+                  evaluations, products, eval_us, linearize_us, product_us, ipopt_us, ipopt_us / t.mean);
       std::fflush(stdout);
       rows.push_back({{"nx", problem.nx()},
                       {"kmax", kmax},
@@ -138,6 +155,8 @@ int run_bench(const BenchOptions& opt) {
                       {"curvature", opt.curvature},
                       {"threads", opt.threads},
                       {"eval_us", eval_us},
+                      {"linearize_us", linearize_us},
+                      {"product_us", product_us},
                       {"ipopt_us", ipopt_us},
                       {"ipopt_ratio", ipopt_us / t.mean}});
     }

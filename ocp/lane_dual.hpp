@@ -22,6 +22,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
+
+#include <xsimd/xsimd.hpp>
 
 namespace mpcb::ocp {
 
@@ -307,6 +310,40 @@ LaneDual<O, N, L> operator/(double a, const LaneDual<O, N, L>& b) {
   return detail::chain(b, q, d1, d2);
 }
 
+namespace detail {
+/// The widest vector of doubles the build targets (AVX-512: eight, AVX2: four).
+using LaneBatch = xsimd::batch<double>;
+
+/// out = op(in) over L lanes, a vector at a time: the transcendental functions of a term are then
+/// vector code (xsimd), not one libm call per lane. Each lane's result depends on its own value
+/// only, so a point's derivatives stay the same whichever points share its lanes.
+template <int L, class Op>
+inline void vector_map(const double* in, double* out, Op op) {
+  constexpr int kWidth = static_cast<int>(LaneBatch::size);
+  if constexpr (L % kWidth == 0) {
+    for (int l = 0; l < L; l += kWidth) op(LaneBatch::load_unaligned(in + l)).store_unaligned(out + l);
+  } else {
+    for (int l = 0; l < L; ++l) out[l] = op(in[l]);  // xsimd's scalar overloads
+  }
+}
+template <int L>
+inline void vector_sincos(const double* in, double* s, double* c) {
+  constexpr int kWidth = static_cast<int>(LaneBatch::size);
+  if constexpr (L % kWidth == 0) {
+    for (int l = 0; l < L; l += kWidth) {
+      const auto sc = xsimd::sincos(LaneBatch::load_unaligned(in + l));
+      sc.first.store_unaligned(s + l);
+      sc.second.store_unaligned(c + l);
+    }
+  } else {
+    for (int l = 0; l < L; ++l) {
+      s[l] = std::sin(in[l]);
+      c[l] = std::cos(in[l]);
+    }
+  }
+}
+}  // namespace detail
+
 /// A unary function from its value and first two derivatives at each lane's value.
 #define MPCB_LANE_UNARY(name, ...)                                            \
   template <int O, int N, int L>                                               \
@@ -318,37 +355,46 @@ LaneDual<O, N, L> operator/(double a, const LaneDual<O, N, L>& b) {
     }                                                                          \
     return detail::chain(a, f, d1, d2);                                        \
   }
-MPCB_LANE_UNARY(sin, {
-  const double s = std::sin(v), c = std::cos(v);
-  f[l] = s; d1[l] = c; d2[l] = -s;
+/// A unary function whose value comes for all lanes at once (VALUE fills f from the values v),
+/// then its two derivatives lane by lane.
+#define MPCB_LANE_UNARY_VECTOR(name, VALUE, ...)                              \
+  template <int O, int N, int L>                                               \
+  LaneDual<O, N, L> name(const LaneDual<O, N, L>& a) {                           \
+    double f[L], d1[L], d2[L], aux[L];                                         \
+    const double* v = a.x[0];                                                  \
+    VALUE;                                                                     \
+    for (int l = 0; l < L; ++l) {                                              \
+      __VA_ARGS__                                                              \
+    }                                                                          \
+    return detail::chain(a, f, d1, d2);                                        \
+  }
+MPCB_LANE_UNARY_VECTOR(sin, detail::vector_sincos<L>(v, f, aux), {
+  d1[l] = aux[l]; d2[l] = -f[l];
 })
-MPCB_LANE_UNARY(cos, {
-  const double s = std::sin(v), c = std::cos(v);
-  f[l] = c; d1[l] = -s; d2[l] = -c;
+MPCB_LANE_UNARY_VECTOR(cos, detail::vector_sincos<L>(v, aux, f), {
+  d1[l] = -aux[l]; d2[l] = -f[l];
 })
-MPCB_LANE_UNARY(tan, {
-  const double t = std::tan(v);
-  f[l] = t; d1[l] = 1.0 + t * t; d2[l] = 2.0 * t * d1[l];
+MPCB_LANE_UNARY_VECTOR(tan, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::tan(b); }), {
+  d1[l] = 1.0 + f[l] * f[l]; d2[l] = 2.0 * f[l] * d1[l];
 })
-MPCB_LANE_UNARY(atan, {
-  const double q = 1.0 / (1.0 + v * v);
-  f[l] = std::atan(v); d1[l] = q; d2[l] = -2.0 * v * q * q;
+MPCB_LANE_UNARY_VECTOR(atan, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::atan(b); }), {
+  const double q = 1.0 / (1.0 + v[l] * v[l]);
+  d1[l] = q; d2[l] = -2.0 * v[l] * q * q;
 })
+MPCB_LANE_UNARY_VECTOR(exp, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::exp(b); }), {
+  d1[l] = f[l]; d2[l] = f[l];
+})
+MPCB_LANE_UNARY_VECTOR(log, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::log(b); }), {
+  const double inv = 1.0 / v[l];
+  d1[l] = inv; d2[l] = -inv * inv;
+})
+MPCB_LANE_UNARY_VECTOR(tanh, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::tanh(b); }), {
+  d1[l] = 1.0 - f[l] * f[l]; d2[l] = -2.0 * f[l] * d1[l];
+})
+#undef MPCB_LANE_UNARY_VECTOR
 MPCB_LANE_UNARY(sqrt, {
   const double s = std::sqrt(v);
   f[l] = s; d1[l] = 0.5 / s; d2[l] = -0.5 * d1[l] / v;
-})
-MPCB_LANE_UNARY(exp, {
-  const double e = std::exp(v);
-  f[l] = e; d1[l] = e; d2[l] = e;
-})
-MPCB_LANE_UNARY(log, {
-  const double inv = 1.0 / v;
-  f[l] = std::log(v); d1[l] = inv; d2[l] = -inv * inv;
-})
-MPCB_LANE_UNARY(tanh, {
-  const double t = std::tanh(v);
-  f[l] = t; d1[l] = 1.0 - t * t; d2[l] = -2.0 * t * d1[l];
 })
 MPCB_LANE_UNARY(square, {
   f[l] = v * v; d1[l] = 2.0 * v; d2[l] = 2.0;

@@ -8,6 +8,7 @@ packages=(
   ccache       # used by CMake when present: repeated builds (CI, worktrees) reuse objects
   libpugixml-dev libboost-dev libxml2-utils  # CommonRoad: XML reader, polygons, xmllint for the XSD tests
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libxsimd-dev  # vector sin, cos, tan, … of the AD lanes (ocp/lane_dual.hpp)
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
   parallel jq  # sharded runs (scripts/parallel_shards.sh) and the CLI tests that compare summaries

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "solver/reference/bench_problem.hpp"
 #include "solver/reference/discrete_cost.hpp"
 #include "solver/reference/verify_problems.hpp"
 
@@ -44,8 +45,19 @@ TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
 /// inequalities and an uncontrolled agent (obstacle), a steering model (bicycle) and equality
 /// rows with their multipliers (lq_equality), at a random U away from the optimum.
 TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
-  for (const verify::VerifyProblem& vp :
-       verify::verify_problems()) {
+  // The verification problems and a problem of driving shape (8 controlled states and 2 inputs,
+  // the size the products' kernel is specialised for).
+  std::vector<verify::VerifyProblem> problems = verify::verify_problems();
+  {
+    const ScenarioProblem sp = driving_shape_problem(2);
+    verify::VerifyProblem vp;
+    vp.name = "driving_shape";
+    vp.primitive = sp.primitive;
+    vp.inputs = sp.inputs;
+    vp.x0 = sp.x0;
+    problems.push_back(vp);
+  }
+  for (const verify::VerifyProblem& vp : problems) {
     Settings s = vp.settings;
     s.steps = 40;
     s.dt = 0.05;
