@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ocp/lane_dual.hpp"
 
@@ -44,9 +45,67 @@ class Function {
   virtual void hessian_batch(int n, const double* a, const double* p, int num_seeds,
                              const int* seeds, double* y, double* jac, double* hess) const;
 
+  /// The penalty ψ of an inequality row with its first two derivatives, `count` values of row
+  /// `row` at once: psi, slope (ψ') and curvature (ψ'') get `count` entries each.
+  struct RowPenalty {
+    void (*apply)(const void* self, int row, const double* g, int count, double* psi, double* slope,
+                  double* curvature);
+    const void* self;
+  };
+  /// What penalized_batch() differentiates: ∇Σψ only; also ∇²Σψ = Σ ψ''∇g∇gᵀ + ψ'∇²g; or the
+  /// Gauss–Newton part Σ ψ''∇g∇gᵀ only (the rows differentiated once).
+  enum class PenaltyDerivatives { kGradient, kHessian, kGaussNewton };
+
+  /// The rows y_r(a) of an inequality term through a penalty, summed, at n points: psi (n × M)
+  /// gets ψ(y_r) per row (row indices row0 + r), grad (n × S) ∇Σ_r ψ(y_r) in the S seeded
+  /// directions, and hess (n × T, unless kGradient) its packed upper triangle. Equal, to rounding,
+  /// to hessian_batch()/jacobian_batch() followed by the chain rule; AutoDiffFunction reduces the
+  /// rows inside the lanes, so that only one gradient and triangle per point leave them.
+  virtual void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p,
+                               int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
+                               double* psi, double* grad, double* hess) const;
+
   /// Largest K × M of the default jacobian_batch's scratch (ocp::Problem checks its terms).
   static constexpr int kMaxJacobianSize = 32 * 32;
 };
+
+inline void Function::penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p,
+                                      int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
+                                      double* psi, double* grad, double* hess) const {
+  const int K = num_args(), M = num_outputs(), S = num_seeds, T = triangle_size(S);
+  std::array<double, 32> y{}, slope{}, curvature{};
+  std::array<double, kMaxJacobianSize> jac{};
+  // Grown once per thread to the widest term: no allocation once a problem's shape was seen.
+  thread_local std::vector<double> h;
+  if (what == PenaltyDerivatives::kHessian && h.size() < static_cast<std::size_t>(M * T)) {
+    h.resize(static_cast<std::size_t>(M * T));
+  }
+  for (int k = 0; k < n; ++k) {
+    if (what == PenaltyDerivatives::kHessian) {
+      hessian_batch(1, a + k * K, p, S, seeds, y.data(), jac.data(), h.data());
+    } else {
+      jacobian_batch(1, a + k * K, p, S, seeds, y.data(), jac.data());
+    }
+    double* gk = grad + k * S;
+    std::fill(gk, gk + S, 0.0);
+    double* hk = what == PenaltyDerivatives::kGradient ? nullptr : hess + k * T;
+    if (hk != nullptr) std::fill(hk, hk + T, 0.0);
+    for (int r = 0; r < M; ++r) {
+      penalty.apply(penalty.self, row0 + r, &y[static_cast<std::size_t>(r)], 1, psi + k * M + r,
+                    &slope[0], &curvature[0]);
+      const double* jr = jac.data() + r * S;
+      for (int c = 0; c < S; ++c) gk[c] += slope[0] * jr[c];
+      if (hk == nullptr) continue;
+      int t = 0;
+      for (int i = 0; i < S; ++i) {
+        for (int j = i; j < S; ++j, ++t) {
+          hk[t] += curvature[0] * jr[i] * jr[j];
+          if (what == PenaltyDerivatives::kHessian) hk[t] += slope[0] * h[static_cast<std::size_t>(r * T + t)];
+        }
+      }
+    }
+  }
+}
 
 inline void Function::jacobian_batch(int n, const double* a, const double* p, int num_seeds,
                                      const int* seeds, double* y, double* jac) const {
@@ -137,6 +196,18 @@ class AutoDiffFunction final : public Function {
     }
   }
 
+  void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p, int num_seeds,
+                       const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
+                       double* hess) const override {
+    if constexpr (K <= kMaxSeededArgs) {
+      const auto& table = penalized_table(std::make_integer_sequence<int, K + 1>{});
+      table[static_cast<std::size_t>(what)][static_cast<std::size_t>(num_seeds)](
+          this, n, a, p, seeds, row0, penalty, psi, grad, hess);
+    } else {
+      Function::penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess);
+    }
+  }
+
  private:
   /// Terms with more arguments get no reduced-direction variants (compile time and code size:
   /// the functor is instantiated once per direction count).
@@ -183,6 +254,14 @@ class AutoDiffFunction final : public Function {
   template <int Order, int S>
   void lanes(int n, const double* a, const double* p, const int* seeds, double* y, double* jac,
              double* hess) const {
+    lanes<Order, S>(n, a, p, seeds, [&](const LaneDual<Order, S, kLanes>* out, int count, int k) {
+      for (int l = 0; l < count; ++l) store_lane(out, l, k + l, y, jac, hess);
+    });
+  }
+  /// The loop itself: store(out, count, k) takes lanes 0 … count − 1 of the outputs as the
+  /// points k … k + count − 1.
+  template <int Order, int S, class Store>
+  void lanes(int n, const double* a, const double* p, const int* seeds, Store&& store) const {
     using D = LaneDual<Order, S, kLanes>;
     // Derivative entries of the arguments are the same for every block (the seeds); only their
     // values change from block to block.
@@ -195,15 +274,70 @@ class AutoDiffFunction final : public Function {
       detail::lanes_diverged = false;
       evaluate_lanes(a, k0, [m](int l) { return std::min(l, m - 1); }, p, ad, out);
       if (!detail::lanes_diverged) {
-        for (int l = 0; l < m; ++l) store_lane(out, l, k0 + l, y, jac, hess);
+        store(static_cast<const D*>(out), m, k0);
         continue;
       }
       for (int l = 0; l < m; ++l) {
         evaluate_lanes(a, k0, [l](int) { return l; }, p, ad, out);
-        store_lane(out, 0, k0 + l, y, jac, hess);
+        store(static_cast<const D*>(out), 1, k0 + l);
       }
       detail::lanes_diverged = false;
     }
+  }
+
+  /// penalized_batch() on the lanes: each row's ψ, ψ', ψ'' for all lanes at once, and the
+  /// sums Σ ψ'∇y_r (+ ψ'∇²y_r) + ψ''∇y_r∇y_rᵀ formed lane-wise in registers.
+  template <int What, int S>
+  void penalized(int n, const double* a, const double* p, const int* seeds, int row0,
+                 const RowPenalty& penalty, double* psi, double* grad, double* hess) const {
+    constexpr bool kSecondOrderRows = What == static_cast<int>(PenaltyDerivatives::kHessian);
+    constexpr bool kTriangle = What != static_cast<int>(PenaltyDerivatives::kGradient);
+    constexpr int T = kTriangle ? triangle_size(S) : 1, L = kLanes;
+    using D = LaneDual<kSecondOrderRows ? 2 : 1, S, L>;
+    lanes<kSecondOrderRows ? 2 : 1, S>(n, a, p, seeds, [&](const D* out, int count, int k) {
+      alignas(64) double g[S][L] = {}, h[T][L] = {};
+      for (int r = 0; r < M; ++r) {
+        alignas(64) double ps[L], sl[L], cu[L];
+        penalty.apply(penalty.self, row0 + r, out[r].x[0], L, ps, sl, cu);
+        for (int l = 0; l < count; ++l) psi[(k + l) * M + r] = ps[l];
+        for (int c = 0; c < S; ++c)
+          for (int l = 0; l < L; ++l) g[c][l] += sl[l] * out[r].x[D::kGradient + c][l];
+        if constexpr (kTriangle) {
+          int t = 0;
+          for (int i = 0; i < S; ++i) {
+            for (int j = i; j < S; ++j, ++t) {
+              for (int l = 0; l < L; ++l) {
+                double v = cu[l] * out[r].x[D::kGradient + i][l] * out[r].x[D::kGradient + j][l];
+                if constexpr (kSecondOrderRows) v += sl[l] * out[r].x[D::kHessian + t][l];
+                h[t][l] += v;
+              }
+            }
+          }
+        }
+      }
+      for (int l = 0; l < count; ++l) {
+        for (int c = 0; c < S; ++c) grad[(k + l) * S + c] = g[c][l];
+        if constexpr (kTriangle) {
+          for (int t = 0; t < T; ++t) hess[(k + l) * T + t] = h[t][l];
+        }
+      }
+    });
+  }
+  using Penalized = void (*)(const AutoDiffFunction*, int, const double*, const double*, const int*, int,
+                             const RowPenalty&, double*, double*, double*);
+  template <int What, int... I>
+  static constexpr std::array<Penalized, K + 1> penalized_row() {
+    return {[](const AutoDiffFunction* self, int n, const double* a, const double* p, const int* seeds,
+               int row0, const RowPenalty& penalty, double* psi, double* grad, double* hess) {
+      if constexpr (I > 0) self->template penalized<What, I>(n, a, p, seeds, row0, penalty, psi, grad, hess);
+    }...};
+  }
+  /// [what][S]: entry S = 0 unused (a term without seeds is not differentiated).
+  template <int... I>
+  static const std::array<std::array<Penalized, K + 1>, 3>& penalized_table(std::integer_sequence<int, I...>) {
+    static constexpr std::array<std::array<Penalized, K + 1>, 3> table = {
+        penalized_row<0, I...>(), penalized_row<1, I...>(), penalized_row<2, I...>()};
+    return table;
   }
   /// Lane l of the (seeded) arguments' values at point k0 + point_of(l), then the functor.
   template <int Order, int S, class PointOf>

@@ -225,6 +225,12 @@ class Problem {
   template <class Visit>
   void batch_term_second_order(const Resolved& r, int n, const double* Z, int z_stride,
                                Visit&& visit) const;
+  /// Inequality term r through the penalty over n stages in chunks (Function::penalized_batch):
+  /// visit(k, ψ of each row, ∇Σψ (S), its packed triangle (S(S+1)/2; nullptr for kGradient), S,
+  /// z indices of the S directions) per stage; S = 0 visits the ψ only.
+  template <class Penalty, bool kCurvature, class Visit>
+  void batch_penalized(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
+                       Function::PenaltyDerivatives what, const Penalty& penalty, Visit&& visit) const;
   /// Q += Σ_r w[r] H_r (when w is given) + Σ_r c[r] jac_r jac_rᵀ (when c is given) for one term's
   /// M outputs in its S directions (z indices zidx), scattered to the controlled coordinates.
   void add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
@@ -365,6 +371,53 @@ void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z,
   }
 }
 
+template <class Penalty, bool kCurvature, class Visit>
+void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
+                              Function::PenaltyDerivatives what, const Penalty& penalty, Visit&& visit) const {
+  constexpr int kChunk = 32, kTriangle = kMaxTermArgs * (kMaxTermArgs + 1) / 2;
+  double a[kChunk * kMaxTermArgs], psi[kChunk * kMaxTermOutputs], grad[kChunk * kMaxTermArgs],
+      hess[4 * kTriangle];
+  const int K = r.num_args, M = r.num_outputs;
+  const bool all = directions == Directions::kAll;
+  const int S = all ? K : r.num_seeds, T = S * (S + 1) / 2;
+  const int* positions = all ? detail::kIota.data() : seed_position_.data() + r.seed_begin;
+  const int* zidx = all ? args_of(r) : seed_index_.data() + r.seed_begin;
+  const double* p = parameters_.data() + r.param_offset;
+  const bool triangle = what != Function::PenaltyDerivatives::kGradient;
+  const int chunk = detail::whole_lanes(std::min(kChunk, triangle ? 4 * kTriangle / std::max(1, T) : kChunk));
+  const Function::RowPenalty row_penalty{
+      [](const void* self, int row, const double* g, int count, double* ps, double* slope, double* curvature) {
+        const Penalty& pen = *static_cast<const Penalty*>(self);
+        for (int l = 0; l < count; ++l) {
+          if constexpr (kCurvature) {
+            pen(g[l], row, ps[l], slope[l], curvature[l]);
+          } else {
+            pen(g[l], row, ps[l], slope[l]);
+          }
+        }
+      },
+      &penalty};
+  for (int k0 = 0; k0 < n; k0 += chunk) {
+    const int m = std::min(chunk, n - k0);
+    gather_stages(r, k0, m, Z, z_stride, a);
+    if (S == 0) {
+      double y[kMaxTermOutputs], unused[kMaxTermOutputs];
+      for (int k = 0; k < m; ++k) {
+        r.function->value(a + k * K, p, y);
+        for (int i = 0; i < M; ++i) row_penalty.apply(&penalty, r.out_offset + i, y + i, 1, psi + i, unused + i, unused + i);
+        visit(k0 + k, static_cast<const double*>(psi), static_cast<const double*>(nullptr),
+              static_cast<const double*>(nullptr), 0, zidx);
+      }
+      continue;
+    }
+    r.function->penalized_batch(what, m, a, p, S, positions, r.out_offset, row_penalty, psi, grad, hess);
+    for (int k = 0; k < m; ++k) {
+      visit(k0 + k, static_cast<const double*>(psi + k * M), static_cast<const double*>(grad + k * S),
+            triangle ? static_cast<const double*>(hess + k * T) : nullptr, S, zidx);
+    }
+  }
+}
+
 template <class Penalty>
 double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty,
                                double* G, int g_stride, double* Q, int q_stride,
@@ -381,29 +434,20 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
       add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
     });
   }
+  static constexpr double kOneRow[1] = {1.0};
+  const auto what = curvature == ConstraintCurvature::kExact ? Function::PenaltyDerivatives::kHessian
+                                                             : Function::PenaltyDerivatives::kGaussNewton;
   for (const Resolved& r : inequalities_) {
-    const auto add_row_terms = [&](int k, const double* y, const double* jac, const double* hess,
-                                   int S, const int* zidx) {
-      double slopes[kMaxTermOutputs], curvatures[kMaxTermOutputs];
-      for (int i = 0; i < r.num_outputs; ++i) {
-        double psi = 0.0;
-        penalty(y[i], r.out_offset + i, psi, slopes[i], curvatures[i]);
-        total += psi;
-      }
-      if (S == 0) return;
-      double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
-      for (int c = 0; c < S; ++c) g[zidx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, S);
-      add_term_hessian(r.num_outputs, S, zidx, hess != nullptr ? slopes : nullptr, curvatures, jac,
-                       hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
-    };
-    if (curvature == ConstraintCurvature::kExact) {
-      batch_term_second_order(r, n, Z, z_stride, add_row_terms);
-    } else {
-      batch_term(r, n, Z, z_stride, Directions::kControlled,
-                 [&](int k, const double* y, const double* jac, int S, const int* zidx) {
-                   add_row_terms(k, y, jac, nullptr, S, zidx);
-                 });
-    }
+    batch_penalized<Penalty, true>(r, n, Z, z_stride, Directions::kControlled, what, penalty,
+                                   [&](int k, const double* psi, const double* grad, const double* hess,
+                                       int S, const int* zidx) {
+                                     for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+                                     if (S == 0) return;
+                                     double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                                     for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
+                                     add_term_hessian(1, S, zidx, kOneRow, nullptr, grad, hess,
+                                                      Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+                                   });
   }
   return total;
 }
@@ -421,18 +465,15 @@ double Problem::stage_gradients(int n, const double* Z, int z_stride, const Pena
                });
   }
   for (const Resolved& r : inequalities_) {
-    batch_term(r, n, Z, z_stride, directions,
-               [&](int k, const double* y, const double* jac, int S, const int* zidx) {
-                 double slopes[kMaxTermOutputs];
-                 for (int i = 0; i < r.num_outputs; ++i) {
-                   double psi = 0.0;
-                   penalty(y[i], r.out_offset + i, psi, slopes[i]);
-                   total += psi;
-                 }
-                 if (S == 0) return;
-                 double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
-                 for (int c = 0; c < S; ++c) g[zidx[c]] += detail::column_dot(r.num_outputs, slopes, jac + c, S);
-               });
+    batch_penalized<Penalty, false>(r, n, Z, z_stride, directions, Function::PenaltyDerivatives::kGradient,
+                                    penalty,
+                                    [&](int k, const double* psi, const double* grad, const double*, int S,
+                                        const int* zidx) {
+                                      for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+                                      if (S == 0) return;
+                                      double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+                                      for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
+                                    });
   }
   return total;
 }

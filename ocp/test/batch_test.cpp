@@ -162,5 +162,62 @@ TEST(Batch, StageGradientsEqualThePerStageCalls) {
   }
 }
 
+
+/// Function::penalized_batch of the AD terms (rows reduced inside the lanes) equals the base
+/// class's reference, hessian_batch/jacobian_batch followed by the chain rule, in all three
+/// modes, for every inequality term and a few direction subsets; 13 points (a partial lane block).
+TEST(Batch, PenalizedRowsEqualTheChainRuleOfTheRowDerivatives) {
+  const Problem prob = make_problem();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Function::RowPenalty penalty{
+      [](const void*, int row, const double* g, int count, double* psi, double* slope, double* curvature) {
+        for (int l = 0; l < count; ++l) {
+          const double w = 1.0 + 0.1 * row, e = std::exp(-g[l]);
+          psi[l] = w * std::log1p(std::exp(g[l]));
+          slope[l] = w / (1.0 + e);
+          curvature[l] = w * e / ((1.0 + e) * (1.0 + e));
+        }
+      },
+      nullptr};
+  const Vec params(prob.parameters().begin(), prob.parameters().end());
+  int checked = 0;
+  for (const auto& member : prob.primitive().members()) {
+    for (const Term& t : member->inequalities) {
+      const Function& f = *t.function;
+      const int K = f.num_args(), M = f.num_outputs(), n = 13;
+      Vec a(static_cast<std::size_t>(n * K));
+      for (double& v : a) v = 2.0 * u(rng);
+      for (const std::vector<int>& seeds : {std::vector<int>{0}, std::vector<int>{0, K - 1}}) {
+        const int S = static_cast<int>(seeds.size()) == 2 && K == 1 ? 1 : static_cast<int>(seeds.size());
+        const int T = S * (S + 1) / 2;
+        for (auto what : {Function::PenaltyDerivatives::kGradient, Function::PenaltyDerivatives::kHessian,
+                          Function::PenaltyDerivatives::kGaussNewton}) {
+          Vec psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * S)),
+              hess(static_cast<std::size_t>(n * T), 7.0), psi_ref = psi, grad_ref = grad, hess_ref = hess;
+          f.penalized_batch(what, n, a.data(), params.data(), S, seeds.data(), 3, penalty, psi.data(),
+                            grad.data(), hess.data());
+          f.Function::penalized_batch(what, n, a.data(), params.data(), S, seeds.data(), 3, penalty,
+                                      psi_ref.data(), grad_ref.data(), hess_ref.data());
+          const std::string what_s = t.label + " mode " + std::to_string(static_cast<int>(what));
+          for (std::size_t i = 0; i < psi.size(); ++i) expect_equal(psi[i], psi_ref[i], what_s + " psi");
+          for (std::size_t i = 0; i < grad.size(); ++i) expect_equal(grad[i], grad_ref[i], what_s + " grad");
+          if (what == Function::PenaltyDerivatives::kGradient) {
+            for (double h : hess) EXPECT_EQ(h, 7.0) << what_s << ": the triangle was written";
+            continue;
+          }
+          // The reference's triangle of the rows comes from differences of the exact Jacobian
+          // (AD terms override hessian_batch exactly, so it is exact here too).
+          for (std::size_t i = 0; i < hess.size(); ++i) {
+            EXPECT_NEAR(hess[i], hess_ref[i], 1e-12 * std::max(1.0, std::abs(hess_ref[i]))) << what_s << " hess " << i;
+          }
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GE(checked, 8);
+}
+
 }  // namespace
 }  // namespace mpcb::ocp
