@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -111,7 +112,10 @@ void CGMRES::adopt(const ocp::Problem& p) {
   size_to(q_terminal_, nzc * nzc);
   size_to(costate_, N * static_cast<std::size_t>(nx_));
   size_to(dz_, N * nzc);
-  for (auto* v : {&dx_, &dlambda_, &dq_}) size_to(*v, nzc);
+  size_to(qdz_, N * nzc);
+  size_to(dense_, N * nxc * nzc);
+  for (auto* v : {&dx_, &dlambda_}) size_to(*v, nzc);
+  size_to(dq_, 3 * nzc);
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
 
   members_next_.clear();
@@ -256,12 +260,21 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
     p.dynamics_hessians(e - b, Z + static_cast<std::ptrdiff_t>(b) * nz_, nz_,
                         costate_.data() + static_cast<std::ptrdiff_t>(b) * nx_, nx_,
                         q_.data() + b * qsize, static_cast<int>(qsize));
+    // A_k = ∂f/∂z into the layout of the products: M_k = I + Δτ ∂f/∂x by rows, then B_kᵀ (a_);
+    // M_k by columns (at_).
+    double* A = dense_.data() + static_cast<std::ptrdiff_t>(b) * asize;
     for (int k = b; k < e; ++k) {
-      double* A = a_.data() + k * asize;
-      double* At = at_.data() + k * asize;
       p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, A);
+      double* M = a_.data() + k * asize;
+      double* Mc = at_.data() + k * asize;
+      double* Bt = M + static_cast<std::ptrdiff_t>(nxc_) * nxc_;
       for (int i = 0; i < nxc_; ++i) {
-        for (int j = 0; j < nzc_; ++j) At[j * nxc_ + i] = A[i * nzc_ + j];
+        for (int j = 0; j < nxc_; ++j) {
+          const double mij = (i == j ? 1.0 : 0.0) + dtau * A[i * nzc_ + j];
+          M[i * nxc_ + j] = mij;
+          Mc[j * nxc_ + i] = mij;
+        }
+        for (int u = 0; u < nu_; ++u) Bt[u * nxc_ + i] = A[i * nzc_ + nxc_ + u];
       }
     }
   });
@@ -272,85 +285,189 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
 
 namespace {
 
-/// The stored linearisation that a Jacobian product reads (controlled coordinates).
+/// The stored linearisation that a Jacobian product reads (controlled coordinates): per stage
+/// M_k = I + Δτ ∂f/∂x by rows followed by B_kᵀ = (∂f/∂u)ᵀ (m), M_k by columns (mt), Q_k, ∂h/∂z;
+/// and the product's scratch: δz_k and q_k = Q_k δz_k (+ (∂h/∂z)ᵀ δν_k) per stage.
 struct Linearization {
   int steps, nxc, nzc, nu, nh, nw;
   double dtau;
-  const double *a, *at, *q, *hz, *q_terminal;
-  double *dz, *dx, *dl, *dq;
+  const double *m, *mt, *q, *hz, *q_terminal;
+  double *dz, *qdz, *dx, *dl, *scratch;
 };
 
-/// out = F_U v. W: nzc when known at compile time (δx, δλ and δH_z then live in registers and the
-/// loops unroll), 0 for any width.
-template <int W>
-void jacobian_product_kernel(const Linearization& L, const double* __restrict v, double* __restrict out) {
-  constexpr int kLocal = W > 0 ? W : 1;
-  const int nzc = W > 0 ? W : L.nzc, nxc = L.nxc, nu = L.nu, nh = L.nh, nw = L.nw;
-  const double dtau = L.dtau;
-  const auto asize = static_cast<std::ptrdiff_t>(nxc) * nzc, qsize = static_cast<std::ptrdiff_t>(nzc) * nzc;
-  double dx_local[kLocal], dl_local[kLocal], q_local[kLocal];
-  double* __restrict dx = W > 0 ? dx_local : L.dx;
-  double* __restrict dl = W > 0 ? dl_local : L.dl;
-  double* __restrict q = W > 0 ? q_local : L.dq;
-  for (int i = 0; i < nzc; ++i) dx[i] = 0.0;
-  // Forward: δz_k = [δx_k; δu_k], δx_{k+1} = δx_k + Δτ A_k δz_k (δx_0 = 0: x(t) is given).
-  for (int k = 0; k < L.steps; ++k) {
-    double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nzc;
-    const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
-    for (int i = 0; i < nxc; ++i) dz[i] = dx[i];
-    for (int i = 0; i < nu; ++i) dz[nxc + i] = vk[i];
-    // By the columns of A_k (the rows of A_kᵀ): axpys of whole registers, no horizontal sums.
-    const double* __restrict At = L.at + k * asize;
-    double t[kLocal];
-    double* __restrict acc = W > 0 ? t : L.dq;
-    for (int i = 0; i < nxc; ++i) acc[i] = 0.0;
-    for (int j = 0; j < nzc; ++j) {
-      const double dj = dz[j];
-      const double* col = At + static_cast<std::ptrdiff_t>(j) * nxc;
-      for (int i = 0; i < nxc; ++i) acc[i] += col[i] * dj;
-    }
-    for (int i = 0; i < nxc; ++i) dx[i] += dtau * acc[i];
-  }
-  // Backward: δλ_N = ∇²φ δx_N; δH_z = Q_k δz_k + A_kᵀ δλ_{k+1} + (∂h/∂z)ᵀ δν_k,
-  // δF_k = [δH_u; ∂h/∂z δz_k], δλ_k = δλ_{k+1} + Δτ δH_x.
-  for (int i = 0; i < nxc; ++i) {
-    const double* row = L.q_terminal + static_cast<std::ptrdiff_t>(i) * nzc;
+/// δλ_N = ∇²φ δx_N.
+inline void terminal_costate(const Linearization& L, const double* dx, double* dl) {
+  for (int i = 0; i < L.nxc; ++i) {
+    const double* row = L.q_terminal + static_cast<std::ptrdiff_t>(i) * L.nzc;
     double s = 0.0;
-    for (int j = 0; j < nxc; ++j) s += row[j] * dx[j];
+    for (int j = 0; j < L.nxc; ++j) s += row[j] * dx[j];
     dl[i] = s;
   }
-  for (int k = L.steps - 1; k >= 0; --k) {
-    const double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nzc;
+}
+
+/// acc = Σ_j cols[j·n …] x[j] + init, as two interleaved sums: the recursions below are chains of
+/// multiply-adds from stage to stage, and two sums halve their length.
+inline void columns_times(int n, const double* __restrict cols, const double* __restrict x,
+                          const double* __restrict init, double* __restrict acc, double* __restrict odd) {
+  for (int i = 0; i < n; ++i) {
+    acc[i] = init[i];
+    odd[i] = 0.0;
+  }
+  int j = 0;
+  for (; j + 1 < n; j += 2) {
+    const double a = x[j], b = x[j + 1];
+    for (int i = 0; i < n; ++i) {
+      acc[i] += cols[j * n + i] * a;
+      odd[i] += cols[(j + 1) * n + i] * b;
+    }
+  }
+  if (j < n) {
+    for (int i = 0; i < n; ++i) acc[i] += cols[j * n + i] * x[j];
+  }
+  for (int i = 0; i < n; ++i) acc[i] += odd[i];
+}
+
+/// out = F_U v, in three sweeps. Forward: δz_k = [δx_k; v_k], δx_{k+1} = M_k δx_k + Δτ B_k v_k
+/// (δx_0 = 0: x(t) is given). Stage by stage, independent of each other: q_k = Q_k δz_k +
+/// (∂h/∂z)ᵀ δν_k and the equality rows ∂h/∂z δz_k. Backward: δλ_N = ∇²φ δx_N, δF_k,u = q_k,u +
+/// B_kᵀ δλ_{k+1}, δλ_k = M_kᵀ δλ_{k+1} + Δτ q_k,x. Only the two recursions carry a dependency from
+/// stage to stage, each one nx × nx product.
+void jacobian_product_kernel(const Linearization& L, const double* __restrict v, double* __restrict out) {
+  const int nx = L.nxc, nu = L.nu, nz = nx + nu, nh = L.nh, nw = L.nw;
+  const double dtau = L.dtau;
+  const auto asize = static_cast<std::ptrdiff_t>(nx) * nz, qsize = static_cast<std::ptrdiff_t>(nz) * nz;
+  double* __restrict dx = L.dx;
+  double* __restrict dl = L.dl;
+  double* __restrict c = L.scratch;
+  double* __restrict odd = L.scratch + nz;
+  double* __restrict prev = L.scratch + 2 * nz;
+  for (int i = 0; i < nx; ++i) dx[i] = 0.0;
+  for (int k = 0; k < L.steps; ++k) {
+    double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
+    const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
+    for (int i = 0; i < nx; ++i) dz[i] = dx[i];
+    for (int i = 0; i < nu; ++i) dz[nx + i] = vk[i];
+    const double* __restrict Bt = L.m + k * asize + static_cast<std::ptrdiff_t>(nx) * nx;
+    for (int i = 0; i < nx; ++i) c[i] = 0.0;
+    for (int u = 0; u < nu; ++u) {
+      const double vu = dtau * vk[u];
+      for (int i = 0; i < nx; ++i) c[i] += Bt[u * nx + i] * vu;
+    }
+    columns_times(nx, L.mt + k * asize, dz, c, dx, odd);
+  }
+  for (int k = 0; k < L.steps; ++k) {
+    const double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* __restrict Q = L.q + k * qsize;
-    const double* __restrict A = L.a + k * asize;
-    // Q is symmetric: accumulate it by columns, like Aᵀ, so both are axpys over whole rows.
-    for (int j = 0; j < nzc; ++j) q[j] = 0.0;
-    for (int i = 0; i < nzc; ++i) {
+    double* __restrict q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
+    for (int j = 0; j < nz; ++j) q[j] = 0.0;
+    for (int i = 0; i < nz; ++i) {  // Q is symmetric: by rows, an axpy over whole rows each
       const double di = dz[i];
-      const double* row = Q + static_cast<std::ptrdiff_t>(i) * nzc;
-      for (int j = 0; j < nzc; ++j) q[j] += row[j] * di;
+      const double* row = Q + static_cast<std::ptrdiff_t>(i) * nz;
+      for (int j = 0; j < nz; ++j) q[j] += row[j] * di;
     }
-    for (int i = 0; i < nxc; ++i) {
-      const double li = dl[i];
-      const double* row = A + static_cast<std::ptrdiff_t>(i) * nzc;
-      for (int j = 0; j < nzc; ++j) q[j] += row[j] * li;
-    }
-    double* o = out + static_cast<std::ptrdiff_t>(k) * nw;
     if (nh > 0) {
-      const double* Hz = L.hz + static_cast<std::ptrdiff_t>(k) * nh * nzc;
+      const double* Hz = L.hz + static_cast<std::ptrdiff_t>(k) * nh * nz;
       const double* dnu = v + static_cast<std::ptrdiff_t>(k) * nw + nu;
+      double* o = out + static_cast<std::ptrdiff_t>(k) * nw;
       for (int r = 0; r < nh; ++r) {
-        const double* row = Hz + static_cast<std::ptrdiff_t>(r) * nzc;
+        const double* row = Hz + static_cast<std::ptrdiff_t>(r) * nz;
         double s = 0.0;
-        for (int j = 0; j < nzc; ++j) {
+        for (int j = 0; j < nz; ++j) {
           s += row[j] * dz[j];
           q[j] += row[j] * dnu[r];
         }
         o[nu + r] = s;
       }
     }
-    for (int i = 0; i < nu; ++i) o[i] = q[nxc + i];
-    for (int i = 0; i < nxc; ++i) dl[i] += dtau * q[i];
+  }
+  terminal_costate(L, dx, dl);
+  for (int k = L.steps - 1; k >= 0; --k) {
+    const double* __restrict q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
+    const double* __restrict M = L.m + k * asize;  // row i of M_k at M + i nx, then B_kᵀ
+    const double* __restrict Bt = M + static_cast<std::ptrdiff_t>(nx) * nx;
+    double* o = out + static_cast<std::ptrdiff_t>(k) * nw;
+    for (int u = 0; u < nu; ++u) {
+      double s = q[nx + u];
+      for (int i = 0; i < nx; ++i) s += Bt[u * nx + i] * dl[i];
+      o[u] = s;
+    }
+    for (int j = 0; j < nx; ++j) {
+      c[j] = dtau * q[j];
+      prev[j] = dl[j];
+    }
+    columns_times(nx, M, prev, c, dl, odd);  // the rows of M_k are the columns of M_kᵀ
+  }
+}
+
+/// Eight doubles in one vector (AVX-512: one register; AVX2: two), loaded and stored unaligned.
+using Vec8 = double __attribute__((vector_size(64), aligned(8)));
+inline Vec8 load8(const double* p) {
+  Vec8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store8(double* p, const Vec8& v) { std::memcpy(p, &v, sizeof v); }
+inline double sum8(const Vec8& v) {
+  return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
+}
+/// Σ_j cols_j x[j] over eight columns of eight, as two interleaved sums.
+inline Vec8 columns_times8(const double* cols, const Vec8& x, const Vec8& init) {
+  Vec8 even = init + load8(cols) * x[0], odd = load8(cols + 8) * x[1];
+  even += load8(cols + 16) * x[2];
+  odd += load8(cols + 24) * x[3];
+  even += load8(cols + 32) * x[4];
+  odd += load8(cols + 40) * x[5];
+  even += load8(cols + 48) * x[6];
+  odd += load8(cols + 56) * x[7];
+  return even + odd;
+}
+
+/// jacobian_product_kernel for 8 controlled states, 2 inputs and no equalities (every driving set), on
+/// explicit vectors: δx, δλ and each stage's rows are whole registers. (The compiler's own
+/// vectorisation of the fixed-size loops produced scalar multiply-adds and lane permutations.)
+void jacobian_product_kernel_8x2(const Linearization& L, const double* __restrict v, double* __restrict out) {
+  constexpr int nx = 8, nz = 10, nw = 2;
+  constexpr std::ptrdiff_t asize = nx * nz, qsize = nz * nz;
+  const double dtau = L.dtau;
+  Vec8 dx = {};
+  for (int k = 0; k < L.steps; ++k) {
+    double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
+    const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
+    store8(dz, dx);
+    dz[8] = vk[0];
+    dz[9] = vk[1];
+    const double* Bt = L.m + k * asize + nx * nx;
+    const Vec8 c = load8(Bt) * (dtau * vk[0]) + load8(Bt + 8) * (dtau * vk[1]);
+    dx = columns_times8(L.mt + k * asize, dx, c);
+  }
+  for (int k = 0; k < L.steps; ++k) {
+    const double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
+    const double* Q = L.q + k * qsize;
+    double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
+    Vec8 lo_even = {}, lo_odd = {};
+    double hi0 = 0.0, hi1 = 0.0;
+    for (int i = 0; i < nz; i += 2) {  // Q is symmetric: by rows
+      const double a = dz[i], b = dz[i + 1];
+      lo_even += load8(Q + i * nz) * a;
+      lo_odd += load8(Q + (i + 1) * nz) * b;
+      hi0 += Q[i * nz + 8] * a + Q[(i + 1) * nz + 8] * b;
+      hi1 += Q[i * nz + 9] * a + Q[(i + 1) * nz + 9] * b;
+    }
+    store8(q, lo_even + lo_odd);
+    q[8] = hi0;
+    q[9] = hi1;
+  }
+  double dx_n[nx], dl_n[nx];
+  store8(dx_n, dx);
+  terminal_costate(L, dx_n, dl_n);
+  Vec8 dl = load8(dl_n);
+  for (int k = L.steps - 1; k >= 0; --k) {
+    const double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
+    const double* M = L.m + k * asize;  // the rows of M_k are the columns of M_kᵀ
+    double* o = out + static_cast<std::ptrdiff_t>(k) * nw;
+    o[0] = q[8] + sum8(load8(M + nx * nx) * dl);
+    o[1] = q[9] + sum8(load8(M + nx * nx + 8) * dl);
+    dl = columns_times8(M, dl, load8(q) * dtau);
   }
 }
 
@@ -358,18 +475,12 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
 
 void CGMRES::jacobian_product(const double* v, double* out) {
   ++products_;
-  const Linearization L{steps_, nxc_, nzc_, nu_, nh_, nw_, linearized_dtau_,
-                        a_.data(), at_.data(), q_.data(), hz_.data(), q_terminal_.data(),
-                        dz_.data(), dx_.data(), dlambda_.data(), dq_.data()};
-  switch (nzc_) {
-    case 4: return jacobian_product_kernel<4>(L, v, out);
-    case 6: return jacobian_product_kernel<6>(L, v, out);
-    case 8: return jacobian_product_kernel<8>(L, v, out);
-    case 10: return jacobian_product_kernel<10>(L, v, out);
-    case 12: return jacobian_product_kernel<12>(L, v, out);
-    case 16: return jacobian_product_kernel<16>(L, v, out);
-    default: return jacobian_product_kernel<0>(L, v, out);
-  }
+  const Linearization L{steps_,       nxc_,          nzc_,         nu_,        nh_,
+                        nw_,          linearized_dtau_, a_.data(), at_.data(), q_.data(),
+                        hz_.data(),   q_terminal_.data(), dz_.data(), qdz_.data(), dx_.data(),
+                        dlambda_.data(), dq_.data()};
+  if (nu_ == 2 && nxc_ == 8 && nh_ == 0) return jacobian_product_kernel_8x2(L, v, out);
+  jacobian_product_kernel(L, v, out);
 }
 
 void CGMRES::add_input_bound_slopes(const double* u, double* grad_u) const {

@@ -215,9 +215,10 @@ class CGMRES {
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, gbuf_;
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
-  // A_k = ∂f/∂z (nxc × nzc) and its transpose, Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the
-  // costates λ_{k+1} that weight ∇²f; and the sweeps' scratch.
-  std::vector<double> a_, at_, q_, hz_, q_terminal_, costate_, dz_, dx_, dlambda_, dq_;
+  // M_k = I + Δτ ∂f/∂x by rows then B_kᵀ = (∂f/∂u)ᵀ (a_, nxc × nzc), M_k by columns (at_),
+  // Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the costates λ_{k+1} that weight
+  // ∇²f; A_k = ∂f/∂z as the problem gives it (dense_); and the products' scratch.
+  std::vector<double> a_, at_, q_, hz_, q_terminal_, costate_, dense_, dz_, qdz_, dx_, dlambda_, dq_;
   double linearized_dtau_ = 0.0;
 
   /// Equality rows of each member, to map multipliers across switches.
