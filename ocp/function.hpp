@@ -65,9 +65,36 @@ class Function {
                                int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
                                double* psi, double* grad, double* hess) const;
 
+  /// Σ_r w_k[r] ∂²y_r/∂a² at n points in the S seeded directions, w_k = w + k·w_stride (M
+  /// weights per point; a solver passes the costates that weight the dynamics): hess n × T,
+  /// packed as in hessian_batch(). AutoDiffFunction forms the sum inside the lanes (one triangle
+  /// per point leaves them, not one per output); the default sums hessian_batch()'s.
+  virtual void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds,
+                                      const int* seeds, const double* w, int w_stride, double* hess) const;
+
   /// Largest K × M of the default jacobian_batch's scratch (ocp::Problem checks its terms).
   static constexpr int kMaxJacobianSize = 32 * 32;
 };
+
+inline void Function::weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds,
+                                             const int* seeds, const double* w, int w_stride,
+                                             double* hess) const {
+  const int K = num_args(), M = num_outputs(), T = triangle_size(num_seeds);
+  // Grown once per thread to the widest term: no allocation once a problem's shape was seen.
+  thread_local std::vector<double> y, jac, h;
+  for (auto* v : {&y, &jac, &h}) {
+    if (v->size() < static_cast<std::size_t>(M * std::max(K, T))) v->resize(static_cast<std::size_t>(M * std::max(K, T)));
+  }
+  for (int k = 0; k < n; ++k) {
+    hessian_batch(1, a + k * K, p, num_seeds, seeds, y.data(), jac.data(), h.data());
+    double* hk = hess + k * T;
+    std::fill(hk, hk + T, 0.0);
+    const double* wk = w + static_cast<std::ptrdiff_t>(k) * w_stride;
+    for (int r = 0; r < M; ++r) {
+      for (int t = 0; t < T; ++t) hk[t] += wk[r] * h[static_cast<std::size_t>(r * T + t)];
+    }
+  }
+}
 
 inline void Function::penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p,
                                       int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
@@ -193,6 +220,16 @@ class AutoDiffFunction final : public Function {
       }
     } else {
       Function::hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
+    }
+  }
+
+  void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
+                              const double* w, int w_stride, double* hess) const override {
+    if constexpr (K <= kMaxSeededArgs) {
+      weighted_table(std::make_integer_sequence<int, K + 1>{})[static_cast<std::size_t>(num_seeds)](
+          this, n, a, p, seeds, w, w_stride, hess);
+    } else {
+      Function::weighted_hessian_batch(n, a, p, num_seeds, seeds, w, w_stride, hess);
     }
   }
 
@@ -323,6 +360,38 @@ class AutoDiffFunction final : public Function {
       }
     });
   }
+  /// weighted_hessian_batch() on the lanes: Σ_r w[r] ∇²y_r lane-wise, lanes past a block's end
+  /// weighted 0.
+  template <int S>
+  void weighted(int n, const double* a, const double* p, const int* seeds, const double* w, int w_stride,
+                double* hess) const {
+    constexpr int T = triangle_size(S), L = kLanes;
+    using D = LaneDual<2, S, L>;
+    lanes<2, S>(n, a, p, seeds, [&](const D* out, int count, int k) {
+      alignas(64) double h[T][L] = {};
+      for (int r = 0; r < M; ++r) {
+        alignas(64) double wr[L] = {};
+        for (int l = 0; l < count; ++l) wr[l] = w[static_cast<std::ptrdiff_t>(k + l) * w_stride + r];
+        for (int t = 0; t < T; ++t)
+          for (int l = 0; l < L; ++l) h[t][l] += wr[l] * out[r].x[D::kHessian + t][l];
+      }
+      for (int l = 0; l < count; ++l)
+        for (int t = 0; t < T; ++t) hess[(k + l) * T + t] = h[t][l];
+    });
+  }
+  using Weighted = void (*)(const AutoDiffFunction*, int, const double*, const double*, const int*,
+                            const double*, int, double*);
+  /// [S]: entry S = 0 unused.
+  template <int... I>
+  static const std::array<Weighted, K + 1>& weighted_table(std::integer_sequence<int, I...>) {
+    static constexpr std::array<Weighted, K + 1> table = {
+        [](const AutoDiffFunction* self, int n, const double* a, const double* p, const int* seeds,
+           const double* w, int w_stride, double* hess) {
+          if constexpr (I > 0) self->template weighted<I>(n, a, p, seeds, w, w_stride, hess);
+        }...};
+    return table;
+  }
+
   using Penalized = void (*)(const AutoDiffFunction*, int, const double*, const double*, const int*, int,
                              const RowPenalty&, double*, double*, double*);
   template <int What, int... I>

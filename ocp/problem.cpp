@@ -545,15 +545,29 @@ void Problem::add_term_hessian(int M, int S, const int* zidx, const double* w, c
 
 void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
                                 double* Q, int q_stride) const {
+  // Σ_r w[r] ∇²f_r of a term formed inside its lanes (Function::weighted_hessian_batch): one
+  // triangle per stage to scatter, not one per output.
+  constexpr int kChunk = 32, kTriangle = kMaxTermArgs * (kMaxTermArgs + 1) / 2;
+  static constexpr double kOne[1] = {1.0};
+  double a[kChunk * kMaxTermArgs], hess[4 * kTriangle];
   for (const Resolved& r : dynamics_) {
-    if (!r.controlled) continue;
-    batch_term_second_order(r, n, Z, z_stride, [&](int k, const double*, const double* jac,
-                                                   const double* hess, int S, const int* zidx) {
-      if (S == 0) return;
-      const double* w = W + static_cast<std::ptrdiff_t>(k) * w_stride + r.out_offset;
-      add_term_hessian(r.num_outputs, S, zidx, w, nullptr, jac, hess,
-                       Q + static_cast<std::ptrdiff_t>(k) * q_stride);
-    });
+    if (!r.controlled || r.num_seeds == 0) continue;
+    const int K = r.num_args, S = r.num_seeds, T = S * (S + 1) / 2;
+    const int* positions = seed_position_.data() + r.seed_begin;
+    const int* zidx = seed_index_.data() + r.seed_begin;
+    const double* p = parameters_.data() + r.param_offset;
+    const int chunk = detail::whole_lanes(std::min(kChunk, 4 * kTriangle / T));
+    for (int k0 = 0; k0 < n; k0 += chunk) {
+      const int m = std::min(chunk, n - k0);
+      gather_stages(r, k0, m, Z, z_stride, a);
+      r.function->weighted_hessian_batch(m, a, p, S, positions,
+                                         W + static_cast<std::ptrdiff_t>(k0) * w_stride + r.out_offset, w_stride,
+                                         hess);
+      for (int k = 0; k < m; ++k) {
+        add_term_hessian(1, S, zidx, kOne, nullptr, nullptr, hess + k * T,
+                         Q + static_cast<std::ptrdiff_t>(k0 + k) * q_stride);
+      }
+    }
   }
 }
 
