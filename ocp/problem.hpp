@@ -158,9 +158,9 @@ class Problem {
   /// and G_k = G + k·g_stride,
   ///   G_k += ∇ℓ(z_k) + Σ_i ψ'(g_i(z_k)) ∇g_i(z_k),
   /// and returns Σ_k (ℓ(z_k) + Σ_i ψ(g_i(z_k))). Per stage this is stage_cost_gradient()
-  /// followed by penalized_inequalities(), with the same additions in the same order (bit for
-  /// bit). With Directions::kControlled only the entries of G for inputs and controlled states
-  /// are computed; the others are left untouched.
+  /// followed by penalized_inequalities(), to rounding (an inequality term's rows are summed
+  /// inside its lanes, Function::penalized_batch). With Directions::kControlled only the entries
+  /// of G for inputs and controlled states are computed; the others are left untouched.
   template <class Penalty>
   double stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
                          int g_stride, Directions directions = Directions::kAll) const;
