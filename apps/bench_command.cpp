@@ -109,32 +109,31 @@ int run_bench(const BenchOptions& opt) {
         fails += r.status == Status::kFailed ? 1 : 0;
         plant_step(problem, x, solver.input(), s.sampling_period, z, f);
       }
-      // One evaluation of F at the state reached: minimum over repetitions.
-      double eval_us = std::nan("");
-      for (int e = 0; e < opt.evals; ++e) {
-        const auto start = std::chrono::steady_clock::now();
-        const double norm = solver.residual_norm(opt.updates * s.sampling_period, x);
-        const double us =
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-        if (!(us >= eval_us) && std::isfinite(norm)) eval_us = us;
-      }
-      // The parts of an update, at the same state: the linearising evaluation and one product
-      // F_U v with it (minimum over repetitions each).
-      double linearize_us = std::nan(""), product_us = std::nan("");
-      {
-        std::vector<double> F(static_cast<std::size_t>(solver.num_unknowns())), v(F.size(), 1e-3), Fv(F.size());
-        const auto min_time = [&](double& best, auto&& work) {
-          for (int e = 0; e < opt.evals; ++e) {
-            const auto start = std::chrono::steady_clock::now();
-            work();
-            const double us =
-                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-            if (!(us >= best)) best = us;
-          }
-        };
-        min_time(linearize_us, [&] { solver.linearize(opt.updates * s.sampling_period, x, F); });
-        min_time(product_us, [&] { solver.jacobian_product(v, Fv); });
-      }
+      // The parts of an update at the state reached, each the minimum over repetitions: a plain
+      // evaluation of F (a non-finite one does not count), the linearising evaluation and one
+      // product F_U v with that linearisation.
+      const auto min_time = [&](auto&& work) {
+        double best = std::nan("");
+        for (int e = 0; e < opt.evals; ++e) {
+          const auto start = std::chrono::steady_clock::now();
+          const bool valid = work();
+          const double us =
+              std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+          if (!(us >= best) && valid) best = us;
+        }
+        return best;
+      };
+      const double t_end = opt.updates * s.sampling_period;
+      std::vector<double> F(static_cast<std::size_t>(solver.num_unknowns())), v(F.size(), 1e-3), Fv(F.size());
+      const double eval_us = min_time([&] { return std::isfinite(solver.residual_norm(t_end, x)); });
+      const double linearize_us = min_time([&] {
+        solver.linearize(t_end, x, F);
+        return true;
+      });
+      const double product_us = min_time([&] {
+        solver.jacobian_product(v, Fv);
+        return true;
+      });
       const Stats t = stats(times), res = stats(residuals);
       evaluations /= std::max(1, opt.updates);
       products /= std::max(1, opt.updates);

@@ -355,12 +355,30 @@ inline void vector_sincos(const double* in, double* s, double* c) {
     }                                                                          \
     return detail::chain(a, f, d1, d2);                                        \
   }
+/// sin and cos from one vector sincos over the lanes.
+template <int O, int N, int L>
+LaneDual<O, N, L> sin(const LaneDual<O, N, L>& a) {
+  double s[L], c[L], minus_s[L];
+  detail::vector_sincos<L>(a.x[0], s, c);
+  for (int l = 0; l < L; ++l) minus_s[l] = -s[l];
+  return detail::chain(a, s, c, minus_s);
+}
+template <int O, int N, int L>
+LaneDual<O, N, L> cos(const LaneDual<O, N, L>& a) {
+  double s[L], c[L], minus_s[L], minus_c[L];
+  detail::vector_sincos<L>(a.x[0], s, c);
+  for (int l = 0; l < L; ++l) {
+    minus_s[l] = -s[l];
+    minus_c[l] = -c[l];
+  }
+  return detail::chain(a, c, minus_s, minus_c);
+}
 /// A unary function whose value comes for all lanes at once (VALUE fills f from the values v),
 /// then its two derivatives lane by lane.
 #define MPCB_LANE_UNARY_VECTOR(name, VALUE, ...)                              \
   template <int O, int N, int L>                                               \
   LaneDual<O, N, L> name(const LaneDual<O, N, L>& a) {                           \
-    double f[L], d1[L], d2[L], aux[L];                                         \
+    double f[L], d1[L], d2[L];                                                 \
     const double* v = a.x[0];                                                  \
     VALUE;                                                                     \
     for (int l = 0; l < L; ++l) {                                              \
@@ -368,12 +386,6 @@ inline void vector_sincos(const double* in, double* s, double* c) {
     }                                                                          \
     return detail::chain(a, f, d1, d2);                                        \
   }
-MPCB_LANE_UNARY_VECTOR(sin, detail::vector_sincos<L>(v, f, aux), {
-  d1[l] = aux[l]; d2[l] = -f[l];
-})
-MPCB_LANE_UNARY_VECTOR(cos, detail::vector_sincos<L>(v, aux, f), {
-  d1[l] = -aux[l]; d2[l] = -f[l];
-})
 MPCB_LANE_UNARY_VECTOR(tan, detail::vector_map<L>(v, f, [](const auto& b) { return xsimd::tan(b); }), {
   d1[l] = 1.0 + f[l] * f[l]; d2[l] = 2.0 * f[l] * d1[l];
 })
