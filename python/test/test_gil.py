@@ -31,12 +31,13 @@ class Ticker(threading.Thread):
 
 
 def long_solver():
-    """Newton-GMRES that cannot meet its tolerance: newton_max_iterations full iterations."""
+    """Newton-GMRES that cannot meet its tolerance: newton_max_iterations full iterations
+    (400: about 0.4 s on the 2-core VM, 2026-12-18; 60 had become 0.07 s, too short to tell)."""
     problem = mb.compose(mb.kbm + mb.lc(y_ref=3.5) + mb.cs(v_ref=10.0) + mb.pv(0) + mb.pv(1) + mb.pv(2))
     x0 = problem.state({"ego.v": 8.0, "pv/0.x": 20.0, "pv/1.x": 5.0, "pv/1.y": 3.5, "pv/2.x": -15.0, "pv/2.y": 3.5})
     settings = mb.Configuration().effective_solver_settings()
     settings.newton_tolerance = 1e-300
-    settings.newton_max_iterations = 60
+    settings.newton_max_iterations = 400
     return mb.Solver(problem, settings=settings), x0
 
 
