@@ -11,6 +11,7 @@ using config_io::Rule;
 
 namespace {
 constexpr std::array<std::string_view, 2> kCurvatures = {"exact", "gauss-newton"};
+constexpr std::array<std::string_view, 2> kStateDerivatives = {"linearized", "difference"};
 constexpr int kMaxIterations = 1000000;
 }  // namespace
 
@@ -20,6 +21,10 @@ void describe(Fields& f, solver::Settings& s) {
     c.real("zeta", s.zeta, Rule::kPositive);
     c.real("sampling_period", s.sampling_period, Rule::kPositive);
     c.integer("kmax", s.kmax, 1, kMaxIterations);
+    int derivative = s.state_derivative == solver::Settings::StateDerivative::kLinearized ? 0 : 1;
+    c.choice("state_derivative", derivative, kStateDerivatives);
+    s.state_derivative = derivative == 0 ? solver::Settings::StateDerivative::kLinearized
+                                         : solver::Settings::StateDerivative::kDifference;
     c.real("difference_step", s.difference_step, Rule::kPositive);
     c.check(s.difference_step < 1e-2, "difference_step", "must be small (below 1e-2)");
     int curvature = s.constraint_curvature == ocp::ConstraintCurvature::kExact ? 0 : 1;

@@ -137,7 +137,9 @@ solver:
   zeta: 100.0           # ζ of the stabilised continuation dF/dt = −ζ F [1/s] (> 0)
   sampling_period: 0.01 # Δt of one update, U ← U + Δt U̇ [s] (> 0)
   kmax: 10              # GMRES iterations per update (integer ≥ 1)
-  difference_step: 1.0e-8  # h of the forward difference of F_x ẋ + F_t (> 0, below 1e-2)
+  state_derivative: linearized  # F_x ẋ of an update: linearized (from the linearisation, in the
+                        #   sweep of F_U U̇; no second evaluation) or difference (F at x + h ẋ)
+  difference_step: 1.0e-8  # h of the differences of F_x ẋ + F_t (> 0, below 1e-2)
   constraint_curvature: exact  # curvature of the g rows in F_U: exact (ψ'' ∇g∇gᵀ + ψ' ∇²g) or
                         #   gauss-newton (without ψ' ∇²g: ≈ 30 % faster, tracks worse); F is the same
   barrier_weight: 0.01  # r of the barrier ψ(g) = −r ln(−g) (> 0)

@@ -161,15 +161,27 @@ void Problem::resolve_seeds(const std::vector<char>& controlled_var) {
   for (auto* terms : {&stage_costs_, &inequalities_, &equalities_, &dynamics_, &terminal_costs_}) {
     for (Resolved& r : *terms) {
       r.seed_begin = static_cast<int>(seed_position_.size());
+      r.reads_uncontrolled = false;
       const int* idx = args_of(r);
       for (int i = 0; i < r.num_args; ++i) {
-        if (controlled_var[static_cast<std::size_t>(idx[i])] == 0) continue;
+        if (controlled_var[static_cast<std::size_t>(idx[i])] == 0) {
+          r.reads_uncontrolled = true;  // inputs are always controlled: this is a state
+          continue;
+        }
         seed_position_.push_back(i);
         seed_index_.push_back(idx[i]);
       }
       r.num_seeds = static_cast<int>(seed_position_.size()) - r.seed_begin;
     }
   }
+  const auto any_reads = [](const std::vector<Resolved>& terms, bool controlled_dynamics_only) {
+    return std::any_of(terms.begin(), terms.end(), [&](const Resolved& r) {
+      return r.reads_uncontrolled && (!controlled_dynamics_only || r.controlled);
+    });
+  };
+  stage_terms_read_uncontrolled_ = any_reads(stage_costs_, false) || any_reads(inequalities_, false);
+  uncontrolled_in_stage_terms_only_ =
+      !any_reads(dynamics_, true) && !any_reads(equalities_, false) && !any_reads(terminal_costs_, false);
 }
 
 std::vector<Problem::Resolved> Problem::resolve(const std::vector<Term>& terms,
@@ -353,6 +365,7 @@ void Problem::dynamics_linearize_batch(int n, const double* Z, int z_stride, dou
   for (const Resolved& r : dynamics_) {
     if (!selected(r, which)) continue;
     const int size = r.num_outputs * r.num_args;
+    if (size == 0) continue;  // a term of no argument has no Jacobian to keep
     batch_term(r, n, Z, z_stride, Directions::kAll,
                [&](int k, const double*, const double* jac, int, const int*) {
                  std::copy(jac, jac + size, packed + static_cast<std::ptrdiff_t>(k) * packed_stride + offset);
@@ -552,7 +565,7 @@ void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const doub
   double a[kChunk * kMaxTermArgs], hess[4 * kTriangle];
   for (const Resolved& r : dynamics_) {
     if (!r.controlled || r.num_seeds == 0) continue;
-    const int K = r.num_args, S = r.num_seeds, T = S * (S + 1) / 2;
+    const int S = r.num_seeds, T = S * (S + 1) / 2;
     const int* positions = seed_position_.data() + r.seed_begin;
     const int* zidx = seed_index_.data() + r.seed_begin;
     const double* p = parameters_.data() + r.param_offset;

@@ -43,6 +43,11 @@ enum class Blocks { kAll, kControlled, kUncontrolled };
 /// needs; an agent's position then costs no derivative lanes in a distance constraint).
 enum class Directions { kAll, kControlled };
 
+/// Which stage terms (costs and inequalities) a batched evaluation covers: all, or only those
+/// that read a state of an uncontrolled block (an agent's position in a distance row): what
+/// changes when only the agents' predicted motion moves.
+enum class Terms { kAll, kReadingUncontrolled };
+
 /// How a second-order evaluation treats the curvature of the inequality rows inside a penalty
 /// ψ(g): exactly (ψ'' ∇g∇gᵀ + ψ' ∇²g), or Gauss–Newton (ψ'' ∇g∇gᵀ only: positive semidefinite,
 /// and no second derivatives of the rows).
@@ -110,6 +115,12 @@ class Problem {
   int nzc() const { return nxc_ + nu_; }
   int nxc() const { return nxc_; }
   std::span<const int> controlled_positions() const { return controlled_position_; }
+  /// True when states of uncontrolled blocks are read by stage costs and inequalities only (not
+  /// by a controlled block's dynamics, an equality or the terminal cost): then F depends on them
+  /// through the stage terms of Terms::kReadingUncontrolled alone.
+  bool uncontrolled_read_by_stage_terms_only() const { return uncontrolled_in_stage_terms_only_; }
+  /// Whether any stage cost or inequality reads a state of an uncontrolled block.
+  bool stage_terms_read_uncontrolled() const { return stage_terms_read_uncontrolled_; }
 
   // --- stage evaluation -------------------------------------------------------------------
   /// f(x, u) for the chosen blocks (other entries of f are left untouched).
@@ -160,10 +171,12 @@ class Problem {
   /// and returns Σ_k (ℓ(z_k) + Σ_i ψ(g_i(z_k))). Per stage this is stage_cost_gradient()
   /// followed by penalized_inequalities(), to rounding (an inequality term's rows are summed
   /// inside its lanes, Function::penalized_batch). With Directions::kControlled only the entries
-  /// of G for inputs and controlled states are computed; the others are left untouched.
+  /// of G for inputs and controlled states are computed; the others are left untouched. `terms`
+  /// selects the terms summed (and returned).
   template <class Penalty>
   double stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
-                         int g_stride, Directions directions = Directions::kAll) const;
+                         int g_stride, Directions directions = Directions::kAll,
+                         Terms terms = Terms::kAll) const;
 
   /// stage_gradients() and, in the controlled coordinates, the Hessians of the same sums:
   ///   Q_k += ∇²ℓ(z_k) + Σ_i [ψ''(g_i) ∇g_i ∇g_iᵀ + ψ'(g_i) ∇²g_i],   Q_k = Q + k·q_stride (nzc × nzc).
@@ -171,11 +184,13 @@ class Problem {
   /// rows are then differentiated once only).
   /// G_k and the returned sum are those of stage_gradients(…, Directions::kControlled) (to
   /// rounding: the second-order arithmetic orders some operations differently). Penalty: `void operator()(double g, int row, double& psi, double& slope,
-  /// double& curvature) const`.
+  /// double& curvature) const`. With `G_reading` (stride g_stride), the gradients of the terms
+  /// of Terms::kReadingUncontrolled are also added there, alone.
   template <class Penalty>
   double stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
                         int g_stride, double* Q, int q_stride,
-                        ConstraintCurvature curvature = ConstraintCurvature::kExact) const;
+                        ConstraintCurvature curvature = ConstraintCurvature::kExact,
+                        double* G_reading = nullptr) const;
   /// Q_k += Σ_r w_k[r] ∇²f_r(z_k) over the controlled blocks' dynamics, in the controlled
   /// coordinates; w_k = W + k·w_stride has nx entries (a solver passes the costate λ_{k+1}).
   void dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
@@ -210,6 +225,7 @@ class Problem {
     int out_offset = 0;    // first row in f (state index), g or h
     int member = 0;
     bool controlled = true;  // for dynamics: the block is controlled
+    bool reads_uncontrolled = false;  // an argument is a state of an uncontrolled block
     int seed_begin = 0;      // into seed_position_ / seed_index_: the arguments that are inputs or
     int num_seeds = 0;       // controlled states (Directions::kControlled)
   };
@@ -254,6 +270,9 @@ class Problem {
   }
   void gather(const Resolved& r, const double* z, double* a) const;
   static bool selected(const Resolved& r, Blocks which);
+  static bool selected(const Resolved& r, Terms which) {
+    return which == Terms::kAll || r.reads_uncontrolled;
+  }
 
   Primitive primitive_;
   InputSpace inputs_;
@@ -267,6 +286,7 @@ class Problem {
   std::vector<int> seed_position_, seed_index_;
   std::vector<int> controlled_position_;
   int nxc_ = 0;
+  bool uncontrolled_in_stage_terms_only_ = true, stage_terms_read_uncontrolled_ = false;
   std::vector<Resolved> dynamics_, stage_costs_, terminal_costs_, inequalities_, equalities_;
   std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
 };
@@ -421,9 +441,15 @@ void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_s
 template <class Penalty>
 double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty,
                                double* G, int g_stride, double* Q, int q_stride,
-                               ConstraintCurvature curvature) const {
+                               ConstraintCurvature curvature, double* G_reading) const {
   double total = 0.0;
   static constexpr double kOne[1] = {1.0};
+  // The gradient of a term reading uncontrolled states, also into G_reading.
+  const auto add_reading = [&](const Resolved& r, int k, const double* grad, int S, const int* zidx) {
+    if (G_reading == nullptr || !r.reads_uncontrolled) return;
+    double* g = G_reading + static_cast<std::ptrdiff_t>(k) * g_stride;
+    for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
+  };
   for (const Resolved& r : stage_costs_) {
     batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
                                                    const double* hess, int S, const int* zidx) {
@@ -431,6 +457,7 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
       if (S == 0) return;
       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
       for (int c = 0; c < S; ++c) g[zidx[c]] += jac[c];
+      add_reading(r, k, jac, S, zidx);
       add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
     });
   }
@@ -445,6 +472,7 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
                                      if (S == 0) return;
                                      double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
                                      for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
+                                     add_reading(r, k, grad, S, zidx);
                                      add_term_hessian(1, S, zidx, kOneRow, nullptr, grad, hess,
                                                       Q + static_cast<std::ptrdiff_t>(k) * q_stride);
                                    });
@@ -454,9 +482,10 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
 
 template <class Penalty>
 double Problem::stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty,
-                                double* G, int g_stride, Directions directions) const {
+                                double* G, int g_stride, Directions directions, Terms terms) const {
   double total = 0.0;
   for (const Resolved& r : stage_costs_) {
+    if (!selected(r, terms)) continue;
     batch_term(r, n, Z, z_stride, directions,
                [&](int k, const double* y, const double* jac, int S, const int* zidx) {
                  total += y[0];
@@ -465,6 +494,7 @@ double Problem::stage_gradients(int n, const double* Z, int z_stride, const Pena
                });
   }
   for (const Resolved& r : inequalities_) {
+    if (!selected(r, terms)) continue;
     batch_penalized<Penalty, false>(r, n, Z, z_stride, directions, Function::PenaltyDerivatives::kGradient,
                                     penalty,
                                     [&](int k, const double* psi, const double* grad, const double*, int S,

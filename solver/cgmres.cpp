@@ -102,7 +102,7 @@ void CGMRES::adopt(const ocp::Problem& p) {
   for (auto& z : z_) size_to(z, (N + 1) * static_cast<std::size_t>(nz_));
   size_to(lin_, N * static_cast<std::size_t>(packed_));
   size_to(grad_, N * static_cast<std::size_t>(nz_));
-  for (auto* v : {&fbuf_, &lambda_, &tmp_, &x1_}) size_to(*v, static_cast<std::size_t>(nz_));
+  for (auto* v : {&fbuf_, &lambda_, &tmp_, &x1_, &xdot_}) size_to(*v, static_cast<std::size_t>(nz_));
   size_to(gbuf_, static_cast<std::size_t>(p.ng()));
   const auto nzc = static_cast<std::size_t>(nzc_), nxc = static_cast<std::size_t>(nxc_);
   size_to(a_, N * nxc * nzc);
@@ -117,6 +117,13 @@ void CGMRES::adopt(const ocp::Problem& p) {
   for (auto* v : {&dx_, &dlambda_}) size_to(*v, nzc);
   size_to(dq_, 3 * nzc);
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
+  linearized_state_derivative_ = settings_.state_derivative == Settings::StateDerivative::kLinearized &&
+                                 settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_stage_terms_only();
+  const std::size_t reading = linearized_state_derivative_ && p.stage_terms_read_uncontrolled() ? N : 0;
+  size_to(grad_reading_, reading * static_cast<std::size_t>(nz_));
+  size_to(grad_reading1_, reading * static_cast<std::size_t>(nz_));
+  size_to(source_, reading * nzc);
+  size_to(dx0_, nxc);
 
   members_next_.clear();
   members_next_.reserve(p.members().size());
@@ -218,8 +225,11 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
     if (linearize) {
       double* Q = q_.data() + b * qsize;
       std::fill(Q, Q + (e - b) * qsize, 0.0);
+      // The gradients of the terms reading agents, alone too, for linearized_state_derivative().
+      double* Gr = grad_reading_.empty() ? nullptr : grad_reading_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+      if (Gr != nullptr) std::fill(Gr, Gr + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
       p.stage_hessians(e - b, Zb, nz_, barrier_.slope_curvature(), G, nz_, Q,
-                       static_cast<int>(qsize), settings_.constraint_curvature);
+                       static_cast<int>(qsize), settings_.constraint_curvature, Gr);
     } else {
       p.stage_gradients(e - b, Zb, nz_, barrier_.slope_only(), G, nz_, ocp::Directions::kControlled);
     }
@@ -293,6 +303,8 @@ struct Linearization {
   double dtau;
   const double *m, *mt, *q, *hz, *q_terminal;
   double *dz, *qdz, *dx, *dl, *scratch;
+  /// δx_0 (nxc; nullptr: 0) and a term added to every q_k (N × nzc; nullptr: none).
+  const double *dx0, *source;
 };
 
 /// δλ_N = ∇²φ δx_N.
@@ -341,7 +353,7 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
   double* __restrict c = L.scratch;
   double* __restrict odd = L.scratch + nz;
   double* __restrict prev = L.scratch + 2 * nz;
-  for (int i = 0; i < nx; ++i) dx[i] = 0.0;
+  for (int i = 0; i < nx; ++i) dx[i] = L.dx0 != nullptr ? L.dx0[i] : 0.0;
   for (int k = 0; k < L.steps; ++k) {
     double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
@@ -359,7 +371,8 @@ void jacobian_product_kernel(const Linearization& L, const double* __restrict v,
     const double* __restrict dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* __restrict Q = L.q + k * qsize;
     double* __restrict q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
-    for (int j = 0; j < nz; ++j) q[j] = 0.0;
+    const double* src = L.source != nullptr ? L.source + static_cast<std::ptrdiff_t>(k) * nz : nullptr;
+    for (int j = 0; j < nz; ++j) q[j] = src != nullptr ? src[j] : 0.0;
     for (int i = 0; i < nz; ++i) {  // Q is symmetric: by rows, an axpy over whole rows each
       const double di = dz[i];
       const double* row = Q + static_cast<std::ptrdiff_t>(i) * nz;
@@ -429,7 +442,7 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
   constexpr int nx = 8, nz = 10, nw = 2;
   constexpr std::ptrdiff_t asize = nx * nz, qsize = nz * nz;
   const double dtau = L.dtau;
-  Vec8 dx = {};
+  Vec8 dx = L.dx0 != nullptr ? load8(L.dx0) : Vec8{};
   for (int k = 0; k < L.steps; ++k) {
     double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
@@ -444,8 +457,9 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
     const double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* Q = L.q + k * qsize;
     double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
-    Vec8 lo_even = {}, lo_odd = {};
-    double hi0 = 0.0, hi1 = 0.0;
+    const double* src = L.source != nullptr ? L.source + static_cast<std::ptrdiff_t>(k) * nz : nullptr;
+    Vec8 lo_even = src != nullptr ? load8(src) : Vec8{}, lo_odd = {};
+    double hi0 = src != nullptr ? src[8] : 0.0, hi1 = src != nullptr ? src[9] : 0.0;
     for (int i = 0; i < nz; i += 2) {  // Q is symmetric: by rows
       const double a = dz[i], b = dz[i + 1];
       lo_even += load8(Q + i * nz) * a;
@@ -473,14 +487,50 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
 
 }  // namespace
 
-void CGMRES::jacobian_product(const double* v, double* out) {
+void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, const double* source) {
   ++products_;
-  const Linearization L{steps_,       nxc_,          nzc_,         nu_,        nh_,
-                        nw_,          linearized_dtau_, a_.data(), at_.data(), q_.data(),
-                        hz_.data(),   q_terminal_.data(), dz_.data(), qdz_.data(), dx_.data(),
-                        dlambda_.data(), dq_.data()};
+  const Linearization L{steps_,          nxc_,       nzc_,       nu_,       nh_,
+                        nw_,             linearized_dtau_, a_.data(), at_.data(), q_.data(),
+                        hz_.data(),      q_terminal_.data(), dz_.data(), qdz_.data(), dx_.data(),
+                        dlambda_.data(), dq_.data(), dx0,       source};
   if (nu_ == 2 && nxc_ == 8 && nh_ == 0) return jacobian_product_kernel_8x2(L, v, out);
   jacobian_product_kernel(L, v, out);
+}
+
+void CGMRES::linearized_state_derivative(const double* udot, const double* xdot, double h, double* out) {
+  const ocp::Problem& p = *problem_;
+  const std::span<const int> position = p.controlled_positions();
+  for (int i : controlled_) dx0_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = xdot[i];
+  if (grad_reading_.empty()) {
+    jacobian_product(udot, out, dx0_.data());
+    return;
+  }
+  // Slot 1 holds the agents' predictions from x₁ (prepare_slot); give it slot 0's controlled
+  // states and inputs, so that only the agents moved. The terms reading agents, alone, there.
+  const double* Z0 = z_[0].data();
+  double* Z1 = z_[1].data();
+  for (int k = 0; k < steps_; ++k) {
+    const double* z0 = Z0 + static_cast<std::ptrdiff_t>(k) * nz_;
+    double* z1 = Z1 + static_cast<std::ptrdiff_t>(k) * nz_;
+    for (int i : controlled_) z1[i] = z0[i];
+    std::copy(z0 + nx_, z0 + nz_, z1 + nx_);
+  }
+  worker_.run(steps_, [&](int b, int e) {
+    double* G = grad_reading1_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+    std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+    p.stage_gradients(e - b, Z1 + static_cast<std::ptrdiff_t>(b) * nz_, nz_, barrier_.slope_only(), G, nz_,
+                      ocp::Directions::kControlled, ocp::Terms::kReadingUncontrolled);
+  });
+  for (int k = 0; k < steps_; ++k) {
+    const double* g0 = grad_reading_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+    const double* g1 = grad_reading1_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+    double* src = source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_;
+    for (int i = 0; i < nz_; ++i) {
+      const int c = position[static_cast<std::size_t>(i)];
+      if (c >= 0) src[c] = (g1[i] - g0[i]) / h;
+    }
+  }
+  jacobian_product(udot, out, dx0_.data(), source_.data());
 }
 
 void CGMRES::add_input_bound_slopes(const double* u, double* grad_u) const {
@@ -779,9 +829,10 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   double* z = tmp_.data();
   std::copy(x0.begin(), x0.end(), z);
   std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
-  p.dynamics(z, fbuf_.data());
-  for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * fbuf_[i];
-  prepare_slot(1, x1_.data(), dtau1);
+  p.dynamics(z, xdot_.data());
+  for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
+  const bool from_linearization = linearized_state_derivative_ && dtau1 == dtau;
+  if (!from_linearization || !grad_reading_.empty()) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {
     prepare_slot(0, x0.data(), dtau);
     residual(u_.data(), 0, dtau, f0_.data(), true);
@@ -814,11 +865,17 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     rep.status = Status::kFailed;
     return finish();
   }
-  // F_x ẋ + F_t by one forward difference; F_U exactly from the linearisation at (U, x, t):
-  // r₀ = −ζF − (F(U, x₁, t₁) − F(U, x, t)) / h − F_U U̇_prev.
-  residual(u_.data(), 1, dtau1, f1_.data());
-  jacobian_product(udot_.data(), f2_.data());
-  for (int i = 0; i < n_; ++i) r0_[i] = -settings_.zeta * f0_[i] - (f1_[i] - f0_[i]) / h - f2_[i];
+  if (from_linearization) {
+    // r₀ = −ζF − [F_U U̇_prev + F_x ẋ], one sweep through the linearisation at (U, x, t).
+    linearized_state_derivative(udot_.data(), xdot_.data(), h, f2_.data());
+    for (int i = 0; i < n_; ++i) r0_[i] = -settings_.zeta * f0_[i] - f2_[i];
+  } else {
+    // F_x ẋ + F_t by one forward difference; F_U exactly from the linearisation at (U, x, t):
+    // r₀ = −ζF − (F(U, x₁, t₁) − F(U, x, t)) / h − F_U U̇_prev.
+    residual(u_.data(), 1, dtau1, f1_.data());
+    jacobian_product(udot_.data(), f2_.data());
+    for (int i = 0; i < n_; ++i) r0_[i] = -settings_.zeta * f0_[i] - (f1_[i] - f0_[i]) / h - f2_[i];
+  }
 
   auto apply = [&](const double* v, double* av) { jacobian_product(v, av); };
   std::fill(d_.begin(), d_.begin() + n_, 0.0);

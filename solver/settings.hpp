@@ -26,8 +26,16 @@ struct Settings {
   double sampling_period = 0.01;
   /// GMRES iterations per update (k_max).
   int kmax = 10;
-  /// h of the forward difference F_x ẋ + F_t ≈ (F(U, x + h ẋ, t + h) − F(U, x, t)) / h. (F_U v is
-  /// exact: a product with the stored linearisation.)
+  /// How an update forms F_x ẋ + F_t (F_U v is exact either way: a product with the stored
+  /// linearisation). kLinearized: from the linearisation at (U, x, t) as well, in the same sweep
+  /// as F_U U̇: exactly for the controlled states (δx_0 = ẋ), and for the terms that read the
+  /// agents' predicted states by a difference of those terms' gradients alone (their states moved
+  /// by h ẋ); no second evaluation of the whole problem. It falls back to kDifference when the
+  /// horizon grows (F_t ≠ 0) or an agent's state enters F other than through stage terms.
+  /// kDifference: (F(U, x + h ẋ, t + h) − F(U, x, t)) / h, a second evaluation.
+  enum class StateDerivative { kLinearized, kDifference };
+  StateDerivative state_derivative = StateDerivative::kLinearized;
+  /// h of the differences above.
   double difference_step = 1e-8;
   /// The curvature of the inequality rows in F_U: exact (ψ'' ∇g∇gᵀ + ψ' ∇²g) or Gauss–Newton
   /// (without ψ' ∇²g: positive semidefinite, and the rows are differentiated once only, ≈ 30 %

@@ -25,6 +25,7 @@ class SolverSettings:
     sampling_period: float
     kmax: int
     difference_step: float
+    state_derivative: str
     constraint_curvature: str
     barrier_weight: float
     barrier_relaxation: float

@@ -24,6 +24,16 @@ ocp::ConstraintCurvature parse_curvature(const std::string& text) {
   throw std::invalid_argument("constraint_curvature '" + text + "' is neither 'exact' nor 'gauss-newton'");
 }
 
+const char* derivative_name(solver::Settings::StateDerivative d) {
+  return d == solver::Settings::StateDerivative::kLinearized ? "linearized" : "difference";
+}
+
+solver::Settings::StateDerivative parse_derivative(const std::string& text) {
+  if (text == "linearized") return solver::Settings::StateDerivative::kLinearized;
+  if (text == "difference") return solver::Settings::StateDerivative::kDifference;
+  throw std::invalid_argument("state_derivative '" + text + "' is neither 'linearized' nor 'difference'");
+}
+
 /// The effective configuration as a nested dict, and its hash (as summary.json records them).
 apps::RunSummary recorded(const sim::MpcControllerSettings& s) {
   apps::RunSummary summary;
@@ -45,6 +55,10 @@ horizon; validate() raises ValueError naming a bad field.)doc");
       .def_readwrite("zeta", &solver::Settings::zeta, "continuation gain [1/s]")
       .def_readwrite("sampling_period", &solver::Settings::sampling_period)
       .def_readwrite("kmax", &solver::Settings::kmax, "GMRES iterations per update")
+      .def_property(
+          "state_derivative", [](const solver::Settings& s) { return derivative_name(s.state_derivative); },
+          [](solver::Settings& s, const std::string& v) { s.state_derivative = parse_derivative(v); },
+          "'linearized' (F_x xdot from the linearisation) or 'difference' (a second evaluation)")
       .def_readwrite("difference_step", &solver::Settings::difference_step)
       .def_property(
           "constraint_curvature", [](const solver::Settings& s) { return curvature_name(s.constraint_curvature); },

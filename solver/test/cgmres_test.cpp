@@ -12,6 +12,22 @@
 namespace mpcb::solver {
 namespace {
 
+/// The verification problems and one of driving shape: 2 vehicles beside the ego, 8 controlled
+/// states and 2 inputs (the size the products' kernel is specialised for), solved with the
+/// obstacle problem's settings.
+std::vector<verify::VerifyProblem> problems_with_driving_shape() {
+  std::vector<verify::VerifyProblem> problems = verify::verify_problems();
+  const ScenarioProblem sp = driving_shape_problem(2);
+  verify::VerifyProblem vp;
+  vp.name = "driving_shape";
+  vp.primitive = sp.primitive;
+  vp.inputs = sp.inputs;
+  vp.x0 = sp.x0;
+  vp.settings = verify::obstacle_problem().settings;
+  problems.push_back(vp);
+  return problems;
+}
+
 /// F_k (input part) = ∂J/∂u_k / Δτ: the residual is the gradient of the discretised cost.
 TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
   const verify::VerifyProblem vp = verify::obstacle_problem();
@@ -45,18 +61,7 @@ TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
 /// inequalities and an uncontrolled agent (obstacle), a steering model (bicycle) and equality
 /// rows with their multipliers (lq_equality), at a random U away from the optimum.
 TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
-  // The verification problems and a problem of driving shape (8 controlled states and 2 inputs,
-  // the size the products' kernel is specialised for).
-  std::vector<verify::VerifyProblem> problems = verify::verify_problems();
-  {
-    const ScenarioProblem sp = driving_shape_problem(2);
-    verify::VerifyProblem vp;
-    vp.name = "driving_shape";
-    vp.primitive = sp.primitive;
-    vp.inputs = sp.inputs;
-    vp.x0 = sp.x0;
-    problems.push_back(vp);
-  }
+  const std::vector<verify::VerifyProblem> problems = problems_with_driving_shape();
   for (const verify::VerifyProblem& vp : problems) {
     Settings s = vp.settings;
     s.steps = 40;
@@ -83,6 +88,47 @@ TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
     ASSERT_GT(scale, 0.0) << vp.name;
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_NEAR(Jv[i], (Fp[i] - Fm[i]) / (2 * h), 1e-6 * scale) << vp.name << " entry " << i;
+    }
+  }
+}
+
+/// F_x ẋ taken from the linearisation (the default) and by a forward difference of a second
+/// evaluation give the same continuation step: on problems with agents moving (a crossing
+/// pedestrian; two vehicles, the driving shape) whose distance rows read the ego's states too,
+/// and on problems without agents (a bicycle; linear-quadratic, with equality rows). From the
+/// cold start, 20 updates along the predicted trajectory; each starts both solvers from the same
+/// U, so that every step is compared alone. (Fails on the driving shape with the agents'
+/// gradient difference left out: checked.)
+TEST(CGMRES, StateDerivativeFromTheLinearizationEqualsTheForwardDifference) {
+  const std::vector<verify::VerifyProblem> problems = problems_with_driving_shape();
+  for (const verify::VerifyProblem& vp : problems) {
+    Settings s = vp.settings;
+    s.steps = 100;
+    const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
+    Settings sd = s;
+    sd.state_derivative = Settings::StateDerivative::kDifference;
+    CGMRES lin(p, s), dif(p, sd);
+    lin.initialize(0.0, vp.x0);
+    dif.initialize(0.0, vp.x0);
+    std::vector<double> x = vp.x0;
+    for (int step = 0; step < 20; ++step) {
+      const std::vector<double> U(lin.solution().begin(), lin.solution().end());
+      std::copy(U.begin(), U.end(), dif.solution().begin());
+      const UpdateReport rl = lin.update(0.01 * step, x), rd = dif.update(0.01 * step, x);
+      ASSERT_EQ(rl.status, Status::kOk) << vp.name;
+      ASSERT_EQ(rd.status, Status::kOk) << vp.name;
+      EXPECT_EQ(rl.evaluations, 1) << vp.name;
+      EXPECT_EQ(rd.evaluations, 2) << vp.name;
+      double scale = 0.0, diff = 0.0;
+      for (std::size_t i = 0; i < U.size(); ++i) {
+        const double ul = (lin.solution()[i] - U[i]) / s.sampling_period;  // U̇ of each
+        const double ud = (dif.solution()[i] - U[i]) / s.sampling_period;
+        scale = std::max(scale, std::abs(ud));
+        diff = std::max(diff, std::abs(ul - ud));
+      }
+      ASSERT_GT(scale, 0.0) << vp.name;
+      EXPECT_LT(diff, 1e-5 * scale) << vp.name << " update " << step << ": max |U̇| " << scale;
+      for (std::size_t k = 0; k < x.size(); ++k) x[k] = lin.trajectory()[p.nz() + k];  // row 1
     }
   }
 }
