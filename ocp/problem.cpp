@@ -180,8 +180,7 @@ void Problem::resolve_seeds(const std::vector<char>& controlled_var) {
     });
   };
   stage_terms_read_uncontrolled_ = any_reads(stage_costs_, false) || any_reads(inequalities_, false);
-  uncontrolled_in_stage_terms_only_ =
-      !any_reads(dynamics_, true) && !any_reads(equalities_, false) && !any_reads(terminal_costs_, false);
+  uncontrolled_read_by_costs_only_ = !any_reads(dynamics_, true) && !any_reads(equalities_, false);
 }
 
 std::vector<Problem::Resolved> Problem::resolve(const std::vector<Term>& terms,

@@ -115,10 +115,10 @@ class Problem {
   int nzc() const { return nxc_ + nu_; }
   int nxc() const { return nxc_; }
   std::span<const int> controlled_positions() const { return controlled_position_; }
-  /// True when states of uncontrolled blocks are read by stage costs and inequalities only (not
-  /// by a controlled block's dynamics, an equality or the terminal cost): then F depends on them
-  /// through the stage terms of Terms::kReadingUncontrolled alone.
-  bool uncontrolled_read_by_stage_terms_only() const { return uncontrolled_in_stage_terms_only_; }
+  /// True when states of uncontrolled blocks are read by costs and inequalities only (not by a
+  /// controlled block's dynamics or an equality): then F depends on them through the stage terms
+  /// of Terms::kReadingUncontrolled and the terminal cost alone.
+  bool uncontrolled_read_by_costs_only() const { return uncontrolled_read_by_costs_only_; }
   /// Whether any stage cost or inequality reads a state of an uncontrolled block.
   bool stage_terms_read_uncontrolled() const { return stage_terms_read_uncontrolled_; }
 
@@ -286,7 +286,7 @@ class Problem {
   std::vector<int> seed_position_, seed_index_;
   std::vector<int> controlled_position_;
   int nxc_ = 0;
-  bool uncontrolled_in_stage_terms_only_ = true, stage_terms_read_uncontrolled_ = false;
+  bool uncontrolled_read_by_costs_only_ = true, stage_terms_read_uncontrolled_ = false;
   std::vector<Resolved> dynamics_, stage_costs_, terminal_costs_, inequalities_, equalities_;
   std::vector<int> inequality_term_of_row_, equality_term_of_row_, dynamics_term_of_row_;
 };

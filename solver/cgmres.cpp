@@ -118,12 +118,14 @@ void CGMRES::adopt(const ocp::Problem& p) {
   size_to(dq_, 3 * nzc);
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
   linearized_state_derivative_ = settings_.state_derivative == Settings::StateDerivative::kLinearized &&
-                                 settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_stage_terms_only();
+                                 settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_costs_only();
   const std::size_t reading = linearized_state_derivative_ && p.stage_terms_read_uncontrolled() ? N : 0;
-  size_to(grad_reading_, reading * static_cast<std::size_t>(nz_));
+  // Sized to the problem (not only grown): empty means "no stage term reads an agent".
+  grad_reading_.resize(reading * static_cast<std::size_t>(nz_));
   size_to(grad_reading1_, reading * static_cast<std::size_t>(nz_));
   size_to(source_, reading * nzc);
   size_to(dx0_, nxc);
+  size_to(terminal_source_, nxc);
 
   members_next_.clear();
   members_next_.reserve(p.members().size());
@@ -303,17 +305,18 @@ struct Linearization {
   double dtau;
   const double *m, *mt, *q, *hz, *q_terminal;
   double *dz, *qdz, *dx, *dl, *scratch;
-  /// δx_0 (nxc; nullptr: 0) and a term added to every q_k (N × nzc; nullptr: none).
-  const double *dx0, *source;
+  /// δx_0 (nxc; nullptr: 0), a term added to every q_k (N × nzc) and one to δλ_N (nxc) (nullptr:
+  /// none).
+  const double *dx0, *source, *terminal_source;
 };
 
-/// δλ_N = ∇²φ δx_N.
+/// δλ_N = ∇²φ δx_N (+ the terminal source).
 inline void terminal_costate(const Linearization& L, const double* dx, double* dl) {
   for (int i = 0; i < L.nxc; ++i) {
     const double* row = L.q_terminal + static_cast<std::ptrdiff_t>(i) * L.nzc;
     double s = 0.0;
     for (int j = 0; j < L.nxc; ++j) s += row[j] * dx[j];
-    dl[i] = s;
+    dl[i] = L.terminal_source != nullptr ? s + L.terminal_source[i] : s;
   }
 }
 
@@ -487,12 +490,13 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
 
 }  // namespace
 
-void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, const double* source) {
+void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, const double* source,
+                              const double* terminal_source) {
   ++products_;
   const Linearization L{steps_,          nxc_,       nzc_,       nu_,       nh_,
                         nw_,             linearized_dtau_, a_.data(), at_.data(), q_.data(),
                         hz_.data(),      q_terminal_.data(), dz_.data(), qdz_.data(), dx_.data(),
-                        dlambda_.data(), dq_.data(), dx0,       source};
+                        dlambda_.data(), dq_.data(), dx0,       source,    terminal_source};
   if (nu_ == 2 && nxc_ == 8 && nh_ == 0) return jacobian_product_kernel_8x2(L, v, out);
   jacobian_product_kernel(L, v, out);
 }
@@ -501,36 +505,51 @@ void CGMRES::linearized_state_derivative(const double* udot, const double* xdot,
   const ocp::Problem& p = *problem_;
   const std::span<const int> position = p.controlled_positions();
   for (int i : controlled_) dx0_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = xdot[i];
-  if (grad_reading_.empty()) {
+  if (uncontrolled_.empty()) {
     jacobian_product(udot, out, dx0_.data());
     return;
   }
   // Slot 1 holds the agents' predictions from x₁ (prepare_slot); give it slot 0's controlled
-  // states and inputs, so that only the agents moved. The terms reading agents, alone, there.
+  // states and inputs, so that only the agents moved.
   const double* Z0 = z_[0].data();
   double* Z1 = z_[1].data();
-  for (int k = 0; k < steps_; ++k) {
+  for (int k = 0; k <= steps_; ++k) {
     const double* z0 = Z0 + static_cast<std::ptrdiff_t>(k) * nz_;
     double* z1 = Z1 + static_cast<std::ptrdiff_t>(k) * nz_;
     for (int i : controlled_) z1[i] = z0[i];
     std::copy(z0 + nx_, z0 + nz_, z1 + nx_);
   }
-  worker_.run(steps_, [&](int b, int e) {
-    double* G = grad_reading1_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
-    std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
-    p.stage_gradients(e - b, Z1 + static_cast<std::ptrdiff_t>(b) * nz_, nz_, barrier_.slope_only(), G, nz_,
-                      ocp::Directions::kControlled, ocp::Terms::kReadingUncontrolled);
-  });
-  for (int k = 0; k < steps_; ++k) {
-    const double* g0 = grad_reading_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
-    const double* g1 = grad_reading1_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
-    double* src = source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_;
-    for (int i = 0; i < nz_; ++i) {
-      const int c = position[static_cast<std::size_t>(i)];
-      if (c >= 0) src[c] = (g1[i] - g0[i]) / h;
+  // The stage terms reading agents, alone, there: s_k = (G_r(slot 1) − G_r(slot 0)) / h.
+  const double* source = nullptr;
+  if (!grad_reading_.empty()) {
+    worker_.run(steps_, [&](int b, int e) {
+      double* G = grad_reading1_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+      std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+      p.stage_gradients(e - b, Z1 + static_cast<std::ptrdiff_t>(b) * nz_, nz_, barrier_.slope_only(), G, nz_,
+                        ocp::Directions::kControlled, ocp::Terms::kReadingUncontrolled);
+    });
+    for (int k = 0; k < steps_; ++k) {
+      const double* g0 = grad_reading_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+      const double* g1 = grad_reading1_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
+      double* src = source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_;
+      for (int i = 0; i < nz_; ++i) {
+        const int c = position[static_cast<std::size_t>(i)];
+        if (c >= 0) src[c] = (g1[i] - g0[i]) / h;
+      }
     }
+    source = source_.data();
   }
-  jacobian_product(udot, out, dx0_.data(), source_.data());
+  // The terminal cost's gradient likewise (it may read an agent: a lead's gap); cheap, one stage.
+  double* g0 = lambda_.data();
+  double* g1 = tmp_.data();
+  std::fill(g0, g0 + nx_, 0.0);
+  std::fill(g1, g1 + nx_, 0.0);
+  p.terminal_cost_gradient(Z0 + static_cast<std::ptrdiff_t>(steps_) * nz_, g0);
+  p.terminal_cost_gradient(Z1 + static_cast<std::ptrdiff_t>(steps_) * nz_, g1);
+  for (int i : controlled_) {
+    terminal_source_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = (g1[i] - g0[i]) / h;
+  }
+  jacobian_product(udot, out, dx0_.data(), source, terminal_source_.data());
 }
 
 void CGMRES::add_input_bound_slopes(const double* u, double* grad_u) const {
@@ -832,7 +851,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   p.dynamics(z, xdot_.data());
   for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
   const bool from_linearization = linearized_state_derivative_ && dtau1 == dtau;
-  if (!from_linearization || !grad_reading_.empty()) prepare_slot(1, x1_.data(), dtau1);
+  if (!from_linearization || !uncontrolled_.empty()) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {
     prepare_slot(0, x0.data(), dtau);
     residual(u_.data(), 0, dtau, f0_.data(), true);

@@ -27,17 +27,18 @@
 /// δx_0 = ẋ, exactly; the agents' states (uncontrolled, predicted from x) move every stage term
 /// that reads them, taken as the difference of those terms' gradients with the agents'
 /// predictions started from x₁ = x + h ẋ:
-///   r₀ = −ζ F − [F_U U̇_prev + F_x ẋ],
-/// Where that does not hold (a growing horizon, F_t ≠ 0; an agent's state read by dynamics, an
-/// equality or the terminal cost), or with StateDerivative::kDifference, F_x ẋ + F_t is one
+///   r₀ = −ζ F − [F_U U̇_prev + F_x ẋ]
+/// (the terminal cost's gradient, which may read an agent, e.g. a lead's gap, likewise).
+/// Where that does not hold (a growing horizon, F_t ≠ 0; an agent's state read by a controlled
+/// block's dynamics or an equality), or with StateDerivative::kDifference, F_x ẋ + F_t is one
 /// forward difference of step h (t₁ = t + h): r₀ = −ζ F − (F(U, x₁, t₁) − F(U, x, t)) / h −
 /// F_U U̇_prev. GMRES (k_max iterations) solves F_U d = r₀, U̇ ← U̇_prev + d, U ← U + Δt U̇. One
 /// update costs one linearising evaluation (two with the difference) and k_max + 1 products;
 /// Newton iterations (switches, recovery, restart) add theirs within Settings::evaluation_budget.
 ///
 /// Uncontrolled blocks (their dynamics read no input, e.g. constant-velocity agents) do not
-/// depend on U: they are propagated once per initial state (twice per update, for x and x₁) and
-/// carry no costate. Equality constraints must read an input (∂h/∂u of full row rank), as
+/// depend on U: they are propagated once per initial state (for x, and for x₁ where F_x ẋ needs
+/// them moved) and carry no costate. Equality constraints must read an input (∂h/∂u of full row rank), as
 /// single shooting requires; the constructor and switch_problem() check it.
 ///
 /// No allocation happens in initialize(), update() or switch_problem() once a problem of the
@@ -182,10 +183,11 @@ class CGMRES {
   /// out = F_U v, exactly, at the point of the last residual(…, linearize = true): a forward
   /// sweep δx_{k+1} = δx_k + Δτ A_k δz_k and a backward sweep of δλ through Q_k and A_kᵀ; matrix
   /// arithmetic on stored stage derivatives, no term evaluated. With `dx0` (nxc, controlled
-  /// coordinates) the sweep starts from δx_0 = dx0 instead of 0, and `source` (N × nzc) is added
-  /// to each stage's Q_k δz_k: out = F_U v + F_x δx + (the stage gradients' own change).
+  /// coordinates) the sweep starts from δx_0 = dx0 instead of 0, `source` (N × nzc) is added to
+  /// each stage's Q_k δz_k and `terminal_source` (nxc) to δλ_N: out = F_U v + F_x δx + (the
+  /// gradients' own change).
   void jacobian_product(const double* v, double* out, const double* dx0 = nullptr,
-                        const double* source = nullptr);
+                        const double* source = nullptr, const double* terminal_source = nullptr);
   /// out = F_U U̇ + F_x ẋ from the linearisation at slot 0 (Settings::StateDerivative): `xdot`
   /// (nx) = f(x, u_0); slot 1 prepared with x₁ = x + h ẋ.
   void linearized_state_derivative(const double* udot, const double* xdot, double h, double* out);
@@ -227,10 +229,11 @@ class CGMRES {
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, xdot_, gbuf_;
   // StateDerivative::kLinearized: whether the problem allows it; at slot 0 the gradients of the
-  // stage terms reading agents alone (N × nz, made by the linearisation), the same at slot 1;
-  // their difference quotient (N × nzc) and ẋ of the controlled states (nxc).
+  // stage terms reading agents alone (N × nz, made by the linearisation; empty when none does),
+  // the same at slot 1; their difference quotient (N × nzc), the terminal cost's (nxc) and ẋ of
+  // the controlled states (nxc).
   bool linearized_state_derivative_ = false;
-  std::vector<double> grad_reading_, grad_reading1_, source_, dx0_;
+  std::vector<double> grad_reading_, grad_reading1_, source_, terminal_source_, dx0_;
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
   // M_k = I + Δτ ∂f/∂x by rows then B_kᵀ = (∂f/∂u)ᵀ (a_, nxc × nzc), M_k by columns (at_),
   // Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the costates λ_{k+1} that weight

@@ -31,7 +31,8 @@ struct Settings {
   /// as F_U U̇: exactly for the controlled states (δx_0 = ẋ), and for the terms that read the
   /// agents' predicted states by a difference of those terms' gradients alone (their states moved
   /// by h ẋ); no second evaluation of the whole problem. It falls back to kDifference when the
-  /// horizon grows (F_t ≠ 0) or an agent's state enters F other than through stage terms.
+  /// horizon grows (F_t ≠ 0) or an agent's state enters F other than through costs and
+  /// inequalities (a controlled block's dynamics, an equality).
   /// kDifference: (F(U, x + h ẋ, t + h) − F(U, x, t)) / h, a second evaluation.
   enum class StateDerivative { kLinearized, kDifference };
   StateDerivative state_derivative = StateDerivative::kLinearized;

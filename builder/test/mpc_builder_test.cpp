@@ -153,7 +153,7 @@ TEST(MpcBuilder, EngagedBuilderDrivesLikeOneInitialisedInItsFirstStepAndKeepsThe
     ASSERT_EQ(re.ddelta, rp.ddelta) << "cycle " << k;
     ASSERT_EQ(re.da, rp.da) << "cycle " << k;
     EXPECT_LE(re.evaluations, budget) << "cycle " << k;
-    EXPECT_GE(re.evaluations, 2) << "cycle " << k;
+    EXPECT_GE(re.evaluations, 1) << "cycle " << k;  // at least the continuation step's linearisation
     advance(engaged, oe, 0.01);
     advance(plain, op, 0.01);
   }

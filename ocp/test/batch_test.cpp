@@ -255,5 +255,71 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
   EXPECT_GE(checked, 2) << "too few curved dynamics were checked";
 }
 
+/// Terms::kReadingUncontrolled sums exactly the stage terms that read an agent's state: the rest
+/// (all terms less those) does not change when only the agents' states move, those do; the
+/// linearising pass hands out the same gradients (G_reading). The problem flags tell where
+/// agents' states are read.
+TEST(Batch, TermsReadingAgentsAreWhatMovesWithTheAgents) {
+  const Problem prob = make_problem();
+  ASSERT_TRUE(prob.stage_terms_read_uncontrolled());
+  ASSERT_TRUE(prob.uncontrolled_read_by_costs_only());
+  const int nz = prob.nz(), n = 45;
+  const Vec Z = random_stages(prob, n, 4);
+  Vec Z_moved = Z;  // the agents' states moved, the ego's and the inputs kept
+  for (const BlockLayout& b : prob.blocks()) {
+    if (b.controlled) continue;
+    for (int k = 0; k < n; ++k) {
+      for (int v = 0; v < b.size(); ++v) Z_moved[static_cast<std::size_t>(k * nz + b.offset + v)] += 0.3 + 0.1 * v;
+    }
+  }
+  const SmoothPenalty pen;
+  const auto gradients = [&](const Vec& at, Terms terms, double& total) {
+    Vec G(at.size(), 0.0);
+    total = prob.stage_gradients(n, at.data(), nz, pen, G.data(), nz, Directions::kControlled, terms);
+    return G;
+  };
+  double t_all = 0, t_read = 0, t_all_moved = 0, t_read_moved = 0;
+  const Vec G_all = gradients(Z, Terms::kAll, t_all), G_read = gradients(Z, Terms::kReadingUncontrolled, t_read);
+  const Vec G_all_m = gradients(Z_moved, Terms::kAll, t_all_moved);
+  const Vec G_read_m = gradients(Z_moved, Terms::kReadingUncontrolled, t_read_moved);
+  EXPECT_NEAR(t_all - t_read, t_all_moved - t_read_moved, 1e-12 * std::abs(t_all));
+  EXPECT_GT(std::abs(t_read - t_read_moved), 1e-3);
+  double moved = 0.0;
+  for (std::size_t j = 0; j < Z.size(); ++j) {
+    EXPECT_NEAR(G_all[j] - G_read[j], G_all_m[j] - G_read_m[j], 1e-12 * std::max(1.0, std::abs(G_all[j])))
+        << "entry " << j;
+    moved = std::max(moved, std::abs(G_read[j] - G_read_m[j]));
+  }
+  EXPECT_GT(moved, 1e-3) << "no gradient of a term reading agents moved with them";
+
+  // The second-order pass's G_reading: the same gradients, in the controlled directions.
+  struct CurvedPenalty {
+    void operator()(double g, int row, double& psi, double& slope, double& curvature) const {
+      SmoothPenalty{}(g, row, psi, slope);
+      const double e = std::exp(-g);
+      curvature = (1.0 + 0.1 * row) * e / ((1.0 + e) * (1.0 + e));
+    }
+  };
+  const int nc = prob.nzc();
+  Vec G2(Z.size(), 0.0), Gr(Z.size(), 0.0), Q(static_cast<std::size_t>(n * nc * nc), 0.0);
+  prob.stage_hessians(n, Z.data(), nz, CurvedPenalty{}, G2.data(), nz, Q.data(), nc * nc,
+                      ConstraintCurvature::kExact, Gr.data());
+  for (std::size_t j = 0; j < Z.size(); ++j) {
+    EXPECT_NEAR(Gr[j], G_read[j], 1e-13 * std::max(1.0, std::abs(G_read[j]))) << "entry " << j;
+  }
+
+  // An agent's state in an equality: F then depends on it elsewhere than in costs.
+  Primitive equality("equality_reads_agent");
+  equality.add_equality("follow", make_function<2, 1>([](const auto* a, const double*, auto* y) {
+                          y[0] = a[0] - 0.1 * a[1];
+                        }),
+                        {"u.jerk", "agent/0.x"});
+  const Problem with_equality(testing::vehicle() + testing::agent(0) + equality, testing::two_inputs(), {});
+  EXPECT_FALSE(with_equality.uncontrolled_read_by_costs_only());
+  const Problem ego_only(testing::vehicle() + testing::tracker(), testing::two_inputs(), {});
+  EXPECT_FALSE(ego_only.stage_terms_read_uncontrolled());
+  EXPECT_TRUE(ego_only.uncontrolled_read_by_costs_only());
+}
+
 }  // namespace
 }  // namespace mpcb::ocp

@@ -28,6 +28,24 @@ std::vector<verify::VerifyProblem> problems_with_driving_shape() {
   return problems;
 }
 
+/// The driving shape with 3 vehicles and a terminal cost on the gap to the one ahead (as ACC's):
+/// an agent's state read by the terminal cost.
+verify::VerifyProblem following_problem() {
+  const ScenarioProblem sp = driving_shape_problem(3);
+  ocp::Primitive gap("terminal_gap");
+  gap.add_terminal_cost("gap", ocp::make_function<2, 1>([](const auto* a, const double*, auto* y) {
+                          y[0] = 50.0 * ocp::square(a[1] - a[0] - 25.0);
+                        }),
+                        {"ego.x", "pv/2.x"});
+  verify::VerifyProblem vp;
+  vp.name = "following";
+  vp.primitive = sp.primitive + gap;
+  vp.inputs = sp.inputs;
+  vp.x0 = sp.x0;
+  vp.settings = verify::obstacle_problem().settings;
+  return vp;
+}
+
 /// F_k (input part) = ∂J/∂u_k / Δτ: the residual is the gradient of the discretised cost.
 TEST(CGMRES, ResidualIsTheScaledGradientOfTheDiscreteCost) {
   const verify::VerifyProblem vp = verify::obstacle_problem();
@@ -95,12 +113,14 @@ TEST(CGMRES, JacobianProductMatchesFiniteDifferencesOfTheResidual) {
 /// F_x ẋ taken from the linearisation (the default) and by a forward difference of a second
 /// evaluation give the same continuation step: on problems with agents moving (a crossing
 /// pedestrian; two vehicles, the driving shape) whose distance rows read the ego's states too,
-/// and on problems without agents (a bicycle; linear-quadratic, with equality rows). From the
-/// cold start, 20 updates along the predicted trajectory; each starts both solvers from the same
-/// U, so that every step is compared alone. (Fails on the driving shape with the agents'
-/// gradient difference left out: checked.)
+/// one whose terminal cost reads an agent (following), and problems without agents (a bicycle;
+/// linear-quadratic, with equality rows). From the cold start, 20 updates along the predicted
+/// trajectory; each starts both solvers from the same U, so that every step is compared alone.
+/// (Fails on the driving shape with the stage terms' gradient difference left out, on following
+/// with the terminal one left out: checked.)
 TEST(CGMRES, StateDerivativeFromTheLinearizationEqualsTheForwardDifference) {
-  const std::vector<verify::VerifyProblem> problems = problems_with_driving_shape();
+  std::vector<verify::VerifyProblem> problems = problems_with_driving_shape();
+  problems.push_back(following_problem());
   for (const verify::VerifyProblem& vp : problems) {
     Settings s = vp.settings;
     s.steps = 100;
