@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "builder/friction_limits.hpp"
 #include "primitives/ego_state.hpp"
 
 namespace mpcb::builder {
@@ -73,7 +74,8 @@ std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservati
 std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e, const Observation& obs,
                                                          double a_target, double d_target,
                                                          double accel_time) const {
-  a_target = std::clamp(a_target, limits_.a_min, limits_.a_max);
+  const auto [a_min, a_max] = acceleration_limits(limits_, obs);
+  a_target = std::clamp(a_target, a_min, a_max);
   const double da = std::clamp((a_target - e.a) / accel_time, -limits_.jerk_max, limits_.jerk_max);
   // Lateral: feed-forward of the line's curvature plus a Stanley term on the heading relative to
   // the line and the lateral error (slow speeds floored at 1 m/s).
@@ -179,7 +181,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     }
   }
   // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
-  roll_out(problem, x0, stage_dt, brake(-limits_.a_min, 0.02), hard_z_);
+  roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
   for (const Candidate& c : candidates) {

@@ -16,7 +16,8 @@
 ///     (P gain `speed_gain`, within −`deceleration` and limits.a_max), δ towards the Stanley angle
 ///     of that centre. Braking is not always the least risk: half-way through a lane change, with
 ///     a faster car closing in from behind in the target lane, braking is what makes it hit;
-///  4. brake hard in lane: the same towards the vehicle's a_min (limits.a_min), at the jerk limit;
+///  4. brake hard in lane: the same towards the vehicle's a_min (limits.a_min, cut to −μ̂ g on a
+///     road of known friction: builder/friction_limits.hpp), at the jerk limit;
 ///  5. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
 /// The first of 1–4 whose rollout does not intrude further (PlanCheck::scan) over

@@ -33,6 +33,10 @@ void validate(const Observation& o) {
   require_finite(e.vy, "ego.vy");
   require_finite(e.yaw_rate, "ego.yaw_rate");
   require_finite(o.d_min, "d_min");
+  require_finite(o.road_friction, "road_friction");
+  if (o.road_friction < 0.0) {
+    throw std::invalid_argument("[mpcb::builder] observation field road_friction is negative (0: unknown)");
+  }
   require_finite(o.d_max, "d_max");
   if (o.curvature.s_start.size() != o.curvature.kappa.size()) {
     throw std::invalid_argument("[mpcb::builder] observation curvature profile has " +

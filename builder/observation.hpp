@@ -66,6 +66,11 @@ struct Observation {
   double d_min = -1.75, d_max = 1.75;  ///< lateral bounds of the drivable road around the line
   std::vector<ConflictZone> conflict_zones;  ///< ahead of or under the ego; empty where there are none
   std::vector<RoadZone> zones;               ///< within sensor range; empty where there are none
+  /// μ̂, the tyre–road friction under the ego (estimated by the vehicle; the simulator observes
+  /// its plant's). When known (> 0) the tyres transmit at most μ̂ g along the road, and the
+  /// controller's acceleration limits are cut to it (builder/friction_limits.hpp); 0: unknown,
+  /// the configured limits alone.
+  double road_friction = 0.0;
 
   /// The observed agent with this id, or nullptr (ids are unique in a valid observation).
   const AgentObservation* find_agent(int id) const {

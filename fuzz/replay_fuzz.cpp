@@ -13,16 +13,25 @@
 
 namespace {
 
-std::filesystem::path scratch() {
-  const auto dir = std::filesystem::temp_directory_path() / ("mpcb_replay_fuzz." + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A directory of this process's own, removed when the process exits (the corpus replays in
+/// ctest run one process per input set: each left one behind before).
+struct Scratch {
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("mpcb_replay_fuzz." + std::to_string(::getpid()));
+  Scratch() { std::filesystem::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+};
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::filesystem::path dir = scratch();
+  static const Scratch scratch;
+  const std::filesystem::path& dir = scratch.dir;
   {
     std::ofstream f(dir / "summary.json", std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));

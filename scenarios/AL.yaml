@@ -14,6 +14,7 @@ simulation:
   occupancy_horizon: 10.0     # [s] conflict zones (TI): constant-velocity prediction of who occupies them,
   occupancy_step: 0.1         # [s]   sampled this often,
   occupancy_margin: 0.5       # [m]   with footprints grown by this
+  observe_friction: true      # the controller observes ego_vehicle.friction (a friction estimate)
 
 ego_vehicle:                  # the plant (not the MPC model); footprint centred at the CG
   length: 4.5                 # [m]

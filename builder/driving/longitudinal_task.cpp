@@ -3,22 +3,30 @@
 #include <stdexcept>
 
 #include "builder/driving/detail/library_type.hpp"
+#include "builder/friction_limits.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::builder::driving {
 
 namespace {
 
-/// Parameter `name` of the member, written from the task every cycle (or −1: none).
+/// Parameter `name` of the member, written from the task every cycle (or −1: none); the
+/// acceleration bounds from the limits and the observed road friction.
 class LongitudinalBinding final : public PrimitiveBinding {
  public:
-  LongitudinalBinding(const ocp::Problem& p, int member)
-      : v_ref_(find_parameter_index(p, member, "v_ref")),
+  LongitudinalBinding(const ocp::Problem& p, int member, const primitives::LimitsConfig& limits)
+      : limits_(limits),
+        v_ref_(find_parameter_index(p, member, "v_ref")),
         d_acc_(find_parameter_index(p, member, "d_acc")),
         lead_length_(find_parameter_index(p, member, "lead_length")),
-        x_stop_(find_parameter_index(p, member, "x_stop")) {}
+        x_stop_(find_parameter_index(p, member, "x_stop")),
+        a_min_(find_parameter_index(p, member, "a_min")),
+        a_max_(find_parameter_index(p, member, "a_max")) {}
 
   void write_parameters(const CycleInputs& in, std::span<double> q) const override {
+    const auto [a_min, a_max] = acceleration_limits(limits_, in.observation);
+    if (a_min_ >= 0) q[static_cast<std::size_t>(a_min_)] = a_min;
+    if (a_max_ >= 0) q[static_cast<std::size_t>(a_max_)] = a_max;
     if (v_ref_ >= 0) q[static_cast<std::size_t>(v_ref_)] = in.task.v_ref;
     if (d_acc_ >= 0) q[static_cast<std::size_t>(d_acc_)] = in.task.gap;
     if (x_stop_ >= 0) q[static_cast<std::size_t>(x_stop_)] = in.task.s_stop;
@@ -28,7 +36,8 @@ class LongitudinalBinding final : public PrimitiveBinding {
   }
 
  private:
-  int v_ref_, d_acc_, lead_length_, x_stop_;
+  primitives::LimitsConfig limits_;
+  int v_ref_, d_acc_, lead_length_, x_stop_, a_min_, a_max_;
 };
 
 /// The slot number of an agent block "pv/3" → 3.
@@ -44,7 +53,9 @@ int slot_of(const std::string& block, const char* kind) {
 
 void register_longitudinal_types(PrimitivePool& pool, const primitives::Config& config) {
   namespace p = primitives;
-  const auto bind = [](const ocp::Problem& q, int member) { return std::make_unique<LongitudinalBinding>(q, member); };
+  const auto bind = [limits = config.limits](const ocp::Problem& q, int member) {
+    return std::make_unique<LongitudinalBinding>(q, member, limits);
+  };
   pool.add(std::make_shared<LibraryType>(
       p::kCs, Role::kLongitudinal, [config](const PrimitiveRequest&) { return p::make_cs(config, 0.0); }, bind));
   pool.add(std::make_shared<LibraryType>(

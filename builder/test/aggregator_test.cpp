@@ -209,6 +209,16 @@ TEST(Observation, NonFiniteValuesAreNamed) {
   o.ego.v = std::nan("");
   EXPECT_THROW(validate(o), std::invalid_argument);
   o.ego.v = 1.0;
+  for (const double mu : {std::nan(""), -0.1}) {
+    o.road_friction = mu;
+    try {
+      validate(o);
+      FAIL() << "no error for road_friction " << mu;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("road_friction"), std::string::npos) << e.what();
+    }
+  }
+  o.road_friction = 0.0;
   o.agents.push_back(o.agents[0]);
   EXPECT_THROW(validate(o), std::invalid_argument);  // id twice
   o.agents.pop_back();

@@ -8,6 +8,7 @@
 #include "builder/mpc_builder.hpp"
 #include "builder/test/test_agents.hpp"
 #include "primitives/ego_state.hpp"
+#include "primitives/primitives.hpp"
 
 namespace mpcb::builder {
 namespace {
@@ -89,6 +90,36 @@ TEST(MpcBuilder, StopPrimitiveStopsAtTheLine) {
   EXPECT_LT(std::abs(o.ego.v), 0.05);
   EXPECT_LE(front, t.s_stop);
   EXPECT_NEAR(front, t.s_stop, 0.3);
+}
+
+/// On a road of known friction μ̂ the longitudinal primitive's acceleration bounds are the
+/// configured limits cut to ±μ̂ g, every cycle (the same cached problem on a dry road gets the
+/// limits back); unknown friction (0) leaves the limits.
+TEST(MpcBuilder, RoadFrictionCutsTheAccelerationBounds) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  const primitives::LimitsConfig limits = MpcBuilderSettings{}.primitives.limits;
+  Observation o;
+  o.ego.v = 10.0;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  const auto bounds = [&] {
+    const ocp::Problem& p = *b.problem();
+    const std::string cs = primitives::kCs;
+    return std::pair{p.parameters()[static_cast<std::size_t>(p.parameter_index(cs + ".a_min"))],
+                     p.parameters()[static_cast<std::size_t>(p.parameter_index(cs + ".a_max"))]};
+  };
+  ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
+  EXPECT_EQ(bounds(), std::pair(limits.a_min, limits.a_max));
+  o.road_friction = 0.2;  // 1.96 m/s² either way: both limits cut
+  ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
+  EXPECT_DOUBLE_EQ(bounds().first, -0.2 * 9.81);
+  EXPECT_DOUBLE_EQ(bounds().second, 0.2 * 9.81);
+  o.road_friction = 0.5;  // 4.905: a_max (3) stays
+  ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
+  EXPECT_EQ(bounds(), std::pair(-0.5 * 9.81, limits.a_max));
+  o.road_friction = 1.0;
+  ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
+  EXPECT_EQ(bounds(), std::pair(limits.a_min, limits.a_max));
 }
 
 TEST(MpcBuilder, SwitchingKbmAndDbmKeepsTheResidualBounded) {

@@ -242,6 +242,7 @@ class Observation:
     d_max: float
     conflict_zones: List[ConflictZone]
     zones: List[RoadZone]
+    road_friction: float
     def __init__(self, **fields: object) -> None: ...
     def validate(self) -> None: ...
 

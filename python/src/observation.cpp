@@ -91,6 +91,8 @@ line, road bounds d_min/d_max, conflict zones and road zones. MpcBuilder.step va
       .def_readwrite("d_max", &Observation::d_max)
       .def_readwrite("conflict_zones", &Observation::conflict_zones)
       .def_readwrite("zones", &Observation::zones)
+      .def_readwrite("road_friction", &Observation::road_friction,
+                     "tyre-road friction under the ego; 0: unknown (the configured acceleration limits alone)")
       .def("validate", [](const Observation& o) { validate(o); }, "Raises ValueError naming a bad field.");
 
   py::class_<TaskCommand> task(m, "TaskCommand", R"doc(

@@ -20,6 +20,8 @@ builder::Observation observe(const Scenario& sc, const World& w) {
   obs.ego.delta = w.ego.delta;
   obs.ego.vy = w.ego.vy;
   obs.ego.yaw_rate = w.ego.yaw_rate;
+  // Observed perfectly, as the agents' states are (or not at all: 0).
+  obs.road_friction = sc.simulation.observe_friction ? sc.ego_vehicle.mu : 0.0;
 
   std::vector<std::pair<double, builder::AgentObservation>> seen;
   for (const Agent& a : w.agents) {

@@ -39,6 +39,10 @@ struct SimulationSettings {
   double occupancy_horizon = 10.0;   ///< [s]
   double occupancy_step = 0.1;       ///< [s]
   double occupancy_margin = 0.5;     ///< [m]
+  /// The controller observes the road's friction (ego_vehicle.friction, as a vehicle's friction
+  /// estimate) and cuts its acceleration limits to it; false: it is not told, and plans with its
+  /// configured limits.
+  bool observe_friction = true;
   bool operator==(const SimulationSettings&) const = default;
 };
 

@@ -141,6 +141,17 @@ class Section {
     }
   }
 
+  void boolean(const char* key, bool& out) {
+    known_.insert(key);
+    if (present(key)) {
+      const YAML::Node n = node_[key];
+      const std::string v = n.IsScalar() ? n.Scalar() : std::string();
+      if (v != "true" && v != "false") fail(key, "expected true or false");
+      out = v == "true";
+    }
+    note(key, out ? "true" : "false");
+  }
+
   void text(const char* key, std::string& out) {
     known_.insert(key);
     if (present(key)) {
@@ -232,6 +243,7 @@ void read_common(Section& top, Scenario& sc) {
                                    " samples per prediction; at most " + show(kMaxOccupancySamples));
     }
     s.number("occupancy_margin", x.occupancy_margin, 0.0, 10.0);
+    s.boolean("observe_friction", x.observe_friction);
     const double ratio = x.control_period / x.plant_step;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
       s.fail("plant_step", "must divide control_period (" + show(x.control_period) + ")");

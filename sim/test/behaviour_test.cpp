@@ -129,6 +129,10 @@ TEST(Observation, FrenetAgentsWithinRadiusNearestFirst) {
   EXPECT_EQ(obs.ego.v, 6.0);
   EXPECT_EQ(obs.ego.a, 0.5);
   EXPECT_EQ(obs.ego.delta, 0.02);
+  EXPECT_EQ(obs.road_friction, sc.ego_vehicle.mu);  // the friction estimate, exact
+  Scenario untold = sc;
+  untold.simulation.observe_friction = false;
+  EXPECT_EQ(observe(untold, w).road_friction, 0.0);
   ASSERT_EQ(obs.agents.size(), 2u);
   EXPECT_EQ(obs.agents[0].id, 9);
   EXPECT_EQ(obs.agents[0].kind, AgentKind::kObstacle);

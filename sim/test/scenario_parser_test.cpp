@@ -101,6 +101,10 @@ TEST(ScenarioParser, ZonesAreReadAndTheirErrorsNamed) {
 }
 
 TEST(ScenarioParser, WrongTypesAreNamed) {
+  EXPECT_FALSE(parse_scenario("scenario: AL\nsimulation:\n  observe_friction: false\n").simulation.observe_friction);
+  EXPECT_TRUE(parse_scenario("scenario: AL\n").simulation.observe_friction);
+  const std::string flag = error_of("scenario: AL\nsimulation:\n  observe_friction: yes\n");
+  EXPECT_NE(flag.find("t.yaml:3:21: simulation.observe_friction: expected true or false"), std::string::npos) << flag;
   const std::string e = error_of("scenario: AL\nroad:\n  lanes: two\n");
   EXPECT_NE(e.find("t.yaml:3:10: road.lanes: expected an integer, got 'two'"), std::string::npos) << e;
   const std::string f = error_of("scenario: OA\nego:\n  speed: [1, 2]\n");
