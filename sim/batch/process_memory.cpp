@@ -26,8 +26,26 @@ ProcessMemory process_memory() {
   return m;
 }
 
-void release_free_memory() {
+// Under AddressSanitizer the sanitizer's allocator serves every allocation and glibc's arenas
+// stay uninitialised: malloc_trim then reads through a null arena pointer (a crash seen in the
+// sanitizer tests) and would free nothing anyway.
+#if defined(__SANITIZE_ADDRESS__)
+#define MPCB_GLIBC_HEAP 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MPCB_GLIBC_HEAP 0
+#endif
+#endif
+#if !defined(MPCB_GLIBC_HEAP)
 #if defined(__GLIBC__)
+#define MPCB_GLIBC_HEAP 1
+#else
+#define MPCB_GLIBC_HEAP 0
+#endif
+#endif
+
+void release_free_memory() {
+#if MPCB_GLIBC_HEAP
   malloc_trim(0);
 #endif
 }
