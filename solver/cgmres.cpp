@@ -504,6 +504,13 @@ void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, c
 void CGMRES::linearized_state_derivative(const double* udot, const double* xdot, double h, double* out) {
   const ocp::Problem& p = *problem_;
   const std::span<const int> position = p.controlled_positions();
+  // out (controlled coordinates) ← (g1 − g0) / h over the first `count` z entries.
+  const auto controlled_quotient = [&](const double* g0, const double* g1, int count, double* q) {
+    for (int i = 0; i < count; ++i) {
+      const int c = position[static_cast<std::size_t>(i)];
+      if (c >= 0) q[c] = (g1[i] - g0[i]) / h;
+    }
+  };
   for (int i : controlled_) dx0_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = xdot[i];
   if (uncontrolled_.empty()) {
     jacobian_product(udot, out, dx0_.data());
@@ -529,13 +536,9 @@ void CGMRES::linearized_state_derivative(const double* udot, const double* xdot,
                         ocp::Directions::kControlled, ocp::Terms::kReadingUncontrolled);
     });
     for (int k = 0; k < steps_; ++k) {
-      const double* g0 = grad_reading_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
-      const double* g1 = grad_reading1_.data() + static_cast<std::ptrdiff_t>(k) * nz_;
-      double* src = source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_;
-      for (int i = 0; i < nz_; ++i) {
-        const int c = position[static_cast<std::size_t>(i)];
-        if (c >= 0) src[c] = (g1[i] - g0[i]) / h;
-      }
+      const auto at = static_cast<std::ptrdiff_t>(k) * nz_;
+      controlled_quotient(grad_reading_.data() + at, grad_reading1_.data() + at, nz_,
+                          source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_);
     }
     source = source_.data();
   }
@@ -546,9 +549,7 @@ void CGMRES::linearized_state_derivative(const double* udot, const double* xdot,
   std::fill(g1, g1 + nx_, 0.0);
   p.terminal_cost_gradient(Z0 + static_cast<std::ptrdiff_t>(steps_) * nz_, g0);
   p.terminal_cost_gradient(Z1 + static_cast<std::ptrdiff_t>(steps_) * nz_, g1);
-  for (int i : controlled_) {
-    terminal_source_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = (g1[i] - g0[i]) / h;
-  }
+  controlled_quotient(g0, g1, nx_, terminal_source_.data());
   jacobian_product(udot, out, dx0_.data(), source, terminal_source_.data());
 }
 
@@ -850,7 +851,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
   p.dynamics(z, xdot_.data());
   for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
-  const bool from_linearization = linearized_state_derivative_ && dtau1 == dtau;
+  const bool from_linearization = linearized_state_derivative_;  // a fixed horizon: dtau1 == dtau
   if (!from_linearization || !uncontrolled_.empty()) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {
     prepare_slot(0, x0.data(), dtau);
