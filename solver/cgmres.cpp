@@ -70,6 +70,7 @@ CGMRES::CGMRES(const ocp::Problem& problem, const Settings& settings)
   }
   u_.assign(static_cast<std::size_t>(n_), 0.0);
   udot_.assign(static_cast<std::size_t>(n_), 0.0);
+  applied_.assign(static_cast<std::size_t>(nu_), 0.0);
   members_.swap(members_next_);
 }
 
@@ -726,6 +727,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
   if (fnorm > settings_.newton_tolerance && std::isfinite(fnorm)) rep.iterations_left = iterations - it;
   // Leave slot 0 as update() expects it: the linearisation at u_ (trials overwrote its states).
   if (!slot0_current) residual(u_.data(), 0, dtau, f0_.data(), true);
+  std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
   rep.residual = fnorm;
   rep.converged = fnorm <= settings_.newton_tolerance;
   rep.status = std::isfinite(fnorm) ? Status::kOk : Status::kFailed;
@@ -882,9 +884,11 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   };
   if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
     fallback();
+    std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
     rep.status = Status::kFailed;
     return finish();
   }
+  std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
   if (from_linearization) {
     // r₀ = −ζF − [F_U U̇_prev + F_x ẋ], one sweep through the linearisation at (U, x, t).
     linearized_state_derivative(udot_.data(), xdot_.data(), h, f2_.data());
@@ -911,6 +915,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   }
   if (!finite) {
     fallback();
+    std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
     rep.status = Status::kFailed;
   }
   return finish();

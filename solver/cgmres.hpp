@@ -140,8 +140,12 @@ class CGMRES {
   /// out = F_U v, exact, at the last linearisation (v and out: num_unknowns() entries).
   void jacobian_product(std::span<const double> v, std::span<double> out);
 
-  /// u_0: the input to apply.
-  std::span<const double> input() const { return {u_.data(), static_cast<std::size_t>(nu_)}; }
+  /// u_0 to apply until the next update: the first input of the plan at the last update's state
+  /// x(t), after its Newton iterations and before its continuation step moved U on to t + Δt.
+  /// The continuation step predicts x(t + Δt) = x + Δt f(x, u_0) with exactly this input; the
+  /// moved plan's u_0 differs by Δt u̇_0, and the problem is so sensitive to the initial steering
+  /// angle that applying that one made ‖F‖ jump by 10–10³ in fast manoeuvres (docs/solver.md).
+  std::span<const double> input() const { return {applied_.data(), static_cast<std::size_t>(nu_)}; }
   /// The unknowns U = (w_0 … w_{N−1}), w_k = [u_k; ν_k].
   std::span<const double> solution() const { return {u_.data(), static_cast<std::size_t>(n_)}; }
   /// Writable, to set an initial guess before initialize().
@@ -223,6 +227,7 @@ class CGMRES {
   std::vector<int> controlled_, uncontrolled_;  ///< state indices
   std::vector<double> input_scale_;  ///< 1 / input_bounds[i] (0: unbounded); empty: none
   std::vector<double> u_, udot_, u_prev_, u_trial_, old_u_, old_udot_;
+  std::vector<double> applied_;  // input(): u_0 at the last update's state (nu entries)
   std::vector<double> f0_, f1_, f2_, r0_, d_;
   std::vector<double> z_[2];  ///< stage vectors per initial state (slot 0: x, slot 1: x₁)
   std::vector<double> lin_;   ///< packed dynamics linearisation, N × packed_

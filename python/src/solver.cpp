@@ -172,7 +172,7 @@ call a given Solver (another gets RuntimeError).)doc")
           "the predicted states x_k, (N+1, nx): a read-only view of trajectory's first nx columns")
       .def_property_readonly(
           "input", [](const Solver& s) { return std::vector<double>(s.cgmres().input().begin(), s.cgmres().input().end()); },
-          "u_0, the input to apply (a list)")
+          "u_0 to apply until the next update (a list): the first input of the plan at the last update's state, = trajectory[0, nx:]")
       .def("inputs", [](const Solver& s) {
         const solver::CGMRES& c = s.cgmres();
         py::array_t<double> out({c.steps(), s.problem()->nu()});

@@ -59,7 +59,10 @@ def test_shapes_and_views():
     assert solver.solution.shape == (N * (nu + problem.nh),)
     np.testing.assert_array_equal(solver.states[0], x0)  # the plan starts at the measured state
     np.testing.assert_array_equal(solver.inputs(), solver.U)
-    assert solver.input == list(solver.U[0])
+    # the input to apply is the predicted trajectory's first input (the plan at the measured
+    # state), which the continuation step has since moved on by Δt: not U[0]
+    assert solver.input == list(solver.trajectory[0, nx:])
+    assert solver.input != list(solver.U[0])
     # views: no copy, read-only, and they follow the solver across updates
     U = solver.U
     assert not U.flags.owndata and not U.flags.writeable

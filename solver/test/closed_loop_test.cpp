@@ -68,5 +68,45 @@ TEST(ClosedLoop, TracksTheBicycleProblemFor1000UpdatesAndMatchesIpopt) {
   EXPECT_NEAR(x[3], 13.0, 0.5);
 }
 
+// The continuation step predicts x(t + Δt) = x + Δt f(x, u_0) with the plan at the measured
+// state; input() is that u_0. The moved plan's first input (U after the step) differs by Δt u̇_0,
+// and the plant driven by it leaves the prediction: on the plant that is the model itself, the
+// residual each update starts from stays at the continuation's own error only with input().
+TEST(ClosedLoop, TheInputAppliedIsTheOneTheContinuationPredictedWith) {
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  Settings s = vp.settings;
+  const ocp::Problem p(vp.primitive, vp.inputs, {s.steps, s.dt});
+  const auto drive = [&](bool moved_plan) {
+    CGMRES c(p, s);
+    std::vector<double> x = vp.x0;
+    EXPECT_TRUE(c.initialize(0.0, x).converged);
+    std::vector<double> z(static_cast<std::size_t>(p.nz())), f(static_cast<std::size_t>(p.nx()));
+    double worst = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      const UpdateReport r = c.update(i * s.sampling_period, x);
+      EXPECT_EQ(r.status, Status::kOk);
+      if (i > 0) worst = std::max(worst, r.residual);
+      // the first input of the predicted trajectory is the one to apply
+      for (int j = 0; j < p.nu(); ++j) {
+        EXPECT_EQ(c.input()[static_cast<std::size_t>(j)],
+                  c.trajectory()[static_cast<std::size_t>(p.nx() + j)]);
+      }
+      // the plant: one step of the prediction model itself
+      std::copy(x.begin(), x.end(), z.begin());
+      const auto u = moved_plan ? c.solution().first(static_cast<std::size_t>(p.nu())) : c.input();
+      std::copy(u.begin(), u.end(), z.begin() + p.nx());
+      p.dynamics(z.data(), f.data());
+      for (int j = 0; j < p.nx(); ++j) {
+        x[static_cast<std::size_t>(j)] += s.sampling_period * f[static_cast<std::size_t>(j)];
+      }
+    }
+    return worst;
+  };
+  const double with_input = drive(false), with_moved_plan = drive(true);
+  std::printf("worst |F| at an update's start: input() %.3g, the moved plan's u_0 %.3g\n",
+              with_input, with_moved_plan);
+  EXPECT_LT(with_input, 0.1 * with_moved_plan);
+}
+
 }  // namespace
 }  // namespace mpcb::solver
