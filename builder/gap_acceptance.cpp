@@ -57,14 +57,14 @@ GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front,
 }
 
 void GapAcceptance::reset() {
-  yielding_ = waiting_ = committed_ = have_lane_ = changing_ = false;
+  yielding_ = waiting_ = dropping_back_ = committed_ = have_lane_ = changing_ = false;
   following_ = -1;
 }
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
   effective_ = task;
   if (!settings_.enabled) {
-    yielding_ = waiting_ = false;
+    yielding_ = waiting_ = dropping_back_ = false;
     following_ = -1;
     return effective_;
   }
@@ -79,6 +79,7 @@ const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskComman
 void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task) {
   const bool was_waiting = waiting_;
   waiting_ = false;
+  dropping_back_ = false;
   if (task.lateral == LateralTask::kLaneKeep) {
     have_lane_ = true;
     lane_d_ref_ = task.d_ref;
@@ -126,10 +127,18 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   }
   // Riding beside (or closing on) a vehicle of the target lane that the ego cannot pass (its set
   // speed, or its lead's, is not clearly faster) keeps the gap shut: fall in behind it instead.
-  const double reachable = lead >= 0 ? std::min(task.v_ref, obs.find_agent(lead)->vs) : task.v_ref;
+  const AgentObservation* lead_agent = lead >= 0 ? obs.find_agent(lead) : nullptr;
+  const double reachable = lead_agent ? std::min(task.v_ref, lead_agent->vs) : task.v_ref;
   if (blocker->s - obs.ego.s > -0.5 * (ego_length_ + blocker->length) &&
       reachable < blocker->vs + s.drop_speed) {
-    effective_.v_ref = std::max(0.0, std::min(task.v_ref, blocker->vs - s.drop_speed));
+    const double v_drop = std::max(0.0, std::min(task.v_ref, blocker->vs - s.drop_speed));
+    effective_.v_ref = v_drop;
+    // ACC on a lead faster than that would hold the ego at the lead's speed, beside the blocker
+    // (ACC has no set speed): cruise at v_drop and let the lead pull away.
+    if (lead_agent && lead_agent->vs > v_drop) {
+      effective_.longitudinal = LongitudinalTask::kConstantSpeed;
+      dropping_back_ = true;
+    }
   }
 }
 
@@ -186,6 +195,8 @@ void GapAcceptance::follow(const Observation& obs) {
     if (!lead || a.s < lead->s) lead = &a;
   }
   if (!lead) return;
+  // Dropping back behind a target-lane vehicle: a lead that is not slower pulls away by itself.
+  if (dropping_back_ && lead->vs >= effective_.v_ref) return;
   // Boxed in: a faster vehicle close behind in the lane. Slowing to the lead's speed is what
   // gets the ego hit (other road users do not react here); the MPC keeps its distances to both.
   for (const AgentObservation& a : obs.agents) {

@@ -21,7 +21,8 @@
 ///    open for `squeeze_time` after the merge (the ego cannot leave it by braking or by speeding
 ///    up). While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
 ///    its set speed below that vehicle's by `drop_speed`, so that it falls in behind it instead
-///    of riding beside it.
+///    of riding beside it; it then cruises at that speed rather than following a lead in its own
+///    lane that is faster (ACC would hold it at the lead's speed, beside the blocker).
 ///  - Following. Constant speed is a cruise control that never drives into a slower vehicle:
 ///    when a vehicle ahead in the lane of the lateral task (lane keep or lane change) is slower
 ///    than the reference and the ego would close to within `gap` of it in `look_ahead_time`, the
@@ -114,6 +115,7 @@ class GapAcceptance {
   double cg_to_front_, ego_length_;
   bool yielding_ = false;
   bool waiting_ = false;
+  bool dropping_back_ = false;          // waiting, cruising below a target-lane vehicle to fall in behind it
   int following_ = -1;                  // the vehicle the follow rule follows (-1: none)
   double follow_target_ = 0.0;          // its ACC gap, fixed while it follows that vehicle
   bool committed_ = false;              // the lane change has left its lane

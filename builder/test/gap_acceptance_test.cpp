@@ -236,6 +236,18 @@ TEST_F(LaneChange, BesideACarItCannotPassItDropsBehindIt) {
   const TaskCommand& t = gap.apply(obs, change);
   ASSERT_TRUE(gap.waiting_for_gap());
   EXPECT_DOUBLE_EQ(t.v_ref, 18.0);  // the car's speed − drop_speed
+  EXPECT_EQ(t.longitudinal, LongitudinalTask::kAdaptiveCruise);  // the lead is slower still
+  // A lead at 19 m/s, 15.5 m ahead: following it would hold the ego beside the car; it cruises
+  // at 18 m/s instead (the lead pulls away), and the follow rule does not take over.
+  obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 120.0, 0.0, 19.0)};
+  const TaskCommand& drop = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(drop.longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_DOUBLE_EQ(drop.v_ref, 18.0);
+  EXPECT_EQ(gap.following(), -1);
+  // The lead braking below 18 m/s is followed again.
+  obs.agents[1].vs = 16.0;
+  EXPECT_EQ(gap.apply(obs, change).longitudinal, LongitudinalTask::kAdaptiveCruise);
   // No lead and 22 m/s against a car at 19 m/s: it passes it instead.
   obs.agents = {car(1, 101.0, -3.5, 19.0)};
   const TaskCommand& pass = gap.apply(obs, change);
