@@ -38,6 +38,7 @@ void describe(Fields& f, solver::Settings& s) {
     c.real("newton_forcing", s.newton_forcing, Rule::kPositive);
     c.check(s.newton_forcing < 1.0, "newton_forcing", "must be in (0, 1)");
     c.integer("switch_newton_iterations", s.switch_newton_iterations, 0, kMaxIterations);
+    c.real("newton_settled_residual", s.newton_settled_residual, Rule::kNonNegative);
     c.real("recovery_residual", s.recovery_residual, Rule::kNonNegative);
     c.integer("recovery_newton_iterations", s.recovery_newton_iterations, 0, kMaxIterations);
     c.real("restart_residual", s.restart_residual, Rule::kNonNegative);

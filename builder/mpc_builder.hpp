@@ -34,7 +34,8 @@
 namespace mpcb::builder {
 
 /// The solver settings the builder starts from: solver::Settings' defaults with the recovery on
-/// (‖F‖ > 10: two Newton-GMRES iterations before the continuation step), the restart (still
+/// (‖F‖ > 100: two Newton-GMRES iterations before the continuation step; every Newton iteration
+/// while running stops at ‖F‖ ≤ 1, docs/solver.md), the restart (still
 /// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations) and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
 /// newton_kmax = 50 iterations; docs/tuning.md §6), four Newton iterations after a problem switch
@@ -44,7 +45,8 @@ namespace mpcb::builder {
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
   s.switch_newton_iterations = 4;
-  s.recovery_residual = 10.0;
+  s.newton_settled_residual = 1.0;
+  s.recovery_residual = 100.0;
   s.recovery_newton_iterations = 2;
   s.restart_residual = 1e4;
   s.restart_newton_iterations = 5;

@@ -625,15 +625,15 @@ InitializeReport CGMRES::initialize(double t, std::span<const double> x0) {
   t0_set_ = true;
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
   pending_newton_ = 0;
-  return newton(t, x0, settings_.newton_max_iterations, kInitialForcing, -1, false);
+  return newton(t, x0, settings_.newton_max_iterations, kInitialForcing, settings_.newton_tolerance, -1, false);
 }
 
 InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations) {
-  return newton(t, x0, iterations, settings_.newton_forcing, -1, false);
+  return newton(t, x0, iterations, settings_.newton_forcing, settings_.newton_tolerance, -1, false);
 }
 
 InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterations, double forcing,
-                                int max_evaluations, bool linearized) {
+                                double tolerance, int max_evaluations, bool linearized) {
   const auto start = Clock::now();
   if (static_cast<int>(x0.size()) != nx_) {
     throw std::invalid_argument("[mpcb::solver::CGMRES::newton] x0 has " +
@@ -670,7 +670,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
     for (int i = 0; i < n_; ++i) av[i] += mu * v[i];
   };
   int it = 0;
-  for (; it < iterations && std::isfinite(fnorm) && fnorm > settings_.newton_tolerance; ++it) {
+  for (; it < iterations && std::isfinite(fnorm) && fnorm > tolerance; ++it) {
     if (left() < (merit_known ? 2 : 3)) break;  // a trial and the final linearisation
     if (!merit_known) {
       merit = cost(u_.data(), 0, dtau);
@@ -724,7 +724,7 @@ InitializeReport CGMRES::newton(double t, std::span<const double> x0, int iterat
     fnorm = norm(f0_.data(), n_);
     if (!cost_merit) merit = fnorm;
   }
-  if (fnorm > settings_.newton_tolerance && std::isfinite(fnorm)) rep.iterations_left = iterations - it;
+  if (fnorm > tolerance && std::isfinite(fnorm)) rep.iterations_left = iterations - it;
   // Leave slot 0 as update() expects it: the linearisation at u_ (trials overwrote its states).
   if (!slot0_current) residual(u_.data(), 0, dtau, f0_.data(), true);
   std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
@@ -789,7 +789,7 @@ InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dt
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
   const int left = max_evaluations < 0 ? -1 : std::max(0, max_evaluations - static_cast<int>(evaluations_ - e0));
   // At least the linearisation at the chosen plan, which update() needs.
-  InitializeReport rep = newton(t, x0, settings_.restart_newton_iterations, settings_.newton_forcing,
+  InitializeReport rep = newton(t, x0, settings_.restart_newton_iterations, settings_.newton_forcing, running_tolerance(),
                                 left < 0 ? -1 : std::max(1, left), false);
   rep.evaluations = static_cast<int>(evaluations_ - e0);
   return rep;
@@ -839,7 +839,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   bool linearized = false;  // slot 0 holds the linearisation at (u_, x0)
   if (pending_newton_ > 0) {
     const InitializeReport nr =
-        newton(t, x0, pending_newton_, settings_.newton_forcing, newton_budget(), false);
+        newton(t, x0, pending_newton_, settings_.newton_forcing, running_tolerance(), newton_budget(), false);
     count(nr);
     pending_newton_ = nr.iterations_left;
     linearized = nr.evaluations > 0;
@@ -865,7 +865,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   // leaves slot 0 linearised at the new U.
   if (settings_.recovery_residual > 0.0 && std::isfinite(rep.residual) &&
       rep.residual > settings_.recovery_residual) {
-    count(newton(t, x0, settings_.recovery_newton_iterations, settings_.newton_forcing,
+    count(newton(t, x0, settings_.recovery_newton_iterations, settings_.newton_forcing, running_tolerance(),
                  newton_budget(), true));
     rep.residual = norm(f0_.data(), n_);
   }

@@ -176,7 +176,12 @@ class CGMRES {
   /// `linearized`: slot 0 already holds the linearisation at (U, x0). On return it holds the
   /// one at the final U (what update() continues from).
   InitializeReport newton(double t, std::span<const double> x0, int iterations, double forcing,
-                          int max_evaluations, bool linearized);
+                          double tolerance, int max_evaluations, bool linearized);
+  /// Where the Newton iterations of a running controller (switches, task changes, recovery,
+  /// restart) stop: the continuation tracks the rest.
+  double running_tolerance() const {
+    return std::max(settings_.newton_tolerance, settings_.newton_settled_residual);
+  }
   /// Sizes and index lists of the current problem; grows workspaces.
   void adopt(const ocp::Problem& problem);
   /// Row 0 of slot s ← x0; uncontrolled states of rows 1…N by Euler steps of Δτ.

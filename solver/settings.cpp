@@ -37,6 +37,7 @@ void Settings::validate() const {
   if (!(newton_forcing > 0.0 && newton_forcing < 1.0)) fail("newton_forcing must be in (0, 1)");
   if (switch_newton_iterations < 0) fail("switch_newton_iterations must be non-negative");
   positive(failure_residual, "failure_residual");
+  if (!(newton_settled_residual >= 0.0)) fail("newton_settled_residual must be non-negative (0: off)");
   if (!(recovery_residual >= 0.0)) fail("recovery_residual must be non-negative (0: off)");
   if (recovery_newton_iterations < 0) fail("recovery_newton_iterations must be non-negative");
   if (!(restart_residual >= 0.0)) fail("restart_residual must be non-negative (0: off)");

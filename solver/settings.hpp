@@ -68,6 +68,11 @@ struct Settings {
   double newton_forcing = 1e-6;
   /// Newton-GMRES iterations run by the first update() after switch_problem() (0: none).
   int switch_newton_iterations = 2;
+  /// The Newton iterations a running controller asks for (switches, task changes, recovery,
+  /// restart) stop once ‖F‖ is at or below this (0: they run all their iterations, down to
+  /// newton_tolerance): from there the continuation tracks the optimum by itself, and a vehicle
+  /// entering the observation radius far away barely moves F.
+  double newton_settled_residual = 0.0;
 
   // --- recovery ----------------------------------------------------------------------------
   /// An update that starts with ‖F‖ above this first runs recovery_newton_iterations

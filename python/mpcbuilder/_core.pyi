@@ -35,6 +35,7 @@ class SolverSettings:
     newton_kmax: int
     newton_forcing: float
     switch_newton_iterations: int
+    newton_settled_residual: float
     recovery_residual: float
     recovery_newton_iterations: int
     restart_residual: float

@@ -72,6 +72,7 @@ horizon; validate() raises ValueError naming a bad field.)doc");
       .def_readwrite("newton_kmax", &solver::Settings::newton_kmax)
       .def_readwrite("newton_forcing", &solver::Settings::newton_forcing)
       .def_readwrite("switch_newton_iterations", &solver::Settings::switch_newton_iterations)
+      .def_readwrite("newton_settled_residual", &solver::Settings::newton_settled_residual)
       .def_readwrite("recovery_residual", &solver::Settings::recovery_residual)
       .def_readwrite("recovery_newton_iterations", &solver::Settings::recovery_newton_iterations)
       .def_readwrite("restart_residual", &solver::Settings::restart_residual)

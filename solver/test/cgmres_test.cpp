@@ -175,6 +175,42 @@ TEST(CGMRES, TwoThreadsGiveBitIdenticalPlans) {
   EXPECT_THROW(CGMRES(p, [&] { Settings s = one; s.threads = 3; return s; }()), std::invalid_argument);
 }
 
+/// Newton iterations asked for while running (here scheduled, as after a switch) stop at
+/// Settings::newton_settled_residual: none run where ‖F‖ is already below it, and from a jump of
+/// the state they stop once below it, with the rest left to the continuation.
+TEST(CGMRES, RunningNewtonIterationsStopOnceSettled) {
+  const verify::VerifyProblem vp = verify::bicycle_problem();
+  const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});
+  Settings all = vp.settings, settled = vp.settings;
+  all.newton_settled_residual = 0.0;
+  settled.newton_settled_residual = 1.0;
+  CGMRES a(p, all), b(p, settled);
+  ASSERT_TRUE(a.initialize(0.0, vp.x0).converged);
+  ASSERT_TRUE(b.initialize(0.0, vp.x0).converged);
+  a.schedule_newton(4);
+  b.schedule_newton(4);
+  std::vector<double> x = vp.x0;
+  x[1] += 1e-6;  // the ego 1 µm off: F small, not zero
+  const double start = b.residual_norm(0.01, x);
+  ASSERT_GT(start, 1e3 * vp.settings.newton_tolerance);
+  ASSERT_LT(start, 1.0);
+  const UpdateReport quiet_a = a.update(0.01, x), quiet_b = b.update(0.01, x);
+  EXPECT_GE(quiet_a.newton_iterations, 1);
+  EXPECT_EQ(quiet_b.newton_iterations, 0);
+  EXPECT_EQ(quiet_b.evaluations, 1);  // the continuation step's own
+  EXPECT_EQ(quiet_b.newton_deferred, 0);
+  // The ego 1 m off its lane: F far above 1 for both.
+  x[1] += 1.0;
+  ASSERT_GT(a.residual_norm(0.02, x), 10.0);
+  a.schedule_newton(30);
+  b.schedule_newton(30);
+  const UpdateReport jump_a = a.update(0.02, x), jump_b = b.update(0.02, x);
+  EXPECT_GE(jump_b.newton_iterations, 1);
+  EXPECT_LE(jump_b.residual, 1.0);
+  EXPECT_LT(jump_b.newton_iterations, jump_a.newton_iterations);
+  EXPECT_LT(jump_b.evaluations, jump_a.evaluations);
+}
+
 TEST(CGMRES, NewtonGmresConvergesToTheStatedTolerance) {
   const verify::VerifyProblem vp = verify::bicycle_problem();
   const ocp::Problem p(vp.primitive, vp.inputs, {vp.settings.steps, vp.settings.dt});

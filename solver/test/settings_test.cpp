@@ -39,6 +39,7 @@ TEST(Settings, EveryBadFieldIsNamed) {
       {[](Settings& s) { s.newton_forcing = 0.0; }, "newton_forcing"},
       {[](Settings& s) { s.switch_newton_iterations = -1; }, "switch_newton_iterations"},
       {[](Settings& s) { s.failure_residual = 0.0; }, "failure_residual"},
+      {[](Settings& s) { s.newton_settled_residual = -1.0; }, "newton_settled_residual"},
       {[](Settings& s) { s.recovery_residual = -1.0; }, "recovery_residual"},
       {[](Settings& s) { s.recovery_newton_iterations = -1; }, "recovery_newton_iterations"},
       {[](Settings& s) { s.restart_residual = std::nan(""); }, "restart_residual"},
