@@ -19,6 +19,16 @@ bool in_lane(const AgentObservation& a, double d_ref, double half_width) {
   return drives_along(a) && std::abs(a.d - d_ref) < half_width;
 }
 
+/// The nearest vehicle ahead of the ego in the lane at d_ref (nullptr: none).
+const AgentObservation* nearest_ahead(const Observation& obs, double d_ref, double half_width) {
+  const AgentObservation* lead = nullptr;
+  for (const AgentObservation& a : obs.agents) {
+    if (a.s <= obs.ego.s || !in_lane(a, d_ref, half_width)) continue;
+    if (!lead || a.s < lead->s) lead = &a;
+  }
+  return lead;
+}
+
 }  // namespace
 
 void GapAcceptanceSettings::validate() const {
@@ -111,31 +121,22 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   effective_.lateral = LateralTask::kLaneKeep;
   effective_.d_ref = lane_d_ref_;
   if (task.longitudinal != LongitudinalTask::kConstantSpeed) return;
-  int lead = -1;
-  double nearest = 1e300;
-  for (const AgentObservation& a : obs.agents) {
-    if (!in_lane(a, lane_d_ref_, s.lane_half_width)) continue;
-    if (a.s > obs.ego.s && a.s < nearest) {
-      nearest = a.s;
-      lead = a.id;
-    }
-  }
-  if (lead >= 0) {
+  const AgentObservation* lead = nearest_ahead(obs, lane_d_ref_, s.lane_half_width);
+  if (lead) {
     effective_.longitudinal = LongitudinalTask::kAdaptiveCruise;
-    effective_.lead_id = lead;
+    effective_.lead_id = lead->id;
     effective_.gap = s.follow_gap;
   }
   // Riding beside (or closing on) a vehicle of the target lane that the ego cannot pass (its set
   // speed, or its lead's, is not clearly faster) keeps the gap shut: fall in behind it instead.
-  const AgentObservation* lead_agent = lead >= 0 ? obs.find_agent(lead) : nullptr;
-  const double reachable = lead_agent ? std::min(task.v_ref, lead_agent->vs) : task.v_ref;
+  const double reachable = lead ? std::min(task.v_ref, lead->vs) : task.v_ref;
   if (blocker->s - obs.ego.s > -0.5 * (ego_length_ + blocker->length) &&
       reachable < blocker->vs + s.drop_speed) {
     const double v_drop = std::max(0.0, std::min(task.v_ref, blocker->vs - s.drop_speed));
     effective_.v_ref = v_drop;
     // ACC on a lead faster than that would hold the ego at the lead's speed, beside the blocker
     // (ACC has no set speed): cruise at v_drop and let the lead pull away.
-    if (lead_agent && lead_agent->vs > v_drop) {
+    if (lead && lead->vs > v_drop) {
       effective_.longitudinal = LongitudinalTask::kConstantSpeed;
       dropping_back_ = true;
     }
@@ -189,11 +190,7 @@ void GapAcceptance::follow(const Observation& obs) {
       effective_.lateral == LateralTask::kAvoid) {
     return;
   }
-  const AgentObservation* lead = nullptr;
-  for (const AgentObservation& a : obs.agents) {
-    if (a.s <= obs.ego.s || !in_lane(a, effective_.d_ref, settings_.lane_change.lane_half_width)) continue;
-    if (!lead || a.s < lead->s) lead = &a;
-  }
+  const AgentObservation* lead = nearest_ahead(obs, effective_.d_ref, settings_.lane_change.lane_half_width);
   if (!lead) return;
   // Dropping back behind a target-lane vehicle: a lead that is not slower pulls away by itself.
   if (dropping_back_ && lead->vs >= effective_.v_ref) return;

@@ -120,9 +120,9 @@ void CGMRES::adopt(const ocp::Problem& p) {
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
   linearized_state_derivative_ = settings_.state_derivative == Settings::StateDerivative::kLinearized &&
                                  settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_costs_only();
-  const std::size_t reading = linearized_state_derivative_ && p.stage_terms_read_uncontrolled() ? N : 0;
-  // Sized to the problem (not only grown): empty means "no stage term reads an agent".
-  grad_reading_.resize(reading * static_cast<std::size_t>(nz_));
+  stage_terms_read_agents_ = linearized_state_derivative_ && p.stage_terms_read_uncontrolled();
+  const std::size_t reading = stage_terms_read_agents_ ? N : 0;
+  size_to(grad_reading_, reading * static_cast<std::size_t>(nz_));
   size_to(grad_reading1_, reading * static_cast<std::size_t>(nz_));
   size_to(source_, reading * nzc);
   size_to(dx0_, nxc);
@@ -229,7 +229,7 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
       double* Q = q_.data() + b * qsize;
       std::fill(Q, Q + (e - b) * qsize, 0.0);
       // The gradients of the terms reading agents, alone too, for linearized_state_derivative().
-      double* Gr = grad_reading_.empty() ? nullptr : grad_reading_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+      double* Gr = stage_terms_read_agents_ ? grad_reading_.data() + static_cast<std::ptrdiff_t>(b) * nz_ : nullptr;
       if (Gr != nullptr) std::fill(Gr, Gr + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
       p.stage_hessians(e - b, Zb, nz_, barrier_.slope_curvature(), G, nz_, Q,
                        static_cast<int>(qsize), settings_.constraint_curvature, Gr);
@@ -529,7 +529,7 @@ void CGMRES::linearized_state_derivative(const double* udot, const double* xdot,
   }
   // The stage terms reading agents, alone, there: s_k = (G_r(slot 1) − G_r(slot 0)) / h.
   const double* source = nullptr;
-  if (!grad_reading_.empty()) {
+  if (stage_terms_read_agents_) {
     worker_.run(steps_, [&](int b, int e) {
       double* G = grad_reading1_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
       std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
@@ -808,6 +808,7 @@ void CGMRES::fallback() {
   for (int i = 0; i < n_; ++i) finite = finite && std::isfinite(u_[i]);
   if (!finite) std::fill(u_.begin(), u_.begin() + n_, 0.0);
   std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
+  std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
 }
 
 UpdateReport CGMRES::update(double t, std::span<const double> x0) {
@@ -884,7 +885,6 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   };
   if (!std::isfinite(rep.residual) || rep.residual > settings_.failure_residual) {
     fallback();
-    std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
     rep.status = Status::kFailed;
     return finish();
   }
@@ -915,7 +915,6 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   }
   if (!finite) {
     fallback();
-    std::copy(u_.begin(), u_.begin() + nu_, applied_.begin());
     rep.status = Status::kFailed;
   }
   return finish();

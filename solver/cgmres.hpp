@@ -208,6 +208,7 @@ class CGMRES {
   InitializeReport restart(double t, std::span<const double> x0, double dtau, int max_evaluations);
   /// U_prev shifted by one stage, the last stage repeated, into out (n_ entries).
   void shift_previous_into(double* out) const;
+  /// The failed update's plan: U_prev shifted (zeros if not finite), U̇ = 0; input() its u_0.
   void fallback();
   /// The relaxed barrier of Settings::input_bounds: slopes added to ∇_u, and values.
   void add_input_bound_slopes(const double* u, double* grad_u) const;
@@ -238,11 +239,12 @@ class CGMRES {
   std::vector<double> lin_;   ///< packed dynamics linearisation, N × packed_
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, xdot_, gbuf_;
-  // StateDerivative::kLinearized: whether the problem allows it; at slot 0 the gradients of the
-  // stage terms reading agents alone (N × nz, made by the linearisation; empty when none does),
+  // StateDerivative::kLinearized: whether the problem allows it, and whether a stage term reads
+  // an agent; at slot 0 the gradients of those terms alone (N × nz, made by the linearisation),
   // the same at slot 1; their difference quotient (N × nzc), the terminal cost's (nxc) and ẋ of
   // the controlled states (nxc).
   bool linearized_state_derivative_ = false;
+  bool stage_terms_read_agents_ = false;
   std::vector<double> grad_reading_, grad_reading1_, source_, terminal_source_, dx0_;
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
   // M_k = I + Δτ ∂f/∂x by rows then B_kᵀ = (∂f/∂u)ᵀ (a_, nxc × nzc), M_k by columns (at_),
