@@ -29,6 +29,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool save_all = false;
   bool resume = false;
+  bool no_safe_plan_check = false;
 };
 
 std::vector<sim::Scenario> scenarios_of(const RunOptions& o) {
@@ -66,6 +67,7 @@ int run(const RunOptions& o) {
   b.identity = {{"configuration_hash", s.configuration_hash}};
   b.resume = o.resume;
   b.save_all = o.save_all;
+  b.check_safe_plans = !o.no_safe_plan_check;
   b.stop = &stop_on_signals();
   const bool tty = isatty(fileno(stderr)) != 0;
   const auto progress = [tty](const sim::DriveEvent& e) {
@@ -159,6 +161,9 @@ void add_run_command(CLI::App& app) {
                                     "e.g. --set gap_acceptance.enabled=false")
       ->allow_extra_args(false);
   cmd->add_flag("--save-all", o->save_all, "write the replay of every drive (default: failures and one success)");
+  cmd->add_flag("--no-safe-plan-check", o->no_safe_plan_check,
+                "skip the offline search, for each drive that failed on safety, for a safe plan from 3 s "
+                "before the failure (sim/hindsight/safe_plan_check.hpp; a few seconds per failure)");
   cmd->add_flag("--resume", o->resume,
                 "continue the run in --out (drive only what is not recorded there); refused unless --out holds "
                 "this very run. Running the same command again does the same");

@@ -13,13 +13,18 @@ add_library(mpcb_sim
   drive/plant.cpp drive/observation_builder.cpp drive/drive_log.cpp drive/drive_runner.cpp
   drive/failure_explanation.cpp
   drive/replay_export.cpp
+  # hindsight/: whether a failed drive was avoidable (an offline IPOPT search for a safe plan)
+  hindsight/safe_plan_check.cpp
   # batch/: many drives on many threads, their summaries and histograms
   batch/batch_runner.cpp batch/results_dir.cpp batch/atomic_file.cpp batch/scenario_summary.cpp
   batch/timing_histogram.cpp
   batch/work_histogram.cpp batch/process_memory.cpp
 )
 target_include_directories(mpcb_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpcb_sim PUBLIC mpcb_config_io Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(mpcb_sim PUBLIC mpcb_config_io Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE PkgConfig::IPOPT)
+# IPOPT's headers are not warning-clean under our flags.
+set_source_files_properties(hindsight/safe_plan_check.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-conversion;-Wno-unused-parameter")
 
 # The MPC Builder as the simulator's controller (the simulator itself does not depend on the MPC).
 add_library(mpcb_sim_mpc drive/mpc_controller.cpp batch/configuration.cpp)
@@ -29,6 +34,7 @@ add_executable(sim_tests
   test/collision_test.cpp
   test/agents_test.cpp
   test/failure_explanation_test.cpp
+  test/safe_plan_check_test.cpp
   test/conflict_zone_test.cpp
   test/reference_path_test.cpp
   test/plant_test.cpp

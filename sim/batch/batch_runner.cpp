@@ -17,6 +17,7 @@
 
 #include "sim/drive/drive_runner.hpp"
 #include "sim/drive/replay_export.hpp"
+#include "sim/hindsight/safe_plan_check.hpp"
 #include "sim/scenario/spawner.hpp"
 
 namespace mpcb::sim {
@@ -85,7 +86,7 @@ nlohmann::json identity_of(const std::vector<Scenario>& scenarios, const BatchOp
 /// One drive, to its record. A world that cannot be spawned is the drive's outcome, not the
 /// batch's end: the batch's other drives are still worth having.
 DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactory& make_controller,
-                  const std::function<bool(double)>& on_cycle, DriveLog& log) {
+                  const std::function<bool(double)>& on_cycle, bool check_safe_plans, DriveLog& log) {
   DriveRecord rec;
   rec.scenario = sc.name;
   rec.seed = seed;
@@ -115,7 +116,19 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
       for (const std::string& p : primitives_of_set(c.primitive_set)) primitives.insert(p);
     }
   }
-  rec.summary.add_drive(seed, r.success, r.reason, primitives, sets, explain_failure(r));
+  std::string explanation = explain_failure(r);
+  SafePlanVerdict safe_plan;
+  if (check_safe_plans) {
+    try {
+      safe_plan = check_failed_drive(sc, r);
+    } catch (const std::exception& e) {
+      // The drive's outcome stands; only the hindsight is missing, and says so.
+      safe_plan = SafePlanVerdict{};
+      explanation += (explanation.empty() ? "" : ". ") + std::string("The safe-plan check failed: ") + e.what();
+    }
+    if (safe_plan.checked) explanation += (explanation.empty() ? "" : ". ") + safe_plan.sentence();
+  }
+  rec.summary.add_drive(seed, r.success, r.reason, primitives, sets, explanation, safe_plan);
   rec.summary.add_fallback(seed, fallback, longest);
   rec.success = r.success;
   rec.reason = r.reason;
@@ -208,7 +221,8 @@ BatchResult run_batch(const std::vector<Scenario>& scenarios, const BatchOptions
       DriveLog log;
       DriveRecord rec;
       try {
-        rec = drive(sc, seed, make_controller, [&](double time) { return keep_driving(slot, time); }, log);
+        rec = drive(sc, seed, make_controller, [&](double time) { return keep_driving(slot, time); },
+                    o.check_safe_plans, log);
       } catch (const DriveAbandoned&) {
         slot.busy = false;
         break;  // stopping: the drive is not recorded, the next run drives it again

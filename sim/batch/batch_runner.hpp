@@ -41,6 +41,10 @@ struct BatchOptions {
   /// Which replays to write: every failure and the success with the lowest seed per scenario,
   /// or every drive.
   bool save_all = false;
+  /// For every drive that failed on safety (collision, off road, solver failure): whether a
+  /// safe plan existed a few seconds before, searched offline (sim/hindsight/safe_plan_check.hpp);
+  /// the verdict goes into the failure's entry of the summary.
+  bool check_safe_plans = true;
   /// When it becomes true (a signal handler sets it), no further drive starts; those running
   /// may go on for `stop_grace_s` of wall time to end and be recorded, then they are abandoned
   /// (not recorded: the next run of the batch drives them again).

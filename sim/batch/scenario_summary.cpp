@@ -25,12 +25,14 @@ void ScenarioSummary::add_cycle(int state_dim, double build_ms, double solve_ms,
 void ScenarioSummary::add_drive(std::uint64_t seed, bool success, const std::string& reason,
                                 const std::set<std::string>& primitives,
                                 const std::set<std::string>& sets,
-                                const std::string& explanation) {
+                                const std::string& explanation,
+                                const SafePlanVerdict& safe_plan) {
   ++drives_;
   if (success) {
     ++successes_;
   } else {
-    const DriveFailure f{seed, reason, explanation};
+    DriveFailure f{seed, reason, explanation, safe_plan};
+    f.safe_plan.plan.clear();
     failures_.insert(std::upper_bound(failures_.begin(), failures_.end(), f), f);
   }
   primitives_.insert(primitives.begin(), primitives.end());
@@ -78,8 +80,18 @@ void ScenarioSummary::merge(const ScenarioSummary& o) {
 
 nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
   nlohmann::json failures = nlohmann::json::array();
+  int checked = 0, existed = 0;
   for (const DriveFailure& f : failures_) {
-    failures.push_back({{"seed", f.seed}, {"reason", f.reason}, {"explanation", f.explanation}});
+    nlohmann::json entry = {{"seed", f.seed}, {"reason", f.reason}, {"explanation", f.explanation}};
+    if (f.safe_plan.checked) {
+      const SafePlanVerdict& v = f.safe_plan;
+      entry["safe_plan"] = {{"exists", v.exists},     {"from_time", v.from_time},
+                            {"horizon", v.horizon},   {"separation", v.separation},
+                            {"starts", v.starts},     {"status", v.status}};
+      ++checked;
+      existed += v.exists ? 1 : 0;
+    }
+    failures.push_back(entry);
   }
   nlohmann::json fallback_drives = nlohmann::json::array();
   int longest = 0;
@@ -103,6 +115,7 @@ nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
                       {"successes", successes_},
                       {"success_rate", success_rate()},
                       {"failures", failures},
+                      {"safe_plan", {{"checked", checked}, {"existed", existed}}},
                       {"fallback",
                        {{"cycles", fallback_cycles()},
                         {"drives", fallbacks_.size()},
@@ -134,8 +147,19 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
     s.drives_ = j.at("drives").get<std::uint64_t>();
     s.successes_ = j.at("successes").get<std::uint64_t>();
     for (const auto& f : j.at("failures")) {
-      s.failures_.push_back({f.at("seed").get<std::uint64_t>(), f.at("reason").get<std::string>(),
-                             f.at("explanation").get<std::string>()});
+      DriveFailure d{f.at("seed").get<std::uint64_t>(), f.at("reason").get<std::string>(),
+                     f.at("explanation").get<std::string>(), {}};
+      if (f.contains("safe_plan")) {
+        const auto& v = f.at("safe_plan");
+        d.safe_plan.checked = true;
+        d.safe_plan.exists = v.at("exists").get<bool>();
+        d.safe_plan.from_time = v.at("from_time").get<double>();
+        d.safe_plan.horizon = v.at("horizon").get<double>();
+        d.safe_plan.separation = v.at("separation").get<double>();
+        d.safe_plan.starts = v.at("starts").get<int>();
+        d.safe_plan.status = v.at("status").get<std::string>();
+      }
+      s.failures_.push_back(std::move(d));
     }
     std::sort(s.failures_.begin(), s.failures_.end());
     for (const auto& f : j.at("fallback").at("per_drive")) {

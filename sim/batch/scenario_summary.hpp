@@ -12,6 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "sim/batch/timing_histogram.hpp"
+#include "sim/hindsight/safe_plan_check.hpp"
 #include "sim/batch/work_histogram.hpp"
 
 namespace mpcb::sim {
@@ -20,6 +21,8 @@ struct DriveFailure {
   std::uint64_t seed = 0;
   std::string reason;  ///< collision:<kind>/<id>, off_road, timeout, solver_failure
   std::string explanation;  ///< what happened, in words (sim/drive/failure_explanation.hpp)
+  /// Whether a safe plan existed (sim/hindsight/safe_plan_check.hpp), without the plan itself.
+  SafePlanVerdict safe_plan;
   bool operator<(const DriveFailure& o) const { return seed < o.seed; }
 };
 
@@ -49,7 +52,7 @@ class ScenarioSummary {
   /// The end of a drive.
   void add_drive(std::uint64_t seed, bool success, const std::string& reason,
                  const std::set<std::string>& primitives, const std::set<std::string>& sets,
-                 const std::string& explanation = "");
+                 const std::string& explanation = "", const SafePlanVerdict& safe_plan = {});
   /// The fallback cycles of a drive (nothing is kept for a drive without any).
   void add_fallback(std::uint64_t seed, int cycles, int longest);
   void merge(const ScenarioSummary& other);

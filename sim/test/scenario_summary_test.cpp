@@ -35,8 +35,10 @@ ScenarioSummary shard(int first_seed, int drives) {
   for (int i = first_seed; i < first_seed + drives; ++i) {
     for (int c = 0; c < 10; ++c) s.add_cycle(8 + 4 * (c % 3), 0.01 * (i + 1), 0.1 * (c + 1), 0.2 * (c + 1), 2 + (c + i) % 5);
     const bool ok = i % 4 != 1;
-    s.add_drive(static_cast<std::uint64_t>(i), ok, ok ? "" : "timeout", {"KBM", "LK"},
-                {"{KBM, LK, CS}", i % 2 ? "{KBM, LK, CS, PV}" : "{KBM, LK, CS}"});
+    SafePlanVerdict verdict;  // seed 5 failed on safety, and a safe plan existed
+    if (i == 5) verdict = {true, true, 3.5, 8.0, 0.4, 2, "found from keeping the speed", {PlanNode{}}};
+    s.add_drive(static_cast<std::uint64_t>(i), ok, ok ? "" : (i == 5 ? "collision:vehicle/2" : "timeout"),
+                {"KBM", "LK"}, {"{KBM, LK, CS}", i % 2 ? "{KBM, LK, CS, PV}" : "{KBM, LK, CS}"}, "", verdict);
     s.add_fallback(static_cast<std::uint64_t>(i), i % 3 == 0 ? 0 : 10 * i, 3 * i);  // none when 0
   }
   return s;
@@ -48,9 +50,16 @@ TEST(ScenarioSummary, ShardsMergeIntoTheWholeRun) {
   merged.merge(ScenarioSummary::from_json(shard(0, 4).to_json(true)));  // through JSON, as mpcb merge does
   // Counts and sets merge exactly; sums of timings up to the order of addition.
   nlohmann::json a = merged.to_json(false), b = whole.to_json(false);
-  for (const char* key : {"drives", "successes", "success_rate", "failures", "fallback", "primitives_used", "mpc_sets"}) {
+  for (const char* key : {"drives", "successes", "success_rate", "failures", "safe_plan", "fallback",
+                          "primitives_used", "mpc_sets"}) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
+  // The hindsight verdict goes with its failure (without the plan) and is counted.
+  EXPECT_EQ(b["safe_plan"], (nlohmann::json{{"checked", 1}, {"existed", 1}}));
+  EXPECT_EQ(b["failures"][0].count("safe_plan"), 0u);  // seed 1: a timeout, not checked
+  EXPECT_EQ(b["failures"][1]["safe_plan"]["from_time"], 3.5);
+  EXPECT_EQ(b["failures"][1]["safe_plan"]["status"], "found from keeping the speed");
+  EXPECT_TRUE(whole.failures()[1].safe_plan.plan.empty());
   // Fallback cycles: drives 1, 2, 4, 5, 7 had some (seeds 0, 3, 6 none).
   EXPECT_EQ(b["fallback"]["drives"], 5);
   EXPECT_EQ(b["fallback"]["cycles"], 10 * (1 + 2 + 4 + 5 + 7));
