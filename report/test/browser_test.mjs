@@ -67,6 +67,7 @@ try {
     check((await cell(sc, "primitives_used")) === String(s.primitives_used.length), `${sc}: ${s.primitives_used.length} primitives used`);
     check((await cell(sc, "mpc_sets")) === String(s.mpc_sets.length), `${sc}: ${s.mpc_sets.length} MPC sets`);
     check((await cell(sc, "failures")) === String(s.failures.length), `${sc}: ${s.failures.length} failures`);
+    check((await cell(sc, "safe_plan")) === `${s.safe_plan.existed} (of ${s.safe_plan.checked})`, `${sc}: safe plans ${s.safe_plan.existed} of ${s.safe_plan.checked}`);
     const build = (await cell(sc, "build_ms")).split("/").map(parseFloat);
     check(near(build[0], s.build_ms.mean, 0.05) && near(build[2], s.build_ms.max, 0.05), `${sc}: build time mean/max`);
     const solve = (await cell(sc, "solve_ms")).split("/").map(parseFloat);
@@ -78,6 +79,8 @@ try {
       const row = page.locator(`#failures-table tr[data-failure="${sc}_${f.seed}"]`);
       check((await row.count()) === 1, `${sc}: failure seed ${f.seed} listed`);
       if (await row.count()) check((await row.locator("td[data-field=reason]").innerText()) === f.reason, `${sc}: failure ${f.seed} reason ${f.reason}`);
+      const verdict = !f.safe_plan ? "–" : f.safe_plan.exists ? "existed" : "none found";
+      if (await row.count()) check((await row.locator("td[data-field=safe_plan]").innerText()) === verdict, `${sc}: failure ${f.seed} safe plan ${verdict}`);
     }
   }
 

@@ -49,6 +49,9 @@
       ["No. of sets of generated MPCs", "mpc_sets", (s) => String(s.mpc_sets.length)],
       ["&nbsp;&nbsp;which", "mpc_sets_list", null, () => "list"],
       ["Failures", "failures", (s) => String(s.failures.length), (s) => (s.failures.length ? "bad" : "")],
+      ["&nbsp;&nbsp;a safe plan existed (of those checked)", "safe_plan", (s) =>
+        s.safe_plan ? `${s.safe_plan.existed} (of ${s.safe_plan.checked})` : "–",
+        (s) => (s.safe_plan && s.safe_plan.existed ? "warn" : "")],
       ["Cycles on the fallback (drives / longest stretch)", "fallback", (s) =>
         s.fallback ? `${s.fallback.cycles} (${s.fallback.drives} / ${s.fallback.longest_cycles})` : "–",
         (s) => (s.fallback && s.fallback.cycles ? "warn" : "")],
@@ -92,7 +95,7 @@
       return;
     }
     const ft = el("table", { id: "failures-table" }, [
-      el("tr", {}, ["Scenario", "Seed", "Reason", "What happened", "Replay"].map((h) => el("th", { text: h }))),
+      el("tr", {}, ["Scenario", "Seed", "Reason", "What happened", "Safe plan", "Replay"].map((h) => el("th", { text: h }))),
     ]);
     for (const [name, f] of failures) {
       const id = `${name}_${f.seed}`;
@@ -102,7 +105,10 @@
       ft.appendChild(el("tr", { "data-failure": id }, [
         el("td", { class: "rowhead", text: name }), el("td", { text: String(f.seed), "data-field": "seed" }),
         el("td", { text: f.reason, "data-field": "reason", class: "mono" }),
-        el("td", { text: f.explanation || "", "data-field": "explanation" }), el("td", {}, [watch]),
+        el("td", { text: f.explanation || "", "data-field": "explanation" }),
+        el("td", { text: !f.safe_plan ? "–" : f.safe_plan.exists ? "existed" : "none found", "data-field": "safe_plan",
+                   class: f.safe_plan && f.safe_plan.exists ? "warn" : "" }),
+        el("td", {}, [watch]),
       ]));
     }
     $("failures").appendChild(ft);
