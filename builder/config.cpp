@@ -117,6 +117,7 @@ void describe(Fields& f, MpcBuilderSettings& s) {
       p.real("horizon", v.horizon, Rule::kNonNegative);
       p.integer("stage_stride", v.stage_stride, 1, 100000);
       p.real("max_violation", v.max_violation, Rule::kNonNegative);
+      p.real("max_bounds_violation", v.max_bounds_violation, Rule::kNonNegative);
     });
     c.section("minimal_risk", [&](Fields& m) {
       MinimalRiskSettings& v = s.minimal_risk;

@@ -34,6 +34,9 @@ void PlanCheckSettings::validate() const {
   if (!(horizon >= 0.0 && std::isfinite(horizon))) fail("horizon must be finite and >= 0 s");
   if (stage_stride < 1) fail("stage_stride must be >= 1");
   if (!(max_violation >= 0.0 && std::isfinite(max_violation))) fail("max_violation must be finite and >= 0 m");
+  if (!(max_bounds_violation >= 0.0 && std::isfinite(max_bounds_violation))) {
+    fail("max_bounds_violation must be finite and >= 0 m");
+  }
 }
 
 PlanCheck::PlanCheck(PlanCheckSettings settings) : settings_(std::move(settings)) {
@@ -45,10 +48,12 @@ const PlanCheck::CheckedRows& PlanCheck::rows_of(const ocp::Problem& problem) {
   if (static_cast<int>(r.labels.size()) != problem.ng()) {
     r.labels = problem.inequality_labels();
     r.rows.clear();
+    r.limits.clear();
     for (int i = 0; i < static_cast<int>(r.labels.size()); ++i) {
       const std::string term = term_of(r.labels[static_cast<std::size_t>(i)]);
       if (std::find(settings_.terms.begin(), settings_.terms.end(), term) != settings_.terms.end()) {
         r.rows.push_back(i);
+        r.limits.push_back(term == "bounds" ? settings_.max_bounds_violation : settings_.max_violation);
       }
     }
   }
@@ -68,11 +73,12 @@ PlanCheck::Scan PlanCheck::scan(const ocp::Problem& problem, std::span<const dou
   threshold_.resize(g_.size());
   for (int k = 0; k <= last; k += settings_.stage_stride) {
     problem.inequalities(z.data() + static_cast<std::ptrdiff_t>(k) * nz, g_.data());
-    for (const int i : rows.rows) {
+    for (std::size_t j = 0; j < rows.rows.size(); ++j) {
+      const int i = rows.rows[j];
       const auto r = static_cast<std::size_t>(i);
       out.worst = std::max(out.worst, g_[r]);
       if (k == 0) {
-        threshold_[r] = std::max(settings_.max_violation, g_[r] + 0.05);
+        threshold_[r] = std::max(rows.limits[j], g_[r] + 0.05);
       } else if (out.first.stage < 0 && g_[r] > threshold_[r]) {
         out.first = {k, i, g_[r]};
       }

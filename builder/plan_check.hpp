@@ -6,8 +6,8 @@
 ///  - the residual ‖F‖ it tracks is at most `max_residual` (a plan far from optimal is a guess),
 ///  - over the first `horizon` seconds, no geometric safety row (term labels in `terms`: distance
 ///    to other road users, road bounds, obstacles; metres, margins included) exceeds zero by more
-///    than `max_violation`, nor by 5 cm more than it already does now: the plan does not drive
-///    into what the problem itself predicts.
+///    than `max_violation` (`max_bounds_violation` for the road edges), nor by 5 cm more than it
+///    already does now: the plan does not drive into what the problem itself predicts.
 /// What to apply instead is builder/minimal_risk.hpp's business; it judges its candidates with
 /// the same rows (scan).
 
@@ -27,6 +27,9 @@ struct PlanCheckSettings {
   double horizon = 1.0;        ///< [s] of the plan whose safety rows are checked
   int stage_stride = 5;        ///< every how many stages the rows are evaluated
   double max_violation = 0.5;  ///< [m] a checked row may exceed 0 by this much (the margins' 0.5 m)
+  /// [m] the same for the road-edge rows (term "bounds"), whose margin is the builder's road
+  /// margin (0.15 m): beyond it a corner of the footprint is off the road.
+  double max_bounds_violation = 0.15;
   std::vector<std::string> terms = {"distance", "bounds", "obstacle"};
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -70,6 +73,7 @@ class PlanCheck {
  private:
   struct CheckedRows {
     std::vector<int> rows;
+    std::vector<double> limits;       ///< each checked row's allowed violation
     std::vector<std::string> labels;  ///< of every inequality row, for the reason
   };
   const CheckedRows& rows_of(const ocp::Problem& problem);

@@ -218,6 +218,8 @@ builder:
     stage_stride: 5       # every how many stages they are evaluated (integer ≥ 1)
     max_violation: 0.5    # [m] a safety row (margins included) may exceed 0 by this much, and by 5 cm more
                           #   than at the current state (≥ 0)
+    max_bounds_violation: 0.15  # [m] the same for the road edges (their margin is road_margin): a corner
+                                #   of the footprint may reach the edge, not leave the road (≥ 0)
   # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, braking in lane, cruising
   # to a lane centre, braking hard.
   minimal_risk:

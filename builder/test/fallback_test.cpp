@@ -104,6 +104,33 @@ TEST(PlanCheck, RejectsAPlanThatDrivesIntoAPredictedAgent) {
   EXPECT_TRUE(v.intrusion);
 }
 
+TEST(PlanCheck, RejectsAPlanWhoseFootprintLeavesTheRoad) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;  // road edges d = ±1.75, the builder's bounds 0.15 m inside them
+  road.o.ego.v = 10.0;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  b.step(road.o, t);
+  std::vector<double> z(b.trajectory().begin(), b.trajectory().end());
+  // From 0.50 to 0.54 s the centre at d = 1.15: the left corners (0.9 m out) 0.3 m off the road,
+  // their bounds rows at 0.45: inside the 0.5 m allowed the margins of other road users.
+  const int nz = b.stage_size();
+  for (int k = 50; k < 55; ++k) z[static_cast<std::size_t>(k * nz + 1)] = 1.15;
+  PlanCheck check{PlanCheckSettings{}};
+  const PlanVerdict v = check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk);
+  EXPECT_FALSE(v.trusted);
+  EXPECT_NE(v.reason.find("/bounds"), std::string::npos) << v.reason;
+  EXPECT_NEAR(v.worst_violation, 0.45, 0.02);
+  PlanCheckSettings lenient;
+  lenient.max_bounds_violation = 0.5;
+  EXPECT_TRUE(PlanCheck{lenient}.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk).trusted);
+  // Corners 5 cm inside the edge (d = 0.80), within the road margin, are trusted.
+  for (int k = 50; k < 55; ++k) z[static_cast<std::size_t>(k * nz + 1)] = 0.80;
+  EXPECT_TRUE(check.check(*b.problem(), z, 0.01, 1.0, solver::Status::kOk).trusted);
+  lenient.max_bounds_violation = -1.0;
+  EXPECT_THROW(PlanCheck{lenient}, std::invalid_argument);
+}
+
 TEST(MinimalRisk, BrakesInLaneWithinThePlantsLimits) {
   primitives::Config config;
   MinimalRiskSettings s;  // 4 m/s², lane centre d = 0 until a fallback latches another
