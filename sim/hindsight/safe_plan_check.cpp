@@ -520,6 +520,18 @@ std::string verify(const World& w, const std::vector<double>& z, int N, double t
   return "";
 }
 
+/// An IPOPT outcome in words.
+std::string outcome_name(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Maximum_Iterations_Exceeded: return "iteration limit";
+    case Ipopt::Infeasible_Problem_Detected: return "locally infeasible";
+    case Ipopt::Restoration_Failed: return "restoration failed";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "step too small";
+    case Ipopt::Error_In_Step_Computation: return "step failed";
+    default: return "IPOPT status " + std::to_string(static_cast<int>(status));
+  }
+}
+
 /// IPOPT's MUMPS is not reentrant: one search at a time in the process.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
@@ -576,7 +588,7 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
                                          {"keeping the speed", d0, 0.0},
                                          {"swerving left", d0 + lane, 0.0},
                                          {"swerving right", d0 - lane, 0.0}}};
-  std::string last = "no start converged";
+  std::string tried;  // each start's outcome, for the verdict
   const std::lock_guard<std::mutex> lock(ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", s.print_level);
@@ -599,13 +611,13 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
     if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level &&
         !(status == Ipopt::User_Requested_Stop && nlp->feasible_stop)) {
-      last = std::string("from ") + g.name + ": IPOPT status " + std::to_string(static_cast<int>(status));
+      tried += std::string(tried.empty() ? "" : ", ") + g.name + ": " + outcome_name(status);
       continue;
     }
     double separation = 0.0;
     const std::string failed = verify(world, nlp->solution, N, t0, s.step, separation);
     if (!failed.empty()) {
-      last = std::string("from ") + g.name + ": the converged plan " + failed;
+      tried += std::string(tried.empty() ? "" : ", ") + g.name + ": converged, but the plan " + failed;
       continue;
     }
     v.exists = true;
@@ -617,7 +629,7 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
     }
     return v;
   }
-  v.status = last;
+  v.status = tried;
   return v;
 }
 

@@ -65,6 +65,9 @@ TEST(SafePlanCheck, AWallTooCloseToStopForHasNoSafePlan) {
   EXPECT_FALSE(v.exists);
   EXPECT_EQ(v.starts, 4);
   EXPECT_TRUE(v.plan.empty());
+  for (const char* start : {"braking in lane", "keeping the speed", "swerving left", "swerving right"}) {
+    EXPECT_NE(v.status.find(start), std::string::npos) << "each start's outcome is reported: " << v.status;
+  }
   EXPECT_NE(v.sentence().find("No safe plan found"), std::string::npos);
 }
 
