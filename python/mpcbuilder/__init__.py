@@ -298,7 +298,7 @@ def run(scenario: Union[str, Sequence[str]] = "all", drives: int = 10, seed: int
         jobs: int = 2, config: Optional[Configuration] = None,
         scenario_file: Union[None, str, Sequence[str]] = None,
         out: Union[None, str, Path] = None, extensions: Sequence[Extension] = (),
-        save_all: bool = True) -> Results:
+        save_all: bool = True, safe_plan_check: bool = True) -> Results:
     """Closed-loop drives with the MPC Builder, as ``mpcb run``: drive i of each scenario uses
     seed + i, on ``jobs`` threads (the GIL is released for the whole run).
 
@@ -307,6 +307,8 @@ def run(scenario: Union[str, Sequence[str]] = "all", drives: int = 10, seed: int
     (summary.json and drives/, readable by ``mpcb report``); None: a temporary one, read and
     removed. ``save_all``: keep every drive's log (else the failures and one success per
     scenario). ``extensions``: C++ primitive types and rules installed in every drive's builder.
+    ``safe_plan_check``: for each drive that failed on safety, search offline whether a safe plan
+    existed (the failure's ``safe_plan`` entry; ``mpcb run --no-safe-plan-check`` to skip).
     Returns load(out).
     """
     names = [] if scenario_file is not None else ([scenario] if isinstance(scenario, str) else list(scenario))
@@ -319,7 +321,8 @@ def run(scenario: Union[str, Sequence[str]] = "all", drives: int = 10, seed: int
     temporary = out is None
     target = Path(tempfile.mkdtemp(prefix="mpcb-run-")) if temporary else Path(out)
     try:
-        _core._run(target, names, files, drives, seed, jobs, config, list(extensions), save_all)
+        _core._run(target, names, files, drives, seed, jobs, config, list(extensions), save_all,
+                   bool(safe_plan_check))
         return load(target)
     finally:
         if temporary:

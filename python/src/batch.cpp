@@ -42,7 +42,8 @@ std::vector<sim::Scenario> scenarios_of(const std::vector<std::string>& names, c
 
 void run_to(const std::filesystem::path& out, const std::vector<std::string>& names,
             const std::vector<std::string>& files, int drives, std::uint64_t seed, int jobs,
-            const sim::MpcControllerSettings* config, const std::vector<Extension>& extensions, bool save_all) {
+            const sim::MpcControllerSettings* config, const std::vector<Extension>& extensions, bool save_all,
+            bool safe_plan_check) {
   if (out.empty()) throw std::invalid_argument("run: out is empty");
   if (jobs < 1 || jobs > 256) throw std::invalid_argument("run: jobs must be in 1..256, got " + std::to_string(jobs));
   const std::vector<sim::Scenario> scenarios = scenarios_of(names, files);
@@ -59,6 +60,7 @@ void run_to(const std::filesystem::path& out, const std::vector<std::string>& na
   b.results = &dir;
   b.identity = {{"configuration_hash", s.configuration_hash}};
   b.save_all = save_all;
+  b.check_safe_plans = safe_plan_check;
 
   sim::BatchResult result;
   {
@@ -89,6 +91,7 @@ void bind_batch(py::module_& m) {
 
   m.def("_run", &run_to, py::arg("out"), py::arg("scenarios"), py::arg("scenario_files"), py::arg("drives"),
         py::arg("seed"), py::arg("jobs"), py::arg("config"), py::arg("extensions"), py::arg("save_all"),
+        py::arg("safe_plan_check"),
         "Runs a batch into `out` (use mpcbuilder.run).");
   m.def(
       "_load_summary",
