@@ -24,7 +24,7 @@ namespace mpcb::builder {
 struct PlanCheckSettings {
   bool enabled = true;
   double max_residual = 1e3;
-  double horizon = 1.0;        ///< [s] of the plan whose safety rows are checked
+  double horizon = 2.0;        ///< [s] of the plan whose safety rows are checked
   int stage_stride = 5;        ///< every how many stages the rows are evaluated
   double max_violation = 0.5;  ///< [m] a checked row may exceed 0 by this much (the margins' 0.5 m)
   /// [m] the same for the road-edge rows (term "bounds"), whose margin is the builder's road

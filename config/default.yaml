@@ -214,7 +214,7 @@ builder:
   plan_check:
     enabled: true         # false: every plan is applied, as the paper does
     max_residual: 1000.0  # a plan whose optimality residual ‖F‖ is above this is not trusted (> 0)
-    horizon: 1.0          # [s] of the plan whose safety rows (distance, road bounds, obstacle) are checked (≥ 0)
+    horizon: 2.0          # [s] of the plan whose safety rows (distance, road bounds, obstacle) are checked (≥ 0)
     stage_stride: 5       # every how many stages they are evaluated (integer ≥ 1)
     max_violation: 0.5    # [m] a safety row (margins included) may exceed 0 by this much, and by 5 cm more
                           #   than at the current state (≥ 0)
