@@ -25,6 +25,9 @@ constexpr int kNu = 2;         // δ̇, ȧ
 constexpr int kStage = kNx + kNu;
 constexpr double kGravity = 9.81;
 constexpr double kInf = 2e19;  // IPOPT's infinity
+/// Lateral offset of the swerving guesses: one lane of a common road. Only a starting point: the
+/// search moves the plan wherever the road's bounds let it.
+constexpr double kSwerveOffset = 3.5;
 
 using State = std::array<double, kNx>;
 using Input = std::array<double, kNu>;
@@ -578,7 +581,7 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
   const State x0{ego.x, ego.y, ego.yaw, std::hypot(ego.v, ego.vy), ego.delta, ego.a};
   Ipopt::SmartPtr<SafePlanNlp> nlp = new SafePlanNlp(world, x0, t0, s);
   const int N = nlp->nodes();
-  const double lane = 3.5;
+  const double lane = kSwerveOffset;
   const double d0 = world.road->ego_path->project(Vec2(ego.x, ego.y)).d;
   struct Guess {
     const char* name;
