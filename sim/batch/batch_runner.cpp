@@ -117,6 +117,9 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
     }
   }
   std::string explanation = explain_failure(r);
+  const auto add_sentence = [&explanation](const std::string& sentence) {
+    explanation += (explanation.empty() ? "" : ". ") + sentence;
+  };
   SafePlanVerdict safe_plan;
   if (check_safe_plans) {
     try {
@@ -124,9 +127,9 @@ DriveRecord drive(const Scenario& sc, std::uint64_t seed, const ControllerFactor
     } catch (const std::exception& e) {
       // The drive's outcome stands; only the hindsight is missing, and says so.
       safe_plan = SafePlanVerdict{};
-      explanation += (explanation.empty() ? "" : ". ") + std::string("The safe-plan check failed: ") + e.what();
+      add_sentence(std::string("The safe-plan check failed: ") + e.what());
     }
-    if (safe_plan.checked) explanation += (explanation.empty() ? "" : ". ") + safe_plan.sentence();
+    if (safe_plan.checked) add_sentence(safe_plan.sentence());
   }
   rec.summary.add_drive(seed, r.success, r.reason, primitives, sets, explanation, safe_plan);
   rec.summary.add_fallback(seed, fallback, longest);

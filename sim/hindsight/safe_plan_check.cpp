@@ -107,7 +107,7 @@ class SafePlanNlp final : public Ipopt::TNLP {
     a_lo_ = std::max(p_.a_min, -mu_g);
     a_hi_ = std::min(p_.a_max, mu_g);
     x0_ = x0;
-    ego_radius_ = covering_radius(p_.length, p_.width);
+    const double ego_radius = covering_radius(p_.length, p_.width);
     // The agents an ego starting at x0 could reach by each node (at most v0 t + a_max t²/2 away,
     // plus both footprints): only those get rows.
     for (int k = 1; k <= N_; ++k) {
@@ -118,7 +118,7 @@ class SafePlanNlp final : public Ipopt::TNLP {
         for (const AgentCircle& c : agent_circles(a, t0_ + t)) {
           if ((c.centre - Vec2(x0[0], x0[1])).norm() > reach + c.radius) continue;
           for (double f : kCircleOffsets) {
-            pairs_.push_back({k, f * p_.length, c.centre, ego_radius_ + c.radius + s_.margin});
+            pairs_.push_back({k, f * p_.length, c.centre, ego_radius + c.radius + s_.margin});
           }
         }
       }
@@ -128,7 +128,6 @@ class SafePlanNlp final : public Ipopt::TNLP {
   /// Which guess to start from (set before each solve).
   std::vector<double> start;
   std::vector<double> solution;
-  Ipopt::SolverReturn outcome = Ipopt::UNASSIGNED;
 
   int nodes() const { return N_; }
   int num_vars() const { return kStage * N_ + kNx; }
@@ -428,10 +427,9 @@ class SafePlanNlp final : public Ipopt::TNLP {
   }
   bool feasible_stop = false;
 
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* z, const Number*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* z, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    outcome = status;
     solution.assign(z, z + n);
   }
 
@@ -486,7 +484,7 @@ class SafePlanNlp final : public Ipopt::TNLP {
   SafePlanSettings s_;
   double t0_;
   int N_;
-  double a_lo_ = 0, a_hi_ = 0, ego_radius_ = 0;
+  double a_lo_ = 0, a_hi_ = 0;
   State x0_{};
   std::vector<Pair> pairs_;
 };
@@ -508,14 +506,17 @@ std::string verify(const World& w, const std::vector<double>& z, int N, double t
       x = rk4(x, u, step / sub, p);
       const double t = t0 + step * k + step * j / sub;
       const OrientedBox box{Vec2(x[0], x[1]), x[2], p.length, p.width};
-      char where[64];
-      std::snprintf(where, sizeof where, " at t = %.2f s", t);
-      if (!w.road->drivable.contains(box)) return std::string("leaves the road") + where;
+      const auto at_t = [t] {
+        char where[32];
+        std::snprintf(where, sizeof where, " at t = %.2f s", t);
+        return std::string(where);
+      };
+      if (!w.road->drivable.contains(box)) return "leaves the road" + at_t();
       for (const Agent& a : w.agents) {
         if (!a.present_at(t)) continue;
         const Footprint f = a.footprint_at(t);
         const double pen = std::visit([&](const auto& shape) { return penetration(box, shape); }, f);
-        if (pen > kTouchTolerance) return "touches " + a.name() + where;
+        if (pen > kTouchTolerance) return "touches " + a.name() + at_t();
         separation = std::min(separation, -pen);
       }
     }
