@@ -128,6 +128,8 @@ void describe(Fields& f, MpcBuilderSettings& s) {
       m.real("steering_time", v.steering_time, Rule::kPositive);
       m.real("accel_time", v.accel_time, Rule::kPositive);
       m.real("speed_gain", v.speed_gain, Rule::kPositive);
+      m.real("grip_use", v.grip_use, Rule::kPositive);
+      m.real("assumed_friction", v.assumed_friction, Rule::kPositive);
     });
   });
 }

@@ -40,6 +40,10 @@ void MinimalRiskSettings::validate() const {
   positive(steering_time, "steering_time");
   positive(accel_time, "accel_time");
   positive(speed_gain, "speed_gain");
+  positive(assumed_friction, "assumed_friction");
+  if (!(grip_use > 0.0 && grip_use <= 1.0)) {
+    throw std::invalid_argument("[mpcb::builder::MinimalRiskSettings] grip_use must be in (0, 1]");
+  }
 }
 
 MinimalRiskManoeuvre::MinimalRiskManoeuvre(MinimalRiskSettings settings,
@@ -82,7 +86,15 @@ std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e
   const double error = e.d - d_target;
   double delta_target = std::atan(wheelbase_ * obs.curvature.kappa_at(e.s)) - e.heading -
                         std::atan(settings_.lateral_gain * error / std::max(e.v, 1.0));
-  delta_target = std::clamp(delta_target, limits_.delta_min, limits_.delta_max);
+  // Within the friction circle: what the acceleration target leaves for cornering (at least a
+  // third of the grip, so that braking hard still steers), a share of it used.
+  const double grip = (obs.road_friction > 0.0 ? obs.road_friction : settings_.assumed_friction) * kGravity;
+  const double lateral =
+      settings_.grip_use * std::max(std::sqrt(std::max(grip * grip - a_target * a_target, 0.0)), grip / 3.0);
+  const double v2 = std::max(e.v * e.v, 1.0);
+  const double delta_grip = std::atan(wheelbase_ * lateral / v2);
+  delta_target = std::clamp(delta_target, std::max(limits_.delta_min, -delta_grip),
+                            std::min(limits_.delta_max, delta_grip));
   const double ddelta = std::clamp((delta_target - e.delta) / settings_.steering_time,
                                    -limits_.ddelta_max, limits_.ddelta_max);
   return {ddelta, da};

@@ -46,6 +46,11 @@ struct MinimalRiskSettings {
   double steering_time = 0.2;   ///< [s] time constant of δ towards its target
   double accel_time = 0.3;      ///< [s] time constant of a towards its target
   double speed_gain = 0.5;      ///< [1/s] cruising: speed error to acceleration target
+  /// The steering target is cut so that the lateral acceleration v² tan δ / L stays within this
+  /// share of what the friction circle leaves beside the acceleration target: a Stanley law at
+  /// highway speed asks for more than the tyres give, and a braking vehicle that oversteers spins.
+  double grip_use = 0.8;
+  double assumed_friction = 1.0;  ///< μ for that cut when the observation carries no μ̂
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };

@@ -38,6 +38,8 @@ limits:
   a_min: -8.0           # a_min [m/s²]: CS, ACC, Stop constraint a_min − a ≤ 0
   a_max: 3.0            # a_max [m/s²]: a − a_max ≤ 0
   jerk_max: 15.0        # |ȧ| ≤ jerk_max [m/s³]: plant saturation, for the solver (not in Table I)
+  grip_use: 0.85        # CS, ACC, Stop: friction circle (v² tan δ / L)² + a² ≤ (grip_use μ̂ g)², μ̂ the
+                        #   observed road friction (1 when not observed); (0, 1] (not in Table I)
   y_min: -5.0           # y_min [m]: default road edge bounding the ego footprint's corners; the builder
   y_max: 5.0            # y_max [m]   sets the road's edges (d_min, d_max) every cycle
   road_margin: 0.15     # ... moved this far inside the road [m]: the footprint keeps clear of the edge
@@ -231,6 +233,9 @@ builder:
     steering_time: 0.2    # [s] time constant of δ towards its target (> 0)
     accel_time: 0.3       # [s] time constant of a towards the braking target (> 0)
     speed_gain: 0.5       # [1/s] cruising to a lane centre: speed error to acceleration (> 0)
+    grip_use: 0.8         # share of the lateral grip the friction circle leaves beside the acceleration
+                          #   target that the steering may ask for: v² tan δ / L within it (0 < · ≤ 1)
+    assumed_friction: 1.0 # μ for that limit when the road's friction is not observed (> 0)
 
 # The MPC Builder as the simulator's controller (sim/drive/mpc_controller.hpp).
 controller:

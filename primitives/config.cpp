@@ -128,6 +128,8 @@ void describe(Fields& f, Config& c) {
     s.real("a_min", l.a_min);
     s.real("a_max", l.a_max);
     s.real("jerk_max", l.jerk_max, Rule::kPositive);
+    s.real("grip_use", l.grip_use, Rule::kPositive);
+    s.check(l.grip_use <= 1.0, "grip_use", "must be in (0, 1]");
     s.real("y_min", l.y_min);
     s.real("y_max", l.y_max);
     s.real("road_margin", l.road_margin, Rule::kNonNegative);

@@ -8,19 +8,30 @@ namespace {
 
 using namespace detail;  // NOLINT: the smooth math of the terms
 
+constexpr double kGravity = 9.81;  // [m/s²]
+
 struct AccelerationBounds {
-  int a_min, a_max;
+  int a_min, a_max, grip;
 };
 
-/// g = [a_min − a, a − a_max], shared by the three.
+/// g = [a_min − a, a − a_max], shared by the three; and the friction circle
+/// g = (a_lat² + a²) / a_grip − a_grip, a_lat = v² tan δ / L (the steady-turn lateral
+/// acceleration), a_grip = grip_use μ̂ g: written by the builder every cycle (default μ̂ = 1).
 AccelerationBounds add_acceleration_bounds(ocp::Primitive& p, const Config& c) {
   const AccelerationBounds b{p.add_parameter("a_min", c.limits.a_min),
-                             p.add_parameter("a_max", c.limits.a_max)};
+                             p.add_parameter("a_max", c.limits.a_max),
+                             p.add_parameter("grip", c.limits.grip_use * kGravity)};
   p.add_inequality("accel_bounds", ocp::make_function<1, 2>([=](const auto* a, const double* q, auto* y) {
                      y[0] = q[b.a_min] - a[0];
                      y[1] = a[0] - q[b.a_max];
                    }),
                    {ego::var(ego::kA)});
+  const double wheelbase = c.vehicle.wheelbase;
+  p.add_inequality("friction_circle", ocp::make_function<3, 1>([=](const auto* a, const double* q, auto* y) {
+                     const auto lateral = square(a[0]) * tan(a[2]) / wheelbase;
+                     y[0] = (square(lateral) + square(a[1])) / q[b.grip] - q[b.grip];
+                   }),
+                   {ego::var(ego::kV), ego::var(ego::kA), ego::var(ego::kDelta)});
   return b;
 }
 

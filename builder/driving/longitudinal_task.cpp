@@ -21,12 +21,17 @@ class LongitudinalBinding final : public PrimitiveBinding {
         lead_length_(find_parameter_index(p, member, "lead_length")),
         x_stop_(find_parameter_index(p, member, "x_stop")),
         a_min_(find_parameter_index(p, member, "a_min")),
-        a_max_(find_parameter_index(p, member, "a_max")) {}
+        a_max_(find_parameter_index(p, member, "a_max")),
+        grip_(find_parameter_index(p, member, "grip")) {}
 
   void write_parameters(const CycleInputs& in, std::span<double> q) const override {
     const auto [a_min, a_max] = acceleration_limits(limits_, in.observation);
     if (a_min_ >= 0) q[static_cast<std::size_t>(a_min_)] = a_min;
     if (a_max_ >= 0) q[static_cast<std::size_t>(a_max_)] = a_max;
+    if (grip_ >= 0) {
+      const double mu = in.observation.road_friction > 0.0 ? in.observation.road_friction : 1.0;
+      q[static_cast<std::size_t>(grip_)] = limits_.grip_use * mu * kGravity;
+    }
     if (v_ref_ >= 0) q[static_cast<std::size_t>(v_ref_)] = in.task.v_ref;
     if (d_acc_ >= 0) q[static_cast<std::size_t>(d_acc_)] = in.task.gap;
     if (x_stop_ >= 0) q[static_cast<std::size_t>(x_stop_)] = in.task.s_stop;
@@ -37,7 +42,7 @@ class LongitudinalBinding final : public PrimitiveBinding {
 
  private:
   primitives::LimitsConfig limits_;
-  int v_ref_, d_acc_, lead_length_, x_stop_, a_min_, a_max_;
+  int v_ref_, d_acc_, lead_length_, x_stop_, a_min_, a_max_, grip_;
 };
 
 /// The slot number of an agent block "pv/3" → 3.

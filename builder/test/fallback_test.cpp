@@ -146,12 +146,38 @@ TEST(MinimalRisk, BrakesInLaneWithinThePlantsLimits) {
   EXPECT_GT(m.brake_in_lane(e, o, s.deceleration, s.accel_time).first, 0.0);
   e.a = 3.0;
   e.d = -3.0;
+  e.v = 4.0;  // slow enough for the friction circle to allow the Stanley angle
   std::tie(ddelta, da) = m.brake_in_lane(e, o, s.deceleration, s.accel_time);
   EXPECT_DOUBLE_EQ(da, -config.limits.jerk_max);
   EXPECT_DOUBLE_EQ(ddelta, config.limits.ddelta_max);
   e = {};
   e.a = -4.0;  // standing: a small holding deceleration, no jerk into reverse
   EXPECT_DOUBLE_EQ(m.brake_in_lane(e, o, s.deceleration, s.accel_time).second, (-0.5 + 4.0) / s.accel_time);
+}
+
+/// The steering target stays inside what the friction circle leaves beside the braking target:
+/// at highway speed on a wet road a heading error is corrected gently, not with a Stanley angle
+/// the tyres cannot give (which turns a braking vehicle into a spin).
+TEST(MinimalRisk, SteersWithinTheFrictionCircleWhileBraking) {
+  primitives::Config config;
+  MinimalRiskSettings s;
+  s.steering_time = 1.0;  // δ̇ = δ_target − δ: the target read off the rate, below the rate limit
+  MinimalRiskManoeuvre m(s, config);
+  Observation o;
+  EgoObservation e;
+  e.v = 20.0;
+  e.heading = -0.3;  // far off: Stanley alone asks for δ ≈ 0.3 (30 m/s² of lateral acceleration)
+  const auto target = [&] { return m.brake_in_lane(e, o, s.deceleration, s.accel_time).first + e.delta; };
+  const auto allowed = [&](double mu) {
+    const double lateral = s.grip_use * std::sqrt(mu * 9.81 * mu * 9.81 - s.deceleration * s.deceleration);
+    return std::atan(config.vehicle.wheelbase * lateral / (e.v * e.v));
+  };
+  EXPECT_NEAR(target(), allowed(s.assumed_friction), 1e-12) << "μ̂ unknown: the assumed μ";
+  o.road_friction = 0.7;
+  EXPECT_NEAR(target(), allowed(0.7), 1e-12);
+  EXPECT_LT(target(), 0.05);
+  e.v = 3.0;  // slow: the same error is corrected at the Stanley angle
+  EXPECT_NEAR(target(), 0.3, 1e-9);
 }
 
 TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {

@@ -94,7 +94,8 @@ TEST(MpcBuilder, StopPrimitiveStopsAtTheLine) {
 
 /// On a road of known friction μ̂ the longitudinal primitive's acceleration bounds are the
 /// configured limits cut to ±μ̂ g, every cycle (the same cached problem on a dry road gets the
-/// limits back); unknown friction (0) leaves the limits.
+/// limits back), and its friction circle has the radius grip_use μ̂ g; unknown friction (0)
+/// leaves the limits and the circle of μ̂ = 1.
 TEST(MpcBuilder, RoadFrictionCutsTheAccelerationBounds) {
   MpcBuilder b{MpcBuilderSettings{}};
   const primitives::LimitsConfig limits = MpcBuilderSettings{}.primitives.limits;
@@ -108,12 +109,18 @@ TEST(MpcBuilder, RoadFrictionCutsTheAccelerationBounds) {
     return std::pair{p.parameters()[static_cast<std::size_t>(p.parameter_index(cs + ".a_min"))],
                      p.parameters()[static_cast<std::size_t>(p.parameter_index(cs + ".a_max"))]};
   };
+  const auto grip = [&] {
+    const ocp::Problem& p = *b.problem();
+    return p.parameters()[static_cast<std::size_t>(p.parameter_index(std::string(primitives::kCs) + ".grip"))];
+  };
   ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
   EXPECT_EQ(bounds(), std::pair(limits.a_min, limits.a_max));
+  EXPECT_DOUBLE_EQ(grip(), limits.grip_use * 9.81);
   o.road_friction = 0.2;  // 1.96 m/s² either way: both limits cut
   ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
   EXPECT_DOUBLE_EQ(bounds().first, -0.2 * 9.81);
   EXPECT_DOUBLE_EQ(bounds().second, 0.2 * 9.81);
+  EXPECT_DOUBLE_EQ(grip(), limits.grip_use * 0.2 * 9.81);
   o.road_friction = 0.5;  // 4.905: a_max (3) stays
   ASSERT_EQ(b.step(o, t).status, solver::Status::kOk);
   EXPECT_EQ(bounds(), std::pair(-0.5 * 9.81, limits.a_max));

@@ -60,11 +60,12 @@ inline Vec transpose_times(const Vec& jac, int m, int n, const Vec& w) {
   return out;
 }
 
-/// A smooth penalty standing in for a solver's barrier.
+/// A smooth penalty standing in for a solver's barrier (written not to overflow for large g:
+/// log(1 + e^g) = max(g, 0) + log(1 + e^−|g|)).
 struct SoftPlusPenalty {
   void operator()(double g, int row, double& psi, double& slope) const {
     const double w = 1.0 + 0.1 * row;
-    psi = w * std::log1p(std::exp(g));
+    psi = w * (std::max(g, 0.0) + std::log1p(std::exp(-std::abs(g))));
     slope = w / (1.0 + std::exp(-g));
   }
   void operator()(double g, int row, double& psi, double& slope, double& curvature) const {

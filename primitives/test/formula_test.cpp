@@ -334,10 +334,31 @@ TEST(TableI, ConstantSpeedCostAndAccelerationBounds) {
     EXPECT_NEAR(s.cost("CS"), state + s.param("CS.q_jerk") * sq(s.u(input::kDa)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("CS.terminal_weight") * state, kTol);
     const Vec g = s.g("CS");
-    ASSERT_EQ(g.size(), 2u);
+    ASSERT_EQ(g.size(), 3u);
     EXPECT_NEAR(g[0], -6.0 - a, kTol);
     EXPECT_NEAR(g[1], a - 2.5, kTol);
   }
+}
+
+TEST(TableI, TheFrictionCircleBoundsSteeringAndBrakingTogether) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_cs(cfg, 20.0));
+  EXPECT_NEAR(s.param("CS.grip"), cfg.limits.grip_use * 9.81, 1e-12);  // μ̂ = 1 until the builder writes it
+  s.set_param("CS.grip", 6.0);
+  const double L = cfg.vehicle.wheelbase;
+  s.ego(ego::kV) = 20.0;
+  // Lateral 4 m/s² (tan δ = 4 L / v²) with braking at 4 m/s²: inside (√32 < 6).
+  s.ego(ego::kDelta) = std::atan(4.0 * L / 400.0);
+  s.ego(ego::kA) = -4.0;
+  EXPECT_NEAR(s.g("CS")[2], 32.0 / 6.0 - 6.0, 1e-9);
+  EXPECT_LT(s.g("CS")[2], 0.0);
+  // The same swerve braking at 5 m/s²: outside (√41 > 6), though each alone is within 6.
+  s.ego(ego::kA) = -5.0;
+  EXPECT_GT(s.g("CS")[2], 0.0);
+  // Straight ahead the row is the braking bound |a| ≤ grip.
+  s.ego(ego::kDelta) = 0.0;
+  s.ego(ego::kA) = -6.0;
+  EXPECT_NEAR(s.g("CS")[2], 0.0, 1e-12);
 }
 
 TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
@@ -360,10 +381,10 @@ TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
                     s.param("ACC.q_jerk") * sq(s.u(input::kDa)),
                 kTol);
     const Vec g = s.g("ACC");
-    ASSERT_EQ(g.size(), 3u);
+    ASSERT_EQ(g.size(), 4u);  // the acceleration bounds, the friction circle, the lead distance
     EXPECT_NEAR(g[0], cfg.limits.a_min - a, kTol);
     EXPECT_NEAR(g[1], a - cfg.limits.a_max, kTol);
-    EXPECT_NEAR(g[2], 6.0 - gap, kTol);
+    EXPECT_NEAR(g[3], 6.0 - gap, kTol);
   }
   // Default d_acc from the configuration.
   Stage d(make_kbm(cfg) + make_acc(cfg, 3) + make_pv(cfg, 3));
@@ -387,8 +408,8 @@ TEST(TableI, StopAimsBeforeTheLineAndNeverPassesIt) {
     EXPECT_NEAR(s.cost("Stop"), state + s.param("Stop.q_jerk") * sq(s.u(input::kDa)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("Stop.terminal_weight") * state, kTol);
     const Vec g = s.g("Stop");
-    ASSERT_EQ(g.size(), 3u);
-    EXPECT_NEAR(g[2], front - (130.0 - 0.2), kTol);
+    ASSERT_EQ(g.size(), 4u);
+    EXPECT_NEAR(g[3], front - (130.0 - 0.2), kTol);
   }
 }
 

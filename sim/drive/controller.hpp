@@ -28,6 +28,9 @@ struct ControlOutput {
   double da = 0.0;      ///< ȧ [m/s³]
   ControlStatus status = ControlStatus::kOk;
   std::string message;  ///< why, when not kOk
+  /// The manoeuvre applied instead of the plan, when not kOk (a static name, e.g. "brake_in_lane";
+  /// empty when the plan was applied or the controller has no named fallbacks).
+  const char* fallback = "";
   double build_time = 0.0;  ///< [s] select + compose
   double solve_time = 0.0;  ///< [s]
   std::vector<PredictedTrajectory> predictions;  ///< optional

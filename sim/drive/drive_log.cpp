@@ -130,6 +130,7 @@ void record_cycle(DriveLog& log, const World& w, const builder::TaskCommand& tas
   c.delta_cmd = delta_cmd;
   c.a_cmd = a_cmd;
   c.status = out.status;
+  c.fallback = out.fallback;
   c.primitive_set = out.primitive_set;
   c.state_dimension = out.state_dimension;
   c.build_time = out.build_time;

@@ -31,6 +31,7 @@ struct CycleRecord {
   double ddelta = 0.0, da = 0.0;        ///< controller output
   double delta_cmd = 0.0, a_cmd = 0.0;  ///< command handed to the plant
   ControlStatus status = ControlStatus::kOk;
+  const char* fallback = "";       ///< ControlOutput::fallback (a static name)
   std::string primitive_set;
   int state_dimension = 0;
   double build_time = 0.0, solve_time = 0.0, residual = 0.0;

@@ -34,6 +34,7 @@ ControlOutput MpcController::step(const builder::Observation& observation,
     ++fallback_in_a_row_;
     out.status = fallback_in_a_row_ > settings_.max_fallback_cycles ? ControlStatus::kFailed
                                                                     : ControlStatus::kFallback;
+    out.fallback = builder::to_string(r.fallback);
     out.message = std::string(builder::to_string(r.fallback)) + " for " +
                   std::to_string(fallback_in_a_row_) + " cycle(s): " + r.fallback_reason;
   } else {

@@ -71,8 +71,11 @@ json replay_frames(const DriveLog& log, double frame_period, const ReplayFrameOp
     // Cycles of this frame's period on the fallback: short stretches must not vanish between
     // frames.
     int fallback = 0;
+    const char* fallback_kind = "";  // the last one of the period
     for (std::size_t k = i; k < std::min(i + static_cast<std::size_t>(every), log.cycles.size()); ++k) {
-      fallback += log.cycles[k].status != ControlStatus::kOk ? 1 : 0;
+      if (log.cycles[k].status == ControlStatus::kOk) continue;
+      ++fallback;
+      fallback_kind = log.cycles[k].fallback;
     }
     json ag = json::array();
     for (std::size_t k = 0; k < c.agents.size() && k < log.agents.size(); ++k) {
@@ -113,7 +116,8 @@ json replay_frames(const DriveLog& log, double frame_period, const ReplayFrameOp
                   {"build_ms", c.build_time * 1e3},
                   {"solve_ms", c.solve_time * 1e3},
                   {"evaluations", c.evaluations},
-                  {"fallback", fallback}};
+                  {"fallback", fallback},
+                  {"fallback_kind", fallback_kind}};
     if (options.extra) options.extra(c, frame);
     frames.push_back(std::move(frame));
   }
