@@ -8,15 +8,22 @@ namespace {
 
 using namespace detail;  // NOLINT: the smooth math of the terms
 
-constexpr double kGravity = 9.81;  // [m/s²]
+constexpr double kGravity = 9.81;      // [m/s²]
+constexpr double kStandingSpeed = 2.0;  // [m/s] v₀ of the friction circle's steering bound
 
 struct AccelerationBounds {
   int a_min, a_max, grip;
 };
 
-/// g = [a_min − a, a − a_max], shared by the three; and the friction circle
-/// g = (a_lat² + a²) / a_grip − a_grip, a_lat = v² tan δ / L (the steady-turn lateral
-/// acceleration), a_grip = grip_use μ̂ g: written by the builder every cycle (default μ̂ = 1).
+/// g = [a_min − a, a − a_max], shared by the three; and the friction circle (a_lat² + a² ≤
+/// a_grip², a_lat = v² tan δ / L the steady-turn lateral acceleration, a_grip = grip_use μ̂ g
+/// written by the builder every cycle, μ̂ = 1 by default) as a bound on the steering:
+///   g = ±tan δ − L √(a_grip² − a²) / (v² + v₀²)
+/// (a_grip² − a² floored smoothly at (0.3 a_grip)²: braking at the limit still steers; v₀ = 2 m/s
+/// keeps the bound finite standing). In radians like the δ bounds: written in m/s², the row
+/// changed by v²/L per radian (100 m/s² at 16 m/s) and the relaxed barrier, whose quadratic
+/// branch starts 0.01 units inside the bound, held the lane changes' switch Newton steps at
+/// ‖F‖ ≈ 10⁴.
 AccelerationBounds add_acceleration_bounds(ocp::Primitive& p, const Config& c) {
   const AccelerationBounds b{p.add_parameter("a_min", c.limits.a_min),
                              p.add_parameter("a_max", c.limits.a_max),
@@ -27,9 +34,13 @@ AccelerationBounds add_acceleration_bounds(ocp::Primitive& p, const Config& c) {
                    }),
                    {ego::var(ego::kA)});
   const double wheelbase = c.vehicle.wheelbase;
-  p.add_inequality("friction_circle", ocp::make_function<3, 1>([=](const auto* a, const double* q, auto* y) {
-                     const auto lateral = square(a[0]) * tan(a[2]) / wheelbase;
-                     y[0] = (square(lateral) + square(a[1])) / q[b.grip] - q[b.grip];
+  p.add_inequality("friction_circle", ocp::make_function<3, 2>([=](const auto* a, const double* q, auto* y) {
+                     const double grip2 = square(q[b.grip]);
+                     const auto room = smooth_floor(grip2 - square(a[1]), 0.09 * grip2, 0.05 * grip2);
+                     const auto bound = wheelbase * sqrt(room) / (square(a[0]) + square(kStandingSpeed));
+                     const auto t = tan(a[2]);
+                     y[0] = t - bound;
+                     y[1] = -t - bound;
                    }),
                    {ego::var(ego::kV), ego::var(ego::kA), ego::var(ego::kDelta)});
   return b;

@@ -57,7 +57,7 @@ TEST(WorkedExample, KbmLkCsPedGivesXegoTimesXpedAndStacksInOrder) {
   EXPECT_DOUBLE_EQ(prob.stage_cost(s.z.data()), s.cost("LK") + s.cost("CS"));
 
   // g = [g_lk, g_cs, g_ped], in that order.
-  ASSERT_EQ(prob.ng(), 6 + 3 + 3);  // CS: 2 acceleration bounds, the friction circle
+  ASSERT_EQ(prob.ng(), 6 + 4 + 3);  // CS: 2 acceleration bounds, 2 of the friction circle
   const auto m = prob.members();
   ASSERT_EQ(m.size(), 4u);
   EXPECT_EQ(m[1].name, "LK");
@@ -65,9 +65,9 @@ TEST(WorkedExample, KbmLkCsPedGivesXegoTimesXpedAndStacksInOrder) {
   EXPECT_EQ(m[1].num_inequalities, 6);
   EXPECT_EQ(m[2].name, "CS");
   EXPECT_EQ(m[2].inequality_offset, 6);
-  EXPECT_EQ(m[2].num_inequalities, 3);
+  EXPECT_EQ(m[2].num_inequalities, 4);
   EXPECT_EQ(m[3].name, "PED(1)");
-  EXPECT_EQ(m[3].inequality_offset, 9);
+  EXPECT_EQ(m[3].inequality_offset, 10);
   EXPECT_EQ(m[3].num_inequalities, 3);
   Vec g(static_cast<std::size_t>(prob.ng()));
   prob.inequalities(s.z.data(), g.data());
@@ -79,7 +79,7 @@ TEST(WorkedExample, KbmLkCsPedGivesXegoTimesXpedAndStacksInOrder) {
   EXPECT_EQ(labels[0], "LK/bounds[0]");
   EXPECT_EQ(labels[6], "CS/accel_bounds[0]");
   EXPECT_EQ(labels[8], "CS/friction_circle[0]");
-  EXPECT_EQ(labels[9], "PED(1)/distance[0]");
+  EXPECT_EQ(labels[10], "PED(1)/distance[0]");
 }
 
 TEST(Composition, TheLargestDrivingSetCloses) {
@@ -89,7 +89,7 @@ TEST(Composition, TheLargestDrivingSetCloses) {
                            make_ped(cfg, 3);
   const ocp::Problem prob(p, input_space(), cfg.horizon);
   EXPECT_EQ(prob.nx(), 8 + 5 * 4);
-  EXPECT_EQ(prob.ng(), 7 + 4 + 9 + 9 + 9 + 3 + 3);  // LC: 4 footprint, 2 δ, 1 target row; ACC: 2 a, grip, lead
+  EXPECT_EQ(prob.ng(), 7 + 5 + 9 + 9 + 9 + 3 + 3);  // LC: 4 footprint, 2 δ, 1 target row; ACC: 2 a, 2 grip, lead
   const CurvatureSlots slots = curvature_slots(prob);
   EXPECT_EQ(slots.count, 3);  // DBM, LC and CV (its block moves along the curved path)
 }

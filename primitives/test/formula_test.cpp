@@ -334,7 +334,7 @@ TEST(TableI, ConstantSpeedCostAndAccelerationBounds) {
     EXPECT_NEAR(s.cost("CS"), state + s.param("CS.q_jerk") * sq(s.u(input::kDa)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("CS.terminal_weight") * state, kTol);
     const Vec g = s.g("CS");
-    ASSERT_EQ(g.size(), 3u);
+    ASSERT_EQ(g.size(), 4u);
     EXPECT_NEAR(g[0], -6.0 - a, kTol);
     EXPECT_NEAR(g[1], a - 2.5, kTol);
   }
@@ -345,20 +345,34 @@ TEST(TableI, TheFrictionCircleBoundsSteeringAndBrakingTogether) {
   Stage s(make_kbm(cfg) + make_cs(cfg, 20.0));
   EXPECT_NEAR(s.param("CS.grip"), cfg.limits.grip_use * 9.81, 1e-12);  // μ̂ = 1 until the builder writes it
   s.set_param("CS.grip", 6.0);
-  const double L = cfg.vehicle.wheelbase;
-  s.ego(ego::kV) = 20.0;
+  const double L = cfg.vehicle.wheelbase, v = 20.0;
+  s.ego(ego::kV) = v;
+  // g = ±tan δ − L √(a_grip² − a²) / (v² + 4): the steering angle the circle leaves.
+  const auto bound = [&](double a) { return L * std::sqrt(36.0 - a * a) / (v * v + 4.0); };
   // Lateral 4 m/s² (tan δ = 4 L / v²) with braking at 4 m/s²: inside (√32 < 6).
-  s.ego(ego::kDelta) = std::atan(4.0 * L / 400.0);
+  s.ego(ego::kDelta) = std::atan(4.0 * L / (v * v));
   s.ego(ego::kA) = -4.0;
-  EXPECT_NEAR(s.g("CS")[2], 32.0 / 6.0 - 6.0, 1e-9);
-  EXPECT_LT(s.g("CS")[2], 0.0);
+  Vec g = s.g("CS");
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_NEAR(g[2], std::tan(s.ego(ego::kDelta)) - bound(-4.0), 1e-6);
+  EXPECT_NEAR(g[3], -std::tan(s.ego(ego::kDelta)) - bound(-4.0), 1e-6);
+  EXPECT_LT(g[2], 0.0);
   // The same swerve braking at 5 m/s²: outside (√41 > 6), though each alone is within 6.
   s.ego(ego::kA) = -5.0;
   EXPECT_GT(s.g("CS")[2], 0.0);
-  // Straight ahead the row is the braking bound |a| ≤ grip.
+  // Steering the other way: the other row.
+  s.ego(ego::kDelta) = -s.ego(ego::kDelta);
+  EXPECT_GT(s.g("CS")[3], 0.0);
+  EXPECT_LT(s.g("CS")[2], 0.0);
+  // Braking at the limit still leaves a floor of (0.3 a_grip)² of cornering: straight ahead is
+  // inside.
   s.ego(ego::kDelta) = 0.0;
   s.ego(ego::kA) = -6.0;
-  EXPECT_NEAR(s.g("CS")[2], 0.0, 1e-12);
+  EXPECT_LT(s.g("CS")[2], 0.0);
+  // Standing, any steering angle is inside.
+  s.ego(ego::kV) = 0.0;
+  s.ego(ego::kDelta) = cfg.limits.delta_max;
+  EXPECT_LT(s.g("CS")[2], 0.0);
 }
 
 TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
@@ -381,10 +395,10 @@ TEST(TableI, AdaptiveCruiseKeepsTheGapToTheLeadAhead) {
                     s.param("ACC.q_jerk") * sq(s.u(input::kDa)),
                 kTol);
     const Vec g = s.g("ACC");
-    ASSERT_EQ(g.size(), 4u);  // the acceleration bounds, the friction circle, the lead distance
+    ASSERT_EQ(g.size(), 5u);  // the acceleration bounds, the friction circle (2), the lead distance
     EXPECT_NEAR(g[0], cfg.limits.a_min - a, kTol);
     EXPECT_NEAR(g[1], a - cfg.limits.a_max, kTol);
-    EXPECT_NEAR(g[3], 6.0 - gap, kTol);
+    EXPECT_NEAR(g[4], 6.0 - gap, kTol);
   }
   // Default d_acc from the configuration.
   Stage d(make_kbm(cfg) + make_acc(cfg, 3) + make_pv(cfg, 3));
@@ -408,8 +422,8 @@ TEST(TableI, StopAimsBeforeTheLineAndNeverPassesIt) {
     EXPECT_NEAR(s.cost("Stop"), state + s.param("Stop.q_jerk") * sq(s.u(input::kDa)), kTol);
     EXPECT_NEAR(terminal_cost(s), s.param("Stop.terminal_weight") * state, kTol);
     const Vec g = s.g("Stop");
-    ASSERT_EQ(g.size(), 4u);
-    EXPECT_NEAR(g[3], front - (130.0 - 0.2), kTol);
+    ASSERT_EQ(g.size(), 5u);
+    EXPECT_NEAR(g[4], front - (130.0 - 0.2), kTol);
   }
 }
 

@@ -128,6 +128,14 @@ try {
   check((await page.locator("#ro-set").innerText()) === f.primitives, `primitive set read-out ${f.primitives}`);
   check((await page.locator("#ro-nx").innerText()) === String(f.nx), `state dimension read-out ${f.nx}`);
   check((await page.locator("#fig-timeline .main-svg").count()) > 0, "timeline rendered");
+  check((await page.locator("#ro-applied").innerText()) === (f.fallback ? (f.fallback_kind || "fallback").replaceAll("_", " ") : "the plan"),
+        `applied read-out at frame ${mid}`);
+  const onFallback = log.frames.findIndex((fr) => fr.fallback > 0 && fr.fallback_kind);
+  if (onFallback >= 0) {
+    await page.evaluate((i) => window.mpcbReport.seek(i), onFallback);
+    const kind = log.frames[onFallback].fallback_kind.replaceAll("_", " ");
+    check((await page.locator("#ro-applied").innerText()) === kind, `a frame on the fallback reads "${kind}"`);
+  }
 
   // ---- The drive picker switches drives.
   const ids = await page.evaluate(() => window.mpcbReport.drives.map((d) => d.id));

@@ -747,6 +747,8 @@ json make_drive(const std::string& scenario, long long seed) {
     if (changed) residual_boost = 300.0;
     last_set = label;
     const double jitter = uniform(noise, 0.0, 1.0);
+    // A stretch on the minimal-risk fallback in the middle of the drive (the timeline's red band).
+    const bool on_fallback = k > n / 2 && k <= n / 2 + 8;
     const double residual = 2e-6 * (1.0 + 4.0 * jitter) * residual_boost * (1.0 + 0.02 * nx);
     residual_boost = std::max(1.0, residual_boost * 0.45);
     const double build_ms = first_time ? 0.12 + 0.006 * nx : (changed ? 0.02 : 0.004) + 0.0002 * nx;
@@ -765,7 +767,9 @@ json make_drive(const std::string& scenario, long long seed) {
                       {"da", da},
                       {"residual", residual},
                       {"build_ms", build_ms},
-                      {"solve_ms", solve_ms}});
+                      {"solve_ms", solve_ms},
+                      {"fallback", on_fallback ? 10 : 0},
+                      {"fallback_kind", on_fallback ? "brake_in_lane" : ""}});
   }
   sc.map["reference_path"] = pts(sc.ref.p);
   json agents = json::array();

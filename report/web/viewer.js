@@ -452,6 +452,8 @@
     $("ro-a").textContent = `${fmt(f.ego.a, 2)} m/s²`;
     $("ro-u").textContent = `${fmt(f.ddelta, 3)} rad/s, ${fmt(f.da, 2)} m/s³`;
     $("ro-residual").textContent = f.residual === null ? "NaN" : f.residual.toExponential(2);
+    // The plan, or the minimal-risk manoeuvre the builder applied instead (older replays name none).
+    $("ro-applied").textContent = f.fallback ? (f.fallback_kind || "fallback").replaceAll("_", " ") : "the plan";
     $("ro-time").textContent = `${f.build_ms === null ? "NaN" : ms(f.build_ms)} / ${f.solve_ms === null ? "NaN" : ms(f.solve_ms)} ms`;
     $("clock").textContent = `${f.t.toFixed(1)} / ${state.drive.log.frames.at(-1).t.toFixed(1)} s`;
     $("slider").value = String(state.frame);
