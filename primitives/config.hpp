@@ -45,7 +45,7 @@ struct LimitsConfig {
   /// The friction circle of CS, ACC and Stop: (a_lat² + a²) ≤ (grip_use μ̂ g)², a_lat = v² tan δ / L
   /// (μ̂ observed, else 1). Not in Table I: without it a plan on a wet road asks for more than the
   /// tyres give (a swerve at 20 m/s with braking), and the vehicle does not follow it.
-  double grip_use = 0.85;
+  double grip_use = 1.0;
   double y_min = -5.0, y_max = 5.0;  ///< default road edges of the footprint rows; set per cycle
   /// The builder sets y_min / y_max this far inside the observed road edges: the barrier is soft
   /// (a plan may lean a few centimetres into a bound) and the plant is not the model [m].

@@ -38,7 +38,7 @@ limits:
   a_min: -8.0           # a_min [m/s²]: CS, ACC, Stop constraint a_min − a ≤ 0
   a_max: 3.0            # a_max [m/s²]: a − a_max ≤ 0
   jerk_max: 15.0        # |ȧ| ≤ jerk_max [m/s³]: plant saturation, for the solver (not in Table I)
-  grip_use: 0.85        # CS, ACC, Stop: friction circle (v² tan δ / L)² + a² ≤ (grip_use μ̂ g)², μ̂ the
+  grip_use: 1.0         # CS, ACC, Stop: friction circle (v² tan δ / L)² + a² ≤ (grip_use μ̂ g)², μ̂ the
                         #   observed road friction (1 when not observed); (0, 1] (not in Table I)
   y_min: -5.0           # y_min [m]: default road edge bounding the ego footprint's corners; the builder
   y_max: 5.0            # y_max [m]   sets the road's edges (d_min, d_max) every cycle
