@@ -159,7 +159,9 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     const double half = 0.5 * (ego_length_ + a.length);
     const bool ahead = ds >= 0.0;
     const double gap_now = std::abs(ds) - half;
-    const double closing = ahead ? v_merge - a.vs : a.vs - v_merge;
+    // Behind a vehicle ahead the ego does not speed past it during the merge (the follow rule
+    // turns cruising into ACC on it): it closes only from a speed above the vehicle's.
+    const double closing = ahead ? std::min(v_merge, std::max(v, a.vs)) - a.vs : a.vs - v_merge;
     const double gap_end = gap_now - closing * s.merge_time;
     const double need =
         s.min_gap + (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));

@@ -15,6 +15,8 @@
 ///    ahead and behind in it, after the merge time at the closing speeds, at least a minimum plus
 ///    a time gap), the ego keeps its lane (LK on the lane it started from) and follows the
 ///    vehicle ahead in it (ACC) instead of the commanded constant speed; then LC as commanded.
+///    Over the merge the ego closes on a target-lane vehicle ahead only from a speed above that
+///    vehicle's (behind it, the follow rule holds it at the vehicle's speed).
 ///    Once the ego has left its lane (lateral offset from it above `started_offset`) the change
 ///    is committed; before that a gap that closes again sends it back to waiting. A gap between a
 ///    slower vehicle ahead and a faster one behind is a squeeze: it is taken only if it stays

@@ -190,7 +190,21 @@ TEST_F(LaneChange, GapsCountTheClosingSpeedOverTheMerge) {
   gap.apply(obs, keep);
   obs.agents = {car(1, 120.0, -3.5, 22.5)};  // opens: 17 ≥ 9.6
   EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
-  obs.agents = {car(1, 120.0, -3.5, 19.0)};  // closes 3 m/s: 6.5 < 9.6
+  obs.agents = {car(1, 120.0, -3.5, 17.0)};  // closes 3 m/s (from the ego's 20): 6.5 < 9.6
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+}
+
+TEST_F(LaneChange, BehindAFasterVehicleTheMergeDoesNotCloseOnIt) {
+  // 11 m bumper gap to a car at 21 m/s, the ego at 20: the merge towards 22 m/s would close 3 m
+  // (8 < 9.6 needed) if the ego sped past the car's speed; behind it the follow rule holds it
+  // at that speed, so the gap stays 11 m and it goes.
+  obs.agents = {car(1, 115.5, -3.5, 21.0)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  // Faster than the car now (ego 23 m/s, slowing to 22 over the merge): it closes 1 m/s × 3 s:
+  // 8 < 9.6.
+  gap.reset();
+  obs.ego.v = 23.0;
+  gap.apply(obs, keep);
   EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
 }
 
