@@ -13,6 +13,12 @@ namespace mpcb::builder {
 
 inline constexpr double kGravity = 9.81;  ///< [m/s²]
 
+/// μ̂ g [m/s²]: the grip of the observed road, or of `assumed_mu` when the observation carries no
+/// friction (0).
+inline double road_grip(const Observation& observation, double assumed_mu) {
+  return (observation.road_friction > 0.0 ? observation.road_friction : assumed_mu) * kGravity;
+}
+
 /// [a_min, a_max] for this observation: limits.a_min/a_max, cut to ±μ̂ g when μ̂ is known.
 inline std::pair<double, double> acceleration_limits(const primitives::LimitsConfig& limits,
                                                      const Observation& observation) {

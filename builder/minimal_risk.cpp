@@ -88,7 +88,7 @@ std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e
                         std::atan(settings_.lateral_gain * error / std::max(e.v, 1.0));
   // Within the friction circle: what the acceleration target leaves for cornering (at least a
   // third of the grip, so that braking hard still steers), a share of it used.
-  const double grip = (obs.road_friction > 0.0 ? obs.road_friction : settings_.assumed_friction) * kGravity;
+  const double grip = road_grip(obs, settings_.assumed_friction);
   const double lateral =
       settings_.grip_use * std::max(std::sqrt(std::max(grip * grip - a_target * a_target, 0.0)), grip / 3.0);
   const double v2 = std::max(e.v * e.v, 1.0);

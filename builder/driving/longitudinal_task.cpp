@@ -28,10 +28,7 @@ class LongitudinalBinding final : public PrimitiveBinding {
     const auto [a_min, a_max] = acceleration_limits(limits_, in.observation);
     if (a_min_ >= 0) q[static_cast<std::size_t>(a_min_)] = a_min;
     if (a_max_ >= 0) q[static_cast<std::size_t>(a_max_)] = a_max;
-    if (grip_ >= 0) {
-      const double mu = in.observation.road_friction > 0.0 ? in.observation.road_friction : 1.0;
-      q[static_cast<std::size_t>(grip_)] = limits_.grip_use * mu * kGravity;
-    }
+    if (grip_ >= 0) q[static_cast<std::size_t>(grip_)] = limits_.grip_use * road_grip(in.observation, 1.0);
     if (v_ref_ >= 0) q[static_cast<std::size_t>(v_ref_)] = in.task.v_ref;
     if (d_acc_ >= 0) q[static_cast<std::size_t>(d_acc_)] = in.task.gap;
     if (x_stop_ >= 0) q[static_cast<std::size_t>(x_stop_)] = in.task.s_stop;
