@@ -93,6 +93,8 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("started_offset", l.started_offset, Rule::kNonNegative);
       c.real("squeeze_time", l.squeeze_time, Rule::kNonNegative);
       c.real("drop_speed", l.drop_speed, Rule::kNonNegative);
+      c.real("urgent_time", l.urgent_time, Rule::kNonNegative);
+      c.real("urgent_acceleration", l.urgent_acceleration, Rule::kNonNegative);
     });
     g.section("follow", [&](Fields& c) {
       FollowSettings& l = s.follow;

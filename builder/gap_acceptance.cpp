@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,8 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(lane_change.started_offset), "lane_change.started_offset");
   check(non_negative(lane_change.squeeze_time), "lane_change.squeeze_time");
   check(non_negative(lane_change.drop_speed), "lane_change.drop_speed");
+  check(non_negative(lane_change.urgent_time), "lane_change.urgent_time");
+  check(non_negative(lane_change.urgent_acceleration), "lane_change.urgent_acceleration");
   check(positive(follow.gap), "follow.gap");
   check(non_negative(follow.look_ahead_time), "follow.look_ahead_time");
   check(non_negative(release_extra), "release_extra");
@@ -67,14 +70,14 @@ GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front,
 }
 
 void GapAcceptance::reset() {
-  yielding_ = waiting_ = dropping_back_ = committed_ = have_lane_ = changing_ = false;
+  yielding_ = waiting_ = urgent_ = dropping_back_ = committed_ = have_lane_ = changing_ = false;
   following_ = -1;
 }
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
   effective_ = task;
   if (!settings_.enabled) {
-    yielding_ = waiting_ = dropping_back_ = false;
+    yielding_ = waiting_ = urgent_ = dropping_back_ = false;
     following_ = -1;
     return effective_;
   }
@@ -88,7 +91,7 @@ const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskComman
 
 void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task) {
   const bool was_waiting = waiting_;
-  waiting_ = false;
+  waiting_ = urgent_ = false;
   dropping_back_ = false;
   if (task.lateral == LateralTask::kLaneKeep) {
     have_lane_ = true;
@@ -113,8 +116,10 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
     committed_ = true;
     return;
   }
+  urgent_ = lane_closing_time(obs, lane_d_ref_) < s.urgent_time;
   const AgentObservation* blocker =
-      target_lane_blocker(obs, task, was_waiting ? 1.0 + settings_.release_extra : 1.0);
+      target_lane_blocker(obs, task, was_waiting ? 1.0 + settings_.release_extra : 1.0,
+                          urgent_ ? std::max(s.merge_acceleration, s.urgent_acceleration) : s.merge_acceleration);
   if (!blocker) return;
 
   waiting_ = true;
@@ -143,11 +148,25 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   }
 }
 
+double GapAcceptance::lane_closing_time(const Observation& obs, double d_ref) const {
+  const LaneChangeGapSettings& s = settings_.lane_change;
+  const AgentObservation* lead = nearest_ahead(obs, d_ref, s.lane_half_width);
+  if (!lead) return std::numeric_limits<double>::infinity();
+  const AgentObservation* follower = nullptr;
+  for (const AgentObservation& a : obs.agents) {
+    if (a.s > obs.ego.s || !in_lane(a, d_ref, s.lane_half_width)) continue;
+    if (!follower || a.s > follower->s) follower = &a;
+  }
+  if (!follower || follower->vs <= lead->vs) return std::numeric_limits<double>::infinity();
+  const double room = lead->s - follower->s - 0.5 * (lead->length + follower->length) - ego_length_;
+  return std::max(room, 0.0) / (follower->vs - lead->vs);
+}
+
 const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                                          double scale) const {
+                                                          double scale, double merge_acceleration) const {
   const LaneChangeGapSettings& s = settings_.lane_change;
   const double v = std::max(obs.ego.v, 0.0);
-  const double dv_max = 0.5 * s.merge_acceleration * s.merge_time;
+  const double dv_max = 0.5 * merge_acceleration * s.merge_time;
   const double v_merge = v + std::clamp(task.v_ref - v, -dv_max, dv_max);  // mean over the merge
   // Where the ego and each vehicle are when the merge ends: the vehicles just ahead and behind.
   const double ego_end = obs.ego.s + v_merge * s.merge_time;

@@ -21,7 +21,9 @@
 ///    is committed; before that a gap that closes again sends it back to waiting. A gap between a
 ///    slower vehicle ahead and a faster one behind is a squeeze: it is taken only if it stays
 ///    open for `squeeze_time` after the merge (the ego cannot leave it by braking or by speeding
-///    up). While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
+///    up). When the ego's own lane closes the same way (a faster follower, a slower lead), staying
+///    is no option: the merge is judged at the plant's acceleration instead of a comfortable one.
+///    While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
 ///    its set speed below that vehicle's by `drop_speed`, so that it falls in behind it instead
 ///    of riding beside it; it then cruises at that speed rather than following a lead in its own
 ///    lane that is faster (ACC would hold it at the lead's speed, beside the blocker).
@@ -63,6 +65,10 @@ struct LaneChangeGapSettings {
   double started_offset = 0.5;     ///< [m] from its lane's centre the ego is committed
   double squeeze_time = 20.0;      ///< [s] a closing gap must stay open this long after the merge
   double drop_speed = 2.0;         ///< [m/s] below a blocking vehicle ahead or alongside while waiting
+  /// [s] the ego's own lane is closing when a faster follower and a slower lead leave it less
+  /// room than this (0: never): staying is then no option, and the merge is judged at
+  double urgent_time = 10.0;
+  double urgent_acceleration = 3.0;  ///< [m/s²] (the plant's limit) instead of merge_acceleration
 };
 
 struct FollowSettings {
@@ -99,6 +105,8 @@ class GapAcceptance {
   bool yielding() const { return yielding_; }
   /// The lane-change rule kept the ego in its lane this cycle.
   bool waiting_for_gap() const { return waiting_; }
+  /// The ego's own lane was closing this cycle (see LaneChangeGapSettings::urgent_time).
+  bool urgent() const { return urgent_; }
   /// The vehicle the follow rule turned constant speed into ACC on this cycle (-1: none).
   int following() const { return following_; }
   void reset();
@@ -107,9 +115,13 @@ class GapAcceptance {
   void zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
-  /// The target-lane vehicle that closes the gap (nullptr: the gap is open).
+  /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
+  /// `merge_acceleration` towards v_ref.
   const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                              double scale) const;
+                                              double scale, double merge_acceleration) const;
+  /// Seconds until a faster follower and a slower lead of the lane at `d_ref` close the room the
+  /// ego holds between them (infinity: they do not).
+  double lane_closing_time(const Observation& obs, double d_ref) const;
   /// Seconds for the ego to cover `distance` from speed v0 towards v_ref at go_acceleration.
   double time_to_cover(double distance, double v0, double v_ref) const;
 
@@ -117,6 +129,7 @@ class GapAcceptance {
   double cg_to_front_, ego_length_;
   bool yielding_ = false;
   bool waiting_ = false;
+  bool urgent_ = false;
   bool dropping_back_ = false;          // waiting, cruising below a target-lane vehicle to fall in behind it
   int following_ = -1;                  // the vehicle the follow rule follows (-1: none)
   double follow_target_ = 0.0;          // its ACC gap, fixed while it follows that vehicle

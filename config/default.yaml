@@ -203,6 +203,9 @@ gap_acceptance:
                             #   this long after the merge [s] (≥ 0; 0: not checked)
     drop_speed: 2.0         # while waiting, the set speed drops this far below a blocking vehicle ahead
                             #   or alongside in the target lane, to fall in behind it [m/s] (≥ 0)
+    urgent_time: 10.0       # the ego's own lane is closing when a faster follower and a slower lead leave
+                            #   it less room than this [s] (≥ 0; 0: never); the merge is then judged at
+    urgent_acceleration: 3.0 #  this instead of merge_acceleration [m/s²] (≥ 0)
   follow:               # constant speed becomes ACC on a slower vehicle ahead in the task's lane
     enabled: true
     gap: 20.0               # ACC's target bumper gap [m] (> 0)

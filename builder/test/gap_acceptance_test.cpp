@@ -244,6 +244,38 @@ TEST_F(LaneChange, ASqueezeBetweenASlowerLeaderAndAFasterFollowerIsNoGap) {
   EXPECT_FALSE((plain.apply(obs, change), plain.waiting_for_gap()));
 }
 
+TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
+  // The ego at 14 m/s behind its lane's lead (24 m centre to centre, at 14.15 m/s); a target-lane car 13 m behind (8.5 m bumper gap) at 17.66 m/s. Merging at 2 m/s²
+  // (mean 17 m/s over the 3 s) it closes 2 m: 6.5 < 3 + 0.3 s × 17.66 = 8.3 needed, wait.
+  obs.ego.v = 14.0;
+  gap.apply(obs, keep);
+  const AgentObservation lead = car(2, 124.0, 0.0, 14.15), target_follower = car(1, 87.0, -3.5, 17.66);
+  obs.agents = {lead, target_follower};
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_FALSE(gap.urgent());
+  // A follower of its own lane at 17.9 m/s 19.5 m behind: the 34.5 m of room between it and the
+  // lead (less the ego) close at 3.75 m/s, in 9.2 s < 10 s. Staying is no option: at 3 m/s²
+  // (mean 18.5 m/s) the target-lane gap opens to 11 m ≥ 8.3 and it goes.
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents = {lead, target_follower, car(3, 80.5, 0.0, 17.9)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_TRUE(gap.urgent());
+  // A follower no faster than the lead, or a rule told never to hurry: it waits.
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents[2].vs = 14.1;
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_FALSE(gap.urgent());
+  GapAcceptanceSettings patient;
+  patient.lane_change.urgent_time = 0.0;
+  GapAcceptance never(patient, kFront, 4.5);
+  obs.agents[2].vs = 17.9;
+  never.apply(obs, keep);
+  EXPECT_TRUE((never.apply(obs, change), never.waiting_for_gap()));
+  EXPECT_FALSE(never.urgent());
+}
+
 TEST_F(LaneChange, BesideACarItCannotPassItDropsBehindIt) {
   // Its own lane's lead (15 m/s) keeps it from passing the car alongside (20 m/s).
   obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 130.0, 0.0, 15.0)};
