@@ -43,6 +43,7 @@ void describe(Fields& f, solver::Settings& s) {
     c.integer("recovery_newton_iterations", s.recovery_newton_iterations, 0, kMaxIterations);
     c.real("restart_residual", s.restart_residual, Rule::kNonNegative);
     c.integer("restart_newton_iterations", s.restart_newton_iterations, 0, kMaxIterations);
+    c.real("correction_residual", s.correction_residual, Rule::kNonNegative);
     c.integer("evaluation_budget", s.evaluation_budget, 0, kMaxIterations);
     c.check(s.evaluation_budget != 1, "evaluation_budget",
             "must be 0 (unbounded) or at least 2, the evaluations of one continuation step");

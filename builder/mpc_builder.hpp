@@ -36,7 +36,8 @@ namespace mpcb::builder {
 /// The solver settings the builder starts from: solver::Settings' defaults with the recovery on
 /// (‖F‖ > 100: two Newton-GMRES iterations before the continuation step; every Newton iteration
 /// while running stops at ‖F‖ ≤ 1, docs/solver.md), the restart (still
-/// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations) and inexact Newton
+/// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations), the correction −ζF
+/// line-searched while ‖F‖ stays above 100 after those, and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
 /// newton_kmax = 50 iterations; docs/tuning.md §6), four Newton iterations after a problem switch
 /// (two left a lane change's first second diverged in a third of the AL drives: docs/results.md),
@@ -50,6 +51,7 @@ inline solver::Settings default_builder_solver_settings() {
   s.recovery_newton_iterations = 2;
   s.restart_residual = 1e4;
   s.restart_newton_iterations = 5;
+  s.correction_residual = 100.0;
   s.newton_forcing = 0.1;
   s.evaluation_budget = 12;
   return s;

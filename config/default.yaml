@@ -157,6 +157,7 @@ solver:
   restart_residual: 10000.0     # still above this ‖F‖ after the recovery: restart from the cheapest
                                 #   of itself, the shifted previous plan and zero inputs (0: never)
   restart_newton_iterations: 5  #   ... and this many Newton iterations from there (integer ≥ 0)
+  correction_residual: 100.0    # above this ‖F‖ (after those) the correction −ζF is line-searched (0: never)
   evaluation_budget: 12 # evaluations of the terms in one update at most, Newton iterations
                         #   included (integer; 0: unbounded, else ≥ 2)
   threads: 1            # threads of one evaluation: 1 or 2 (results bit-identical)

@@ -99,7 +99,7 @@ void CGMRES::adopt(const ocp::Problem& p) {
   const auto n = static_cast<std::size_t>(n_);
   const auto N = static_cast<std::size_t>(steps_);
   // u_ and udot_ are sized by the constructor and remapped by switch_problem().
-  for (auto* v : {&u_prev_, &u_trial_, &f0_, &f1_, &f2_, &r0_, &d_}) size_to(*v, n);
+  for (auto* v : {&u_prev_, &u_trial_, &f0_, &f1_, &f2_, &r0_, &d_, &dc_}) size_to(*v, n);
   for (auto& z : z_) size_to(z, (N + 1) * static_cast<std::size_t>(nz_));
   size_to(lin_, N * static_cast<std::size_t>(packed_));
   size_to(grad_, N * static_cast<std::size_t>(nz_));
@@ -902,14 +902,45 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   }
 
   auto apply = [&](const double* v, double* av) { jacobian_product(v, av); };
+  const double dt = settings_.sampling_period;
+  // Far from the optimum the correction −ζF (ζΔt = 1: a full Newton step) is line-searched:
+  // the predictor (F_U d = the rest of r₀) and the correction are solved apart, and the share α
+  // of the correction kept is the first of 1, ½, ¼ whose step does not raise ‖F‖ at the
+  // predicted state x + Δt ẋ (none: 0; each trial one plain evaluation, within the budget).
+  double alpha = 1.0;
+  const bool guarded = settings_.correction_residual > 0.0 && rep.residual > settings_.correction_residual;
+  if (guarded) {
+    for (int i = 0; i < n_; ++i) {
+      dc_[i] = -settings_.zeta * f0_[i];
+      r0_[i] -= dc_[i];
+    }
+    std::copy(dc_.begin(), dc_.begin() + n_, f2_.begin());
+    std::fill(dc_.begin(), dc_.begin() + n_, 0.0);
+    rep.gmres_iterations += gmres_.solve(n_, settings_.kmax, apply, f2_.data(), dc_.data()).iterations;
+  }
   std::fill(d_.begin(), d_.begin() + n_, 0.0);
   const GmresResult g = gmres_.solve(n_, settings_.kmax, apply, r0_.data(), d_.data());
   rep.gmres_iterations += g.iterations;
+  if (guarded) {
+    alpha = 0.0;
+    for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + dt * xdot_[i];
+    prepare_slot(1, x1_.data(), dtau);
+    for (double trial = 1.0; trial >= 0.25; trial *= 0.5) {
+      if (settings_.evaluation_budget > 0 && evaluations_ - e0 >= settings_.evaluation_budget) break;
+      for (int i = 0; i < n_; ++i) u_trial_[i] = u_[i] + dt * (udot_[i] + d_[i] + trial * dc_[i]);
+      residual(u_trial_.data(), 1, dtau, f1_.data());
+      const double r = norm(f1_.data(), n_);
+      if (std::isfinite(r) && r <= rep.residual) {
+        alpha = trial;
+        break;
+      }
+    }
+    rep.correction = alpha;
+  }
 
-  const double dt = settings_.sampling_period;
   bool finite = true;
   for (int i = 0; i < n_; ++i) {
-    udot_[i] += d_[i];
+    udot_[i] += d_[i] + alpha * (guarded ? dc_[i] : 0.0);
     u_[i] += dt * udot_[i];
     finite = finite && std::isfinite(u_[i]);
   }

@@ -46,6 +46,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -82,6 +83,9 @@ struct UpdateReport {
   /// Newton iterations scheduled (switch, task change) that did not fit the budget and wait for
   /// the next updates.
   int newton_deferred = 0;
+  /// The share of the correction −ζF the step kept: 1, or (‖F‖ above
+  /// Settings::correction_residual) the first of 1, ½, ¼ that did not raise ‖F‖, else 0.
+  double correction = 1.0;
   double time_us = 0.0;
   Status status = Status::kOk;
 };
@@ -234,7 +238,7 @@ class CGMRES {
   std::vector<double> input_scale_;  ///< 1 / input_bounds[i] (0: unbounded); empty: none
   std::vector<double> u_, udot_, u_prev_, u_trial_, old_u_, old_udot_;
   std::vector<double> applied_;  // input(): u_0 at the last update's state (nu entries)
-  std::vector<double> f0_, f1_, f2_, r0_, d_;
+  std::vector<double> f0_, f1_, f2_, r0_, d_, dc_;
   std::vector<double> z_[2];  ///< stage vectors per initial state (slot 0: x, slot 1: x₁)
   std::vector<double> lin_;   ///< packed dynamics linearisation, N × packed_
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz

@@ -41,6 +41,7 @@ void Settings::validate() const {
   if (!(recovery_residual >= 0.0)) fail("recovery_residual must be non-negative (0: off)");
   if (recovery_newton_iterations < 0) fail("recovery_newton_iterations must be non-negative");
   if (!(restart_residual >= 0.0)) fail("restart_residual must be non-negative (0: off)");
+  if (!(correction_residual >= 0.0)) fail("correction_residual must be non-negative (0: off)");
   if (restart_newton_iterations < 0) fail("restart_newton_iterations must be non-negative");
   if (threads < 1 || threads > 2) fail("threads must be 1 or 2");
   if (evaluation_budget < 0) fail("evaluation_budget must be non-negative (0: unbounded)");

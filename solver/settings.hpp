@@ -89,6 +89,13 @@ struct Settings {
   /// at least no worse, instead of the shifted copy of a diverged one.
   double restart_residual = 0.0;
   int restart_newton_iterations = 5;
+  /// Above this ‖F‖ (after the recovery and any restart) the update's correction −ζF is
+  /// line-searched (0: never): with ζΔt = 1 it is a full Newton step, which far from the optimum
+  /// can multiply F (10³ → 10⁷ in a cycle). The predictor part (F_U d = −F_U U̇_prev − F_x ẋ) and
+  /// the correction are solved apart (k_max products more), and the first share of 1, ½, ¼ of
+  /// the correction whose step does not raise ‖F‖ at the predicted state is kept, else none (one
+  /// plain evaluation per trial, within evaluation_budget).
+  double correction_residual = 0.0;
 
   // --- bounded work per update -------------------------------------------------------------
   /// At most this many evaluations (sweeps over the horizon that evaluate every term: F, F with

@@ -43,6 +43,7 @@ TEST(Settings, EveryBadFieldIsNamed) {
       {[](Settings& s) { s.recovery_residual = -1.0; }, "recovery_residual"},
       {[](Settings& s) { s.recovery_newton_iterations = -1; }, "recovery_newton_iterations"},
       {[](Settings& s) { s.restart_residual = std::nan(""); }, "restart_residual"},
+      {[](Settings& s) { s.correction_residual = -1.0; }, "correction_residual"},
       {[](Settings& s) { s.restart_newton_iterations = -1; }, "restart_newton_iterations"},
   };
   for (const auto& [mutate, field] : cases) {
