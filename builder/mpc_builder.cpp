@@ -141,6 +141,10 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
   last_task_ = task;
   have_task_ = true;
   if (task.lateral == LateralTask::kLaneKeep) {
+    if (have_origin_lane_ && std::abs(origin_lane_d_ - task.d_ref) > 0.1) {
+      previous_lane_d_ = origin_lane_d_;
+      have_previous_lane_ = true;
+    }
     origin_lane_d_ = task.d_ref;
     have_origin_lane_ = true;
   }
@@ -165,10 +169,13 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
     result_.fallback = FallbackKind::kNone;
     result_.fallback_reason.clear();
   } else {
-    // Lanes to cruise to: the task's, then the one a lane change started from.
-    const double lanes[2] = {task.d_ref, origin_lane_d_};
-    const bool two = task.lateral == LateralTask::kLaneChange && have_origin_lane_ &&
-                     std::abs(origin_lane_d_ - task.d_ref) > 0.1;
+    // Lanes to cruise to: the task's, then the one a lane change started from (or, keeping a
+    // lane, the one kept before it: after a swerve around an obstacle, the lane it swerved from).
+    const bool changing = task.lateral == LateralTask::kLaneChange;
+    const double other = changing ? origin_lane_d_ : previous_lane_d_;
+    const bool have_other = changing ? have_origin_lane_ : have_previous_lane_;
+    const double lanes[2] = {task.d_ref, other};
+    const bool two = have_other && std::abs(other - task.d_ref) > 0.1;
     const FallbackInput f = minimal_risk_.input(
         problem, plan_check_, x0_, stage_dt, obs, task,
         verdict.intrusion ? solver_->trajectory() : std::span<const double>{},
@@ -195,6 +202,7 @@ void MpcBuilder::reset() {
   last_task_ = {};
   prepared_task_ = {};
   have_origin_lane_ = false;
+  have_previous_lane_ = false;
   result_ = {};
   aggregator_.reset();
   gap_acceptance_.reset();

@@ -168,6 +168,8 @@ class MpcBuilder {
   /// The lane centre of the last lane-keep task: where a lane change started from.
   double origin_lane_d_ = 0.0;
   bool have_origin_lane_ = false;
+  double previous_lane_d_ = 0.0;  // the lane kept before origin_lane_d_
+  bool have_previous_lane_ = false;
   TaskCommand prepared_task_;  ///< the task of the last prepare(), after gap acceptance
   bool have_task_ = false;
   StepResult result_;

@@ -278,5 +278,36 @@ TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhe
   }
 }
 
+TEST(MinimalRisk, AfterASwerveIntoATakenLaneItCruisesBackToTheLaneItLeft) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.d_min = -5.25;  // two lanes: centres 0 and −3.5
+  road.o.ego.v = 15.0;
+  TaskCommand keep;
+  keep.v_ref = 15.0;
+  for (int k = 0; k < 20; ++k) {
+    const StepResult& r = b.step(road.o, keep);
+    ASSERT_EQ(r.fallback, FallbackKind::kNone) << r.fallback_reason;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+  // Swerved out to d = −2.3 and told to keep the right lane, where one car is 7.5 m ahead and a
+  // faster one 8 m behind (centre to centre): braking there or holding that lane meets them.
+  road.o.ego.d = -2.3;
+  const double s = road.o.ego.s;
+  road.o.agents = {testing::car(4, s + 7.5, -3.5, 15.0), testing::car(5, s - 8.0, -3.5, 19.0)};
+  TaskCommand right = keep;
+  right.d_ref = -3.5;
+  int back = 0, fallback = 0;
+  for (int k = 0; k < 30; ++k) {
+    const StepResult& r = b.step(road.o, right);
+    fallback += r.fallback != FallbackKind::kNone ? 1 : 0;
+    back += r.fallback == FallbackKind::kCruiseToLane && r.ddelta > 0.0 ? 1 : 0;
+    road.apply(r.ddelta, r.da, 0.01);
+  }
+  ASSERT_GT(fallback, 0) << "the plan into the taken lane was trusted";
+  EXPECT_GT(back, 0) << "the fallback never steered back towards the lane it came from";
+  EXPECT_GT(road.o.ego.d, -2.3) << "it went on into the taken lane";
+}
+
 }  // namespace
 }  // namespace mpcb::builder
