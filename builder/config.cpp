@@ -80,6 +80,10 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("max_deceleration", z.max_deceleration, Rule::kPositive);
       c.real("stop_margin", z.stop_margin, Rule::kNonNegative);
       c.real("join_gap", z.join_gap, Rule::kNonNegative);
+      c.boolean("crossing_pedestrians", z.crossing_pedestrians);
+      c.real("crossing_speed", z.crossing_speed, Rule::kPositive);
+      c.real("crossing_margin", z.crossing_margin, Rule::kNonNegative);
+      c.real("crossing_horizon", z.crossing_horizon, Rule::kPositive);
     });
     g.section("lane_change", [&](Fields& c) {
       LaneChangeGapSettings& l = s.lane_change;

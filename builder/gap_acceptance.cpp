@@ -47,6 +47,9 @@ void GapAcceptanceSettings::validate() const {
   check(positive(zones.max_deceleration), "zones.max_deceleration");
   check(non_negative(zones.stop_margin), "zones.stop_margin");
   check(non_negative(zones.join_gap), "zones.join_gap");
+  check(positive(zones.crossing_speed), "zones.crossing_speed");
+  check(non_negative(zones.crossing_margin), "zones.crossing_margin");
+  check(positive(zones.crossing_horizon), "zones.crossing_horizon");
   check(positive(lane_change.merge_time), "lane_change.merge_time");
   check(non_negative(lane_change.merge_acceleration), "lane_change.merge_acceleration");
   check(non_negative(lane_change.min_gap), "lane_change.min_gap");
@@ -64,8 +67,9 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(release_extra), "release_extra");
 }
 
-GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length)
-    : settings_(settings), cg_to_front_(cg_to_front), ego_length_(ego_length) {
+GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length,
+                             double ego_width)
+    : settings_(settings), cg_to_front_(cg_to_front), ego_length_(ego_length), ego_width_(ego_width) {
   settings_.validate();
 }
 
@@ -250,9 +254,53 @@ double GapAcceptance::time_to_cover(double distance, double v0, double v_ref) co
   return t_acc + (distance - d_acc) / v_ref;
 }
 
+void GapAcceptance::collect_zones(const Observation& obs, const TaskCommand& task) {
+  const ZoneGapSettings& set = settings_.zones;
+  std::size_t n = 0;
+  auto next = [&]() -> ConflictZone& {
+    if (n == zones_.size()) zones_.emplace_back();
+    ConflictZone& z = zones_[n++];
+    z.occupancy.clear();
+    return z;
+  };
+  for (const ConflictZone& m : obs.conflict_zones) {
+    ConflictZone& z = next();
+    z.s_enter = m.s_enter;
+    z.s_exit = m.s_exit;
+    z.occupancy.assign(m.occupancy.begin(), m.occupancy.end());
+  }
+  if (set.crossing_pedestrians) {
+    // The corridor the ego sweeps: its width grown by the margin, around where it is and where
+    // the lateral task takes it.
+    const double half = 0.5 * ego_width_ + set.crossing_margin;
+    const double lo = std::min(obs.ego.d, task.d_ref) - half, hi = std::max(obs.ego.d, task.d_ref) + half;
+    for (const AgentObservation& a : obs.agents) {
+      if (a.kind != AgentKind::kPedestrian || std::abs(a.vd) < set.crossing_speed) continue;
+      const double r = 0.5 * std::max(a.length, a.width);
+      // When its centre is within r of the corridor, walking straight on.
+      const double t_a = (lo - r - a.d) / a.vd, t_b = (hi + r - a.d) / a.vd;
+      const double t_from = std::max(0.0, std::min(t_a, t_b));
+      const double t_to = std::min(set.crossing_horizon, std::max(t_a, t_b));
+      if (t_to <= t_from) continue;  // walked past the corridor, or reaches it beyond the horizon
+      const double s_a = a.s + a.vs * t_from, s_b = a.s + a.vs * t_to;
+      ConflictZone& z = next();
+      z.s_enter = std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_;
+      z.s_exit = std::max(s_a, s_b) + r + set.crossing_margin + (ego_length_ - cg_to_front_);
+      z.occupancy.push_back({a.id, t_from, t_to});
+      if (z.s_exit <= obs.ego.s) --n;  // behind the ego
+    }
+  }
+  zone_count_ = n;
+}
+
 void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   const ZoneGapSettings& set = settings_.zones;
-  if (!set.enabled || obs.conflict_zones.empty() || task.longitudinal == LongitudinalTask::kStop) {
+  if (!set.enabled || task.longitudinal == LongitudinalTask::kStop) {
+    yielding_ = false;
+    return;
+  }
+  collect_zones(obs, task);
+  if (zone_count_ == 0) {
     yielding_ = false;
     return;
   }
@@ -262,13 +310,13 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   bool found = false;
   std::size_t first = 0, last = 0;
   std::vector<std::size_t>& order = order_;
-  order.resize(obs.conflict_zones.size());
+  order.resize(zone_count_);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return obs.conflict_zones[a].s_enter < obs.conflict_zones[b].s_enter;
+    return zones_[a].s_enter < zones_[b].s_enter;
   });
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const ConflictZone& z = obs.conflict_zones[order[k]];
+    const ConflictZone& z = zones_[order[k]];
     if (found && z.s_enter > s_exit + set.join_gap) break;
     if (!found && z.s_exit <= s) continue;
     if (!found) {
@@ -293,7 +341,7 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   const double before = scale * set.time_before, after = scale * set.time_after;
   bool conflict = v_go <= 0.0;
   for (std::size_t k = first; k <= last && !conflict; ++k) {
-    const ConflictZone& z = obs.conflict_zones[order[k]];
+    const ConflictZone& z = zones_[order[k]];
     const double t_in = time_to_cover(z.s_enter - s, v, v_go) - before;
     const double t_out = time_to_cover(z.s_exit - s, v, v_go) + after;
     for (const ConflictZone::Occupancy& o : z.occupancy) {

@@ -5,7 +5,8 @@
 /// lane and was caught there, or pulled into the target lane beside a car. Two rules, each
 /// rewriting the task command before the Aggregator picks the primitives:
 ///
-///  - Conflict zones (builder/observation.hpp: the crossed lane of a junction, a crosswalk). From
+///  - Conflict zones (builder/observation.hpp: the crossed lane of a junction, a crosswalk; and
+///    the stretch of the ego's path a pedestrian walking across it will cross). From
 ///    the ego's state at the reference speed the rule predicts when the ego would enter and leave
 ///    each zone and compares that with the zones' predicted occupancy, with a safety time on each
 ///    side. Zones with no room for the ego between them are one: it enters the first only when it
@@ -51,6 +52,14 @@ struct ZoneGapSettings {
   double max_deceleration = 3.0;   ///< [m/s²] yield only if the ego can stop at this or less
   double stop_margin = 0.5;        ///< [m] the ego centre waits this far before s_enter
   double join_gap = 1.0;           ///< [m] zones closer than this along the line form one
+  /// A pedestrian walking across the ego's path makes a conflict zone of its own: where along
+  /// the path the ego's footprint meets the pedestrian's straight walk across its corridor, and
+  /// when the pedestrian is in that corridor. Vehicles cross where the map has a conflict area;
+  /// a pedestrian crosses anywhere.
+  bool crossing_pedestrians = true;
+  double crossing_speed = 0.2;     ///< [m/s] a pedestrian crosses from this lateral speed
+  double crossing_margin = 0.5;    ///< [m] the corridor is the ego's width grown by this each side
+  double crossing_horizon = 10.0;  ///< [s] how far ahead its walk is predicted
 };
 
 struct LaneChangeGapSettings {
@@ -94,8 +103,9 @@ struct GapAcceptanceSettings {
 
 class GapAcceptance {
  public:
-  /// `cg_to_front` and `ego_length` [m]: the Stop line is the front bumper's; gaps are bumper gaps.
-  GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length);
+  /// `cg_to_front`, `ego_length` and `ego_width` [m]: the Stop line is the front bumper's; gaps
+  /// are bumper gaps.
+  GapAcceptance(GapAcceptanceSettings settings, double cg_to_front, double ego_length, double ego_width);
 
   /// The task to compose this cycle: `task`, or the task rewritten by a rule (never when the
   /// settings are not `enabled`).
@@ -113,6 +123,9 @@ class GapAcceptance {
 
  private:
   void zones(const Observation& obs, const TaskCommand& task);
+  /// The map's conflict zones and those of the pedestrians crossing the ego's corridor (around
+  /// its lateral offset and the task's d_ref) into zones_.
+  void collect_zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
@@ -126,7 +139,9 @@ class GapAcceptance {
   double time_to_cover(double distance, double v0, double v_ref) const;
 
   GapAcceptanceSettings settings_;
-  double cg_to_front_, ego_length_;
+  double cg_to_front_, ego_length_, ego_width_;
+  std::vector<ConflictZone> zones_;  // this cycle's: the first zone_count_ (storage kept, no
+  std::size_t zone_count_ = 0;       // allocation once grown)
   bool yielding_ = false;
   bool waiting_ = false;
   bool urgent_ = false;

@@ -43,7 +43,7 @@ MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
     : settings_(std::move(settings)),
       aggregator_(pool_),
       gap_acceptance_(settings_.gap_acceptance, settings_.primitives.vehicle.cg_to_front(),
-                      settings_.primitives.vehicle.length),
+                      settings_.primitives.vehicle.length, settings_.primitives.vehicle.width),
       plan_check_(settings_.plan_check),
       minimal_risk_(settings_.minimal_risk, settings_.primitives),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {

@@ -190,6 +190,10 @@ gap_acceptance:
     max_deceleration: 3.0   # yield only if the ego can stop at this deceleration or less [m/s²] (> 0)
     stop_margin: 0.5        # the ego centre waits this far before the zone's entry [m] (≥ 0)
     join_gap: 1.0           # zones closer than this along the line form one [m] (≥ 0)
+    crossing_pedestrians: true  # a pedestrian walking across the ego's path makes a zone of its own
+    crossing_speed: 0.2     # ... from this lateral speed [m/s] (> 0)
+    crossing_margin: 0.5    # ... where it meets the ego's width grown by this each side [m] (≥ 0)
+    crossing_horizon: 10.0  # ... its walk predicted this far ahead [s] (> 0)
   lane_change:          # keep the lane (and follow its lead) until the target lane has a gap
     enabled: true
     merge_time: 3.0         # the ego is assumed to need this to reach the target lane [s] (> 0)

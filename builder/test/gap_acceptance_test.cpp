@@ -22,7 +22,7 @@ constexpr double kFront = 2.25;  // ego centre to front bumper
 struct OneZone : ::testing::Test {
   Observation obs;
   TaskCommand task;
-  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5};
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
   OneZone() {
     obs.ego.s = 50.0;
     obs.ego.v = 5.0;
@@ -98,6 +98,63 @@ TEST_F(OneZone, ZonesWithoutRoomBetweenAreEnteredOnlyWhenAllAreFree) {
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+// The ego at s = 50, d = 0, 5 m/s on a CS task at 5 m/s, no zone on the map; a pedestrian
+// (r = 0.3 m) 12 m ahead, 4 m to the left. Its corridor is the ego's 1.8 m grown by 0.5 m each
+// side: |d| < 1.4 + 0.3 while the pedestrian's centre is in it.
+struct CrossingPedestrian : ::testing::Test {
+  Observation obs;
+  TaskCommand task;
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
+  CrossingPedestrian() {
+    obs.ego.s = 50.0;
+    obs.ego.v = 5.0;
+    task.v_ref = 5.0;
+  }
+  void walker(double d, double vd, double vs = 0.0) {
+    AgentObservation p;
+    p.id = 3;
+    p.kind = AgentKind::kPedestrian;
+    p.s = 62.0;
+    p.d = d;
+    p.vs = vs;
+    p.vd = vd;
+    p.length = p.width = 0.6;
+    obs.agents = {p};
+  }
+};
+
+TEST_F(CrossingPedestrian, WalkingAcrossTheEgosPathMakesItYieldBeforeThePedestriansTrack) {
+  // In the corridor from 2.3 s to 5.7 s; the ego's footprint meets its track for ego centres in
+  // [62 − 0.8 − 2.25, 62 + 0.8 + 2.25] = [58.95, 65.05], which it would pass at 5 m/s from 1.8 s
+  // to 3.0 s: it stops with its centre 0.5 m before.
+  walker(4.0, -1.0);
+  const TaskCommand& t = gap.apply(obs, task);
+  EXPECT_TRUE(gap.yielding());
+  EXPECT_EQ(t.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(t.s_stop, 58.95 - 0.5 + kFront, 1e-9);
+  // Once it has crossed (and is walking away), the ego goes.
+  walker(-2.0, -1.0);
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
+TEST_F(CrossingPedestrian, OnlyAPedestrianOnItsWayAcrossInTimeCounts) {
+  walker(4.0, 1.0);  // walking away from the road
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  walker(4.0, 0.0, 1.2);  // walking along it
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  walker(9.0, -1.0);  // in the corridor from 7.3 s: the ego has passed its track by 3.0 + 1.5 s
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  walker(4.0, -1.0);
+  obs.agents[0].kind = AgentKind::kVehicle;  // vehicles cross where the map has a zone
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  GapAcceptanceSettings off;
+  off.zones.crossing_pedestrians = false;
+  GapAcceptance without(off, kFront, 4.5, 1.8);
+  walker(4.0, -1.0);
+  EXPECT_EQ(without.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+}
+
 TEST_F(OneZone, AStopTaskAndADisabledRuleArePassedThrough) {
   occupy(3.0, 3.5);
   task.longitudinal = LongitudinalTask::kStop;
@@ -105,7 +162,7 @@ TEST_F(OneZone, AStopTaskAndADisabledRuleArePassedThrough) {
   EXPECT_DOUBLE_EQ(gap.apply(obs, task).s_stop, 100.0);
   GapAcceptanceSettings off;
   off.zones.enabled = false;
-  GapAcceptance disabled(off, kFront, 4.5);
+  GapAcceptance disabled(off, kFront, 4.5, 1.8);
   task.longitudinal = LongitudinalTask::kConstantSpeed;
   EXPECT_EQ(disabled.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
@@ -119,7 +176,7 @@ GapAcceptanceSettings switched_off() {
 TEST_F(OneZone, SwitchedOffPassesTheTaskWhereItWouldYield) {
   occupy(3.0, 3.5);
   ASSERT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);  // on: it yields
-  GapAcceptance off(switched_off(), kFront, 4.5);
+  GapAcceptance off(switched_off(), kFront, 4.5, 1.8);
   const TaskCommand& t = off.apply(obs, task);
   EXPECT_FALSE(off.yielding());
   EXPECT_EQ(t.longitudinal, task.longitudinal);
@@ -132,7 +189,7 @@ TEST_F(OneZone, SwitchedOffPassesTheTaskWhereItWouldYield) {
 struct LaneChange : ::testing::Test {
   Observation obs;
   TaskCommand keep, change;
-  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5};
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
   LaneChange() {
     obs.ego.s = 100.0;
     obs.ego.v = 20.0;
@@ -167,7 +224,7 @@ TEST_F(LaneChange, ACarAlongsideKeepsTheLaneAndFollowsTheVehicleAhead) {
 TEST_F(LaneChange, SwitchedOffChangesLaneBesideACar) {
   obs.agents = {car(1, 101.0, -3.5, 20.0), car(2, 130.0, 0.0, 15.0)};
   ASSERT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));  // on: it keeps its lane
-  GapAcceptance off(switched_off(), kFront, 4.5);
+  GapAcceptance off(switched_off(), kFront, 4.5, 1.8);
   off.apply(obs, keep);
   const TaskCommand& t = off.apply(obs, change);
   EXPECT_FALSE(off.waiting_for_gap());
@@ -239,7 +296,7 @@ TEST_F(LaneChange, ASqueezeBetweenASlowerLeaderAndAFasterFollowerIsNoGap) {
   EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));  // room 77 m, 6 m/s: 13 s < 20 s
   GapAcceptanceSettings unchecked;
   unchecked.lane_change.squeeze_time = 0.0;
-  GapAcceptance plain(unchecked, kFront, 4.5);
+  GapAcceptance plain(unchecked, kFront, 4.5, 1.8);
   plain.apply(obs, keep);
   EXPECT_FALSE((plain.apply(obs, change), plain.waiting_for_gap()));
 }
@@ -269,7 +326,7 @@ TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
   EXPECT_FALSE(gap.urgent());
   GapAcceptanceSettings patient;
   patient.lane_change.urgent_time = 0.0;
-  GapAcceptance never(patient, kFront, 4.5);
+  GapAcceptance never(patient, kFront, 4.5, 1.8);
   obs.agents[2].vs = 17.9;
   never.apply(obs, keep);
   EXPECT_TRUE((never.apply(obs, change), never.waiting_for_gap()));
@@ -333,7 +390,7 @@ TEST_F(LaneChange, CruisingBehindASlowerCarFollowsIt) {
   // Switched off.
   GapAcceptanceSettings off;
   off.follow.enabled = false;
-  GapAcceptance plain(off, kFront, 4.5);
+  GapAcceptance plain(off, kFront, 4.5, 1.8);
   obs.agents = {car(1, 130.0, 0.0, 15.0)};
   EXPECT_EQ(plain.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
 }
@@ -344,7 +401,7 @@ TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
   EXPECT_THROW(
       {
         try {
-          GapAcceptance g(s, kFront, 4.5);
+          GapAcceptance g(s, kFront, 4.5, 1.8);
         } catch (const std::invalid_argument& e) {
           EXPECT_NE(std::string(e.what()).find("go_acceleration"), std::string::npos);
           throw;
