@@ -254,43 +254,31 @@ double GapAcceptance::time_to_cover(double distance, double v0, double v_ref) co
   return t_acc + (distance - d_acc) / v_ref;
 }
 
-void GapAcceptance::collect_zones(const Observation& obs, const TaskCommand& task) {
+void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCommand& task) {
   const ZoneGapSettings& set = settings_.zones;
-  std::size_t n = 0;
-  auto next = [&]() -> ConflictZone& {
-    if (n == zones_.size()) zones_.emplace_back();
-    ConflictZone& z = zones_[n++];
-    z.occupancy.clear();
-    return z;
-  };
-  for (const ConflictZone& m : obs.conflict_zones) {
-    ConflictZone& z = next();
-    z.s_enter = m.s_enter;
-    z.s_exit = m.s_exit;
-    z.occupancy.assign(m.occupancy.begin(), m.occupancy.end());
+  crossing_count_ = 0;
+  if (!set.crossing_pedestrians) return;
+  // The corridor the ego sweeps: its width grown by the margin, around where it is and where the
+  // lateral task takes it.
+  const double half = 0.5 * ego_width_ + set.crossing_margin;
+  const double lo = std::min(obs.ego.d, task.d_ref) - half, hi = std::max(obs.ego.d, task.d_ref) + half;
+  for (const AgentObservation& a : obs.agents) {
+    if (a.kind != AgentKind::kPedestrian || std::abs(a.vd) < set.crossing_speed) continue;
+    const double r = 0.5 * std::max(a.length, a.width);
+    // When its centre is within r of the corridor, walking straight on.
+    const double t_a = (lo - r - a.d) / a.vd, t_b = (hi + r - a.d) / a.vd;
+    const double t_from = std::max(0.0, std::min(t_a, t_b));
+    const double t_to = std::min(set.crossing_horizon, std::max(t_a, t_b));
+    if (t_to <= t_from) continue;  // walked past the corridor, or reaches it beyond the horizon
+    const double s_a = a.s + a.vs * t_from, s_b = a.s + a.vs * t_to;
+    const double s_exit = std::max(s_a, s_b) + r + set.crossing_margin + (ego_length_ - cg_to_front_);
+    if (s_exit <= obs.ego.s) continue;  // behind the ego
+    if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
+    ConflictZone& z = crossing_zones_[crossing_count_++];
+    z.s_enter = std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_;
+    z.s_exit = s_exit;
+    z.occupancy.assign(1, {a.id, t_from, t_to});
   }
-  if (set.crossing_pedestrians) {
-    // The corridor the ego sweeps: its width grown by the margin, around where it is and where
-    // the lateral task takes it.
-    const double half = 0.5 * ego_width_ + set.crossing_margin;
-    const double lo = std::min(obs.ego.d, task.d_ref) - half, hi = std::max(obs.ego.d, task.d_ref) + half;
-    for (const AgentObservation& a : obs.agents) {
-      if (a.kind != AgentKind::kPedestrian || std::abs(a.vd) < set.crossing_speed) continue;
-      const double r = 0.5 * std::max(a.length, a.width);
-      // When its centre is within r of the corridor, walking straight on.
-      const double t_a = (lo - r - a.d) / a.vd, t_b = (hi + r - a.d) / a.vd;
-      const double t_from = std::max(0.0, std::min(t_a, t_b));
-      const double t_to = std::min(set.crossing_horizon, std::max(t_a, t_b));
-      if (t_to <= t_from) continue;  // walked past the corridor, or reaches it beyond the horizon
-      const double s_a = a.s + a.vs * t_from, s_b = a.s + a.vs * t_to;
-      ConflictZone& z = next();
-      z.s_enter = std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_;
-      z.s_exit = std::max(s_a, s_b) + r + set.crossing_margin + (ego_length_ - cg_to_front_);
-      z.occupancy.push_back({a.id, t_from, t_to});
-      if (z.s_exit <= obs.ego.s) --n;  // behind the ego
-    }
-  }
-  zone_count_ = n;
 }
 
 void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
@@ -299,8 +287,13 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
     yielding_ = false;
     return;
   }
-  collect_zones(obs, task);
-  if (zone_count_ == 0) {
+  collect_crossing_zones(obs, task);
+  // The map's zones, then the crossing pedestrians': zone(i), i < count.
+  const std::size_t map_count = obs.conflict_zones.size(), count = map_count + crossing_count_;
+  const auto zone = [&](std::size_t i) -> const ConflictZone& {
+    return i < map_count ? obs.conflict_zones[i] : crossing_zones_[i - map_count];
+  };
+  if (count == 0) {
     yielding_ = false;
     return;
   }
@@ -310,13 +303,13 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   bool found = false;
   std::size_t first = 0, last = 0;
   std::vector<std::size_t>& order = order_;
-  order.resize(zone_count_);
+  order.resize(count);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return zones_[a].s_enter < zones_[b].s_enter;
+    return zone(a).s_enter < zone(b).s_enter;
   });
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const ConflictZone& z = zones_[order[k]];
+    const ConflictZone& z = zone(order[k]);
     if (found && z.s_enter > s_exit + set.join_gap) break;
     if (!found && z.s_exit <= s) continue;
     if (!found) {
@@ -341,7 +334,7 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   const double before = scale * set.time_before, after = scale * set.time_after;
   bool conflict = v_go <= 0.0;
   for (std::size_t k = first; k <= last && !conflict; ++k) {
-    const ConflictZone& z = zones_[order[k]];
+    const ConflictZone& z = zone(order[k]);
     const double t_in = time_to_cover(z.s_enter - s, v, v_go) - before;
     const double t_out = time_to_cover(z.s_exit - s, v, v_go) + after;
     for (const ConflictZone::Occupancy& o : z.occupancy) {

@@ -123,9 +123,9 @@ class GapAcceptance {
 
  private:
   void zones(const Observation& obs, const TaskCommand& task);
-  /// The map's conflict zones and those of the pedestrians crossing the ego's corridor (around
-  /// its lateral offset and the task's d_ref) into zones_.
-  void collect_zones(const Observation& obs, const TaskCommand& task);
+  /// The zones of the pedestrians crossing the ego's corridor (around its lateral offset and the
+  /// task's d_ref) ahead of it: the first crossing_count_ of crossing_zones_.
+  void collect_crossing_zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
@@ -140,8 +140,8 @@ class GapAcceptance {
 
   GapAcceptanceSettings settings_;
   double cg_to_front_, ego_length_, ego_width_;
-  std::vector<ConflictZone> zones_;  // this cycle's: the first zone_count_ (storage kept, no
-  std::size_t zone_count_ = 0;       // allocation once grown)
+  std::vector<ConflictZone> crossing_zones_;  // this cycle's: the first crossing_count_ (storage
+  std::size_t crossing_count_ = 0;            // kept, no allocation once grown)
   bool yielding_ = false;
   bool waiting_ = false;
   bool urgent_ = false;

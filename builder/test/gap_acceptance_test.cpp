@@ -16,19 +16,22 @@ using testing::car;
 
 constexpr double kFront = 2.25;  // ego centre to front bumper
 
-// The ego at s = 50, 5 m/s on a CS task at 5 m/s; one zone at s ∈ [60, 70]: at 5 m/s it is
-// inside from t = 2 s to t = 4 s, so with the default safety times (1 s before, 1.5 s after) it
-// needs the zone free over [1, 5.5] s.
-struct OneZone : ::testing::Test {
+// The ego at s = 50, d = 0, 5 m/s on a CS task at 5 m/s, with the default settings.
+struct EgoCruising : ::testing::Test {
   Observation obs;
   TaskCommand task;
   GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
-  OneZone() {
+  EgoCruising() {
     obs.ego.s = 50.0;
     obs.ego.v = 5.0;
     task.v_ref = 5.0;
-    obs.conflict_zones.push_back({60.0, 70.0, {}});
   }
+};
+
+// One zone at s ∈ [60, 70]: at 5 m/s the ego is inside from t = 2 s to t = 4 s, so with the
+// default safety times (1 s before, 1.5 s after) it needs the zone free over [1, 5.5] s.
+struct OneZone : EgoCruising {
+  OneZone() { obs.conflict_zones.push_back({60.0, 70.0, {}}); }
   void occupy(double from, double to) { obs.conflict_zones[0].occupancy.push_back({9, from, to}); }
 };
 
@@ -98,18 +101,9 @@ TEST_F(OneZone, ZonesWithoutRoomBetweenAreEnteredOnlyWhenAllAreFree) {
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
-// The ego at s = 50, d = 0, 5 m/s on a CS task at 5 m/s, no zone on the map; a pedestrian
-// (r = 0.3 m) 12 m ahead, 4 m to the left. Its corridor is the ego's 1.8 m grown by 0.5 m each
-// side: |d| < 1.4 + 0.3 while the pedestrian's centre is in it.
-struct CrossingPedestrian : ::testing::Test {
-  Observation obs;
-  TaskCommand task;
-  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
-  CrossingPedestrian() {
-    obs.ego.s = 50.0;
-    obs.ego.v = 5.0;
-    task.v_ref = 5.0;
-  }
+// No zone on the map; a pedestrian (r = 0.3 m) 12 m ahead, 4 m to the left. Its corridor is the
+// ego's 1.8 m grown by 0.5 m each side: |d| < 1.4 + 0.3 while the pedestrian's centre is in it.
+struct CrossingPedestrian : EgoCruising {
   void walker(double d, double vd, double vs = 0.0) {
     AgentObservation p;
     p.id = 3;
