@@ -583,9 +583,9 @@ void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const doub
   }
 }
 
-void Problem::dynamics_packed_dense(const double* packed, double* A) const {
-  const int nc = nzc();
-  std::fill(A, A + static_cast<std::ptrdiff_t>(nxc_) * nc, 0.0);
+void Problem::dynamics_packed_layout(std::vector<PackedEntry>& out) const {
+  out.clear();
+  int offset = 0;
   for (const Resolved& r : dynamics_) {
     if (!r.controlled) continue;
     const int* idx = args_of(r);
@@ -593,10 +593,10 @@ void Problem::dynamics_packed_dense(const double* packed, double* A) const {
       const int row = controlled_position_[static_cast<std::size_t>(r.out_offset + i)];
       for (int c = 0; c < r.num_args; ++c) {
         const int col = controlled_position_[static_cast<std::size_t>(idx[c])];
-        if (col >= 0) A[row * nc + col] += packed[i * r.num_args + c];
+        if (col >= 0) out.push_back({offset + i * r.num_args + c, row, col});
       }
     }
-    packed += r.num_outputs * r.num_args;
+    offset += r.num_outputs * r.num_args;
   }
 }
 

@@ -195,9 +195,14 @@ class Problem {
   /// coordinates; w_k = W + k·w_stride has nx entries (a solver passes the costate λ_{k+1}).
   void dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
                          double* Q, int q_stride) const;
-  /// A (nxc × nzc, controlled coordinates) = ∂f/∂z of the controlled blocks, from a `packed`
-  /// linearisation made with Blocks::kControlled (arguments of uncontrolled blocks dropped).
-  void dynamics_packed_dense(const double* packed, double* A) const;
+  /// Where the entries of a `packed` linearisation made with Blocks::kControlled land in
+  /// A = ∂f/∂z of the controlled blocks (nxc × nzc, controlled coordinates): A[row · nzc + col]
+  /// += packed[index] over the list (arguments of uncontrolled blocks are left out). A solver
+  /// builds its own layouts of A from it once per problem instead of re-indexing every stage.
+  struct PackedEntry {
+    int index, row, col;
+  };
+  void dynamics_packed_layout(std::vector<PackedEntry>& out) const;
   /// Q (nzc × nzc) += ∇²φ(x) in the controlled coordinates; x has nx entries.
   void terminal_cost_hessian(const double* x, double* Q) const;
   /// Q (nzc × nzc) += Σ_r ν_r ∇²h_r(z), and jac (nh × nzc) = ∂h/∂z in the controlled coordinates.

@@ -114,7 +114,7 @@ void CGMRES::adopt(const ocp::Problem& p) {
   size_to(costate_, N * static_cast<std::size_t>(nx_));
   size_to(dz_, N * nzc);
   size_to(qdz_, N * nzc);
-  size_to(dense_, N * nxc * nzc);
+  p.dynamics_packed_layout(packed_layout_);
   for (auto* v : {&dx_, &dlambda_}) size_to(*v, nzc);
   size_to(dq_, 3 * nzc);
   gmres_.reserve(n_, std::max(settings_.kmax, settings_.newton_kmax));
@@ -267,27 +267,31 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
     for (int i : controlled_) lambda[i] += dtau * hz[i];
   }
   if (!linearize) return;
-  // The second-order part: λ_{k+1}ᵀ∇²f, the dense A_k and ∇²φ.
+  // The second-order part: λ_{k+1}ᵀ∇²f, the products' layout of ∂f/∂z and ∇²φ.
   const auto asize = static_cast<std::ptrdiff_t>(nxc_) * nzc_;
+  const auto msize = static_cast<std::ptrdiff_t>(nxc_) * nxc_;
   worker_.run(steps_, [&](int b, int e) {
     p.dynamics_hessians(e - b, Z + static_cast<std::ptrdiff_t>(b) * nz_, nz_,
                         costate_.data() + static_cast<std::ptrdiff_t>(b) * nx_, nx_,
                         q_.data() + b * qsize, static_cast<int>(qsize));
-    // A_k = ∂f/∂z into the layout of the products: M_k = I + Δτ ∂f/∂x by rows, then B_kᵀ (a_);
-    // M_k by columns (at_).
-    double* A = dense_.data() + static_cast<std::ptrdiff_t>(b) * asize;
+    // M_k = I + Δτ ∂f/∂x by rows, then B_kᵀ = (∂f/∂u)ᵀ (a_); M_k by columns (at_): the packed
+    // Jacobian's entries scattered straight into both.
     for (int k = b; k < e; ++k) {
-      p.dynamics_packed_dense(lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_, A);
+      const double* lin = lin_.data() + static_cast<std::ptrdiff_t>(k) * packed_;
       double* M = a_.data() + k * asize;
       double* Mc = at_.data() + k * asize;
-      double* Bt = M + static_cast<std::ptrdiff_t>(nxc_) * nxc_;
-      for (int i = 0; i < nxc_; ++i) {
-        for (int j = 0; j < nxc_; ++j) {
-          const double mij = (i == j ? 1.0 : 0.0) + dtau * A[i * nzc_ + j];
-          M[i * nxc_ + j] = mij;
-          Mc[j * nxc_ + i] = mij;
+      double* Bt = M + msize;
+      std::fill(M, M + asize, 0.0);
+      std::fill(Mc, Mc + msize, 0.0);
+      for (int i = 0; i < nxc_; ++i) M[i * nxc_ + i] = Mc[i * nxc_ + i] = 1.0;
+      for (const ocp::Problem::PackedEntry& en : packed_layout_) {
+        const double v = lin[en.index];
+        if (en.col < nxc_) {
+          M[en.row * nxc_ + en.col] += dtau * v;
+          Mc[en.col * nxc_ + en.row] += dtau * v;
+        } else {
+          Bt[(en.col - nxc_) * nxc_ + en.row] += v;
         }
-        for (int u = 0; u < nu_; ++u) Bt[u * nxc_ + i] = A[i * nzc_ + nxc_ + u];
       }
     }
   });

@@ -253,8 +253,10 @@ class CGMRES {
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
   // M_k = I + Δτ ∂f/∂x by rows then B_kᵀ = (∂f/∂u)ᵀ (a_, nxc × nzc), M_k by columns (at_),
   // Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the costates λ_{k+1} that weight
-  // ∇²f; A_k = ∂f/∂z as the problem gives it (dense_); and the products' scratch.
-  std::vector<double> a_, at_, q_, hz_, q_terminal_, costate_, dense_, dz_, qdz_, dx_, dlambda_, dq_;
+  // ∇²f; and the products' scratch.
+  std::vector<double> a_, at_, q_, hz_, q_terminal_, costate_, dz_, qdz_, dx_, dlambda_, dq_;
+  /// Where the packed linearisation's entries go in ∂f/∂z (controlled coordinates), per problem.
+  std::vector<ocp::Problem::PackedEntry> packed_layout_;
   double linearized_dtau_ = 0.0;
 
   /// Equality rows of each member, to map multipliers across switches.

@@ -78,7 +78,7 @@ struct SoftPlusPenalty {
 /// The second derivatives of `prob` at z (controlled coordinates) against central differences
 /// of its exact gradients: ∇²(ℓ + Σψ(g)) (stage_hessians), Σ λ_r ∇²f_r (dynamics_hessians),
 /// ∇²φ, Σ ν_r ∇²h_r and ∂h/∂z (equality_hessian), and the dense controlled ∂f/∂z
-/// (dynamics_packed_dense).
+/// (dynamics_packed_layout).
 inline void expect_second_derivatives_match_finite_differences(const Problem& prob, const Vec& z,
                                                                std::mt19937& rng,
                                                                double tolerance = 1e-6) {
@@ -138,8 +138,14 @@ inline void expect_second_derivatives_match_finite_differences(const Problem& pr
 
   Vec packed(static_cast<std::size_t>(prob.dynamics_packed_size(Blocks::kControlled))), f(static_cast<std::size_t>(nx));
   prob.dynamics_linearize(z.data(), f.data(), packed.data(), Blocks::kControlled);
-  Vec A(static_cast<std::size_t>(prob.nxc() * nc));
-  prob.dynamics_packed_dense(packed.data(), A.data());
+  Vec A(static_cast<std::size_t>(prob.nxc() * nc), 0.0);
+  std::vector<Problem::PackedEntry> layout;
+  prob.dynamics_packed_layout(layout);
+  for (const Problem::PackedEntry& e : layout) {
+    ASSERT_GE(e.index, 0);
+    ASSERT_LT(e.index, static_cast<int>(packed.size()));
+    A[static_cast<std::size_t>(e.row * nc + e.col)] += packed[static_cast<std::size_t>(e.index)];
+  }
   Vec jf(static_cast<std::size_t>(nx * nz));
   prob.dynamics_jacobian(z.data(), jf.data());
   for (int r = 0; r < prob.nxc(); ++r) {
