@@ -34,21 +34,22 @@
 namespace mpcb::builder {
 
 /// The solver settings the builder starts from: solver::Settings' defaults with the recovery on
-/// (‖F‖ > 100: two Newton-GMRES iterations before the continuation step; every Newton iteration
+/// (‖F‖ > 100: one Newton-GMRES iteration before the continuation step, the next cycle another
+/// while ‖F‖ stays above; two per cycle made the p99 of the cycles' solve times; every Newton iteration
 /// while running stops at ‖F‖ ≤ 1, docs/solver.md), the restart (still
 /// above 1e4: from the cheapest candidate plan, five Newton-GMRES iterations), the correction −ζF
 /// line-searched while ‖F‖ stays above 100 after those, and inexact Newton
 /// steps while running (η = 0.1: a step stops GMRES at a tenth of ‖F‖ instead of running all
 /// newton_kmax = 50 iterations; docs/tuning.md §6), four Newton iterations after a problem switch
 /// (two left a lane change's first second diverged in a third of the AL drives: docs/results.md),
-/// and at most 12 evaluations per control cycle (the continuation step's 2, a recovery's two
-/// Newton iterations and a restart; docs/solver.md).
+/// and at most 12 evaluations per control cycle (the continuation step's 2, a recovery's
+/// Newton iteration and a restart; docs/solver.md).
 inline solver::Settings default_builder_solver_settings() {
   solver::Settings s;
   s.switch_newton_iterations = 4;
   s.newton_settled_residual = 1.0;
   s.recovery_residual = 100.0;
-  s.recovery_newton_iterations = 2;
+  s.recovery_newton_iterations = 1;
   s.restart_residual = 1e4;
   s.restart_newton_iterations = 5;
   s.correction_residual = 100.0;

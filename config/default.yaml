@@ -153,7 +153,7 @@ solver:
   switch_newton_iterations: 4   # Newton iterations after a problem switch (integer ≥ 0)
   newton_settled_residual: 1.0  # those, and the ones below, stop at ‖F‖ ≤ this (0: all run)
   recovery_residual: 100.0      # an update starting above this ‖F‖ first runs ... (0: never)
-  recovery_newton_iterations: 2 #   ... this many Newton iterations (integer ≥ 0)
+  recovery_newton_iterations: 1 #   ... this many Newton iterations (integer ≥ 0)
   restart_residual: 10000.0     # still above this ‖F‖ after the recovery: restart from the cheapest
                                 #   of itself, the shifted previous plan and zero inputs (0: never)
   restart_newton_iterations: 5  #   ... and this many Newton iterations from there (integer ≥ 0)
