@@ -283,17 +283,14 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
 
 void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   const ZoneGapSettings& set = settings_.zones;
-  if (!set.enabled || task.longitudinal == LongitudinalTask::kStop) {
-    yielding_ = false;
-    return;
-  }
-  collect_crossing_zones(obs, task);
+  const bool active = set.enabled && task.longitudinal != LongitudinalTask::kStop;
+  if (active) collect_crossing_zones(obs, task);
   // The map's zones, then the crossing pedestrians': zone(i), i < count.
   const std::size_t map_count = obs.conflict_zones.size(), count = map_count + crossing_count_;
   const auto zone = [&](std::size_t i) -> const ConflictZone& {
     return i < map_count ? obs.conflict_zones[i] : crossing_zones_[i - map_count];
   };
-  if (count == 0) {
+  if (!active || count == 0) {
     yielding_ = false;
     return;
   }
