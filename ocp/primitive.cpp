@@ -71,6 +71,13 @@ int Primitive::add_parameter(const std::string& name, double default_value) {
 Primitive& Primitive::add_block(std::string name, std::vector<std::string> variables,
                                 std::shared_ptr<const Function> dynamics,
                                 std::vector<std::string> args) {
+  std::vector<DynamicsPart> parts;
+  parts.push_back(DynamicsPart{std::move(dynamics), std::move(args)});
+  return add_block(std::move(name), std::move(variables), std::move(parts));
+}
+
+Primitive& Primitive::add_block(std::string name, std::vector<std::string> variables,
+                                std::vector<DynamicsPart> parts) {
   PrimitiveDefinition& d = atomic("add_block");
   const std::string where = "[mpcb::ocp::Primitive::add_block] block '" + name +
                             "' of primitive '" + d.name + "'";
@@ -89,14 +96,20 @@ Primitive& Primitive::add_block(std::string name, std::vector<std::string> varia
   for (const StateBlock& b : d.blocks) {
     if (b.name == name) throw std::invalid_argument(where + " is brought twice");
   }
-  Term f{"f[" + name + "]", std::move(dynamics), std::move(args)};
-  check_term(d.name, "dynamics", f);
-  if (f.function->num_outputs() != static_cast<int>(variables.size())) {
+  if (parts.empty()) throw std::invalid_argument(where + " has no dynamics");
+  std::vector<Term> terms;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string label = parts.size() == 1 ? "f[" + name + "]" : "f[" + name + "] part " + std::to_string(i);
+    Term f{label, std::move(parts[i].function), std::move(parts[i].args)};
+    check_term(d.name, "dynamics", f);
+    terms.push_back(std::move(f));
+  }
+  if (total_outputs(terms) != static_cast<int>(variables.size())) {
     throw std::invalid_argument(where + " has " + std::to_string(variables.size()) +
                                 " variables but its dynamics give " +
-                                std::to_string(f.function->num_outputs()) + " derivatives");
+                                std::to_string(total_outputs(terms)) + " derivatives");
   }
-  d.blocks.push_back(StateBlock{std::move(name), std::move(variables), std::move(f)});
+  d.blocks.push_back(StateBlock{std::move(name), std::move(variables), std::move(terms)});
   return *this;
 }
 

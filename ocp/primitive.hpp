@@ -30,11 +30,21 @@ struct Term {
   std::vector<std::string> args;
 };
 
-/// A state block a primitive brings, and its dynamics dx/dt = f(args) (one output per variable).
+/// A state block a primitive brings, and its dynamics dx/dt = f: one or more parts, each a Term
+/// whose outputs are the derivatives of the next variables in order (one output per variable in
+/// all). A model written in parts gives each group of rows only the arguments it reads, and a
+/// solver differentiates each part in those directions only: second-order AD costs about the
+/// square of the directions.
 struct StateBlock {
   std::string name;
   std::vector<std::string> variables;
-  Term dynamics;
+  std::vector<Term> dynamics;
+};
+
+/// One part of a block's dynamics (Primitive::add_block).
+struct DynamicsPart {
+  std::shared_ptr<const Function> function;
+  std::vector<std::string> args;
 };
 
 /// The description of one atomic primitive. Immutable once it is part of a composition.
@@ -67,6 +77,10 @@ class Primitive {
   int add_parameter(const std::string& name, double default_value);
   Primitive& add_block(std::string name, std::vector<std::string> variables,
                        std::shared_ptr<const Function> dynamics, std::vector<std::string> args);
+  /// A block whose dynamics come in parts (StateBlock): part i gives the derivatives of the
+  /// variables after those of parts 0 … i − 1; their outputs add up to the variables.
+  Primitive& add_block(std::string name, std::vector<std::string> variables,
+                       std::vector<DynamicsPart> parts);
   Primitive& add_stage_cost(std::string label, std::shared_ptr<const Function> f,
                             std::vector<std::string> args);
   Primitive& add_terminal_cost(std::string label, std::shared_ptr<const Function> f,

@@ -87,10 +87,12 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon)
     const PrimitiveDefinition& def = *members[m];
     const int mi = static_cast<int>(m);
     MemberLayout& ml = members_[m];
-    std::vector<Term> block_dynamics;
-    for (const StateBlock& b : def.blocks) block_dynamics.push_back(b.dynamics);
-    for (auto& r : resolve(block_dynamics, def.name, mi, ml.parameter_offset, state_row, false)) {
-      dynamics_.push_back(r);
+    for (const StateBlock& b : def.blocks) {
+      const int block = find_block(b.name);
+      for (auto& r : resolve(b.dynamics, def.name, mi, ml.parameter_offset, state_row, false)) {
+        r.block = block;
+        dynamics_.push_back(r);
+      }
     }
     int unused = 0;
     for (auto& r : resolve(def.stage_costs, def.name, mi, ml.parameter_offset, unused, false)) {
@@ -118,21 +120,19 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon)
   for (int i = nx_; i < nz(); ++i) controlled_var[static_cast<std::size_t>(i)] = 1;
   for (bool changed = true; changed;) {
     changed = false;
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-      if (blocks_[b].controlled) continue;
-      const Resolved& r = dynamics_[b];
+    for (const Resolved& r : dynamics_) {
+      BlockLayout& b = blocks_[static_cast<std::size_t>(r.block)];
+      if (b.controlled) continue;
       const int* idx = args_of(r);
       if (std::any_of(idx, idx + r.num_args,
                       [&](int i) { return controlled_var[static_cast<std::size_t>(i)] != 0; })) {
-        blocks_[b].controlled = true;
-        for (int v = 0; v < blocks_[b].size(); ++v) {
-          controlled_var[static_cast<std::size_t>(blocks_[b].offset + v)] = 1;
-        }
+        b.controlled = true;
+        for (int v = 0; v < b.size(); ++v) controlled_var[static_cast<std::size_t>(b.offset + v)] = 1;
         changed = true;
       }
     }
   }
-  for (std::size_t b = 0; b < blocks_.size(); ++b) dynamics_[b].controlled = blocks_[b].controlled;
+  for (Resolved& r : dynamics_) r.controlled = blocks_[static_cast<std::size_t>(r.block)].controlled;
   resolve_seeds(controlled_var);
   controlled_position_.assign(static_cast<std::size_t>(nz()), -1);
   int position = 0;

@@ -229,6 +229,7 @@ class Problem {
     int param_offset = 0;  // into parameters_
     int out_offset = 0;    // first row in f (state index), g or h
     int member = 0;
+    int block = -1;          // for dynamics: the block whose rows it gives
     bool controlled = true;  // for dynamics: the block is controlled
     bool reads_uncontrolled = false;  // an argument is a state of an uncontrolled block
     int seed_begin = 0;      // into seed_position_ / seed_index_: the arguments that are inputs or

@@ -10,20 +10,7 @@ namespace {
 
 using namespace detail;  // NOLINT: the smooth math of the terms
 
-/// The arguments of the ego dynamics: the 8 states, then δ̇ and ȧ.
-std::vector<std::string> ego_dynamics_args() {
-  std::vector<std::string> args;
-  for (int i = 0; i < ego::kSize; ++i) args.push_back(ego::var(i));
-  args.push_back(input::var(input::kDdelta));
-  args.push_back(input::var(input::kDa));
-  return args;
-}
-
 std::vector<std::string> ego_variables() { return {ego::kNames.begin(), ego::kNames.end()}; }
-
-constexpr int kArgs = ego::kSize + input::kSize;
-constexpr int kUDdelta = ego::kSize + input::kDdelta;
-constexpr int kUDa = ego::kSize + input::kDa;
 
 /// The car brakes to a standstill but does not reverse (neither does the plant): near v = 0 the
 /// speed follows v̇ = max(a, −v/τ), smoothed over kBrakeWidth. Above about 1 m/s (a ≥ a_min)
@@ -40,17 +27,37 @@ T speed_rate(const T& v, const T& accel) {
   return brake_limit + kBrakeWidth * softplus(z);
 }
 
-/// The rows both models share: Frenet kinematics, v̇ = a (no reversing), ȧ = u_da, δ̇ = u_ddelta.
-template <class T>
-void common_rows(const T* a, const double* curvature_params, T* y) {
-  const FrenetRates<T> fr = frenet_rates(a[ego::kX], a[ego::kY], a[ego::kTheta], a[ego::kV],
-                                         a[ego::kVy], a[ego::kR], curvature_params);
-  y[ego::kX] = fr.s_dot;
-  y[ego::kY] = fr.y_dot;
-  y[ego::kTheta] = fr.theta_dot;
-  y[ego::kV] = speed_rate(a[ego::kV], a[ego::kA]);
-  y[ego::kA] = a[kUDa];
-  y[ego::kDelta] = a[kUDdelta];
+// The dynamics come in three parts (ocp::StateBlock), each reading only its own arguments, in the
+// row order of primitives/ego_state.hpp: x, y, θ | v, a, δ | vy, r. A solver's second order in
+// 6, 4 and 4 directions costs about a third of one function in all 10.
+static_assert(ego::kX == 0 && ego::kY == 1 && ego::kTheta == 2 && ego::kV == 3 && ego::kA == 4 &&
+              ego::kDelta == 5 && ego::kVy == 6 && ego::kR == 7);
+
+/// Rows x, y, θ: the Frenet kinematics. a = x, y, θ, v, vy, r.
+ocp::DynamicsPart frenet_part(int curv) {
+  return {ocp::make_function<6, 3>([=](const auto* a, const double* q, auto* y) {
+            const auto fr = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
+            y[0] = fr.s_dot;
+            y[1] = fr.y_dot;
+            y[2] = fr.theta_dot;
+          }),
+          {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kV),
+           ego::var(ego::kVy), ego::var(ego::kR)}};
+}
+
+/// Rows v, a, δ: v̇ = a (no reversing), ȧ = u_da, δ̇ = u_ddelta. a = v, a, δ̇, ȧ.
+ocp::DynamicsPart actuator_part() {
+  return {ocp::make_function<4, 3>([](const auto* a, const double*, auto* y) {
+            y[0] = speed_rate(a[0], a[1]);
+            y[1] = a[3];
+            y[2] = a[2];
+          }),
+          {ego::var(ego::kV), ego::var(ego::kA), input::var(input::kDdelta), input::var(input::kDa)}};
+}
+
+/// The arguments of the rows vy, r: v, δ, vy, r.
+std::vector<std::string> lateral_args() {
+  return {ego::var(ego::kV), ego::var(ego::kDelta), ego::var(ego::kVy), ego::var(ego::kR)};
 }
 
 }  // namespace
@@ -63,15 +70,14 @@ ocp::Primitive make_kbm(const Config& config) {
   // Kinematic bicycle (slip β = atan(l_r tanδ / L)) in body-frame components:
   //   vy_kin = v tanβ = v l_r tanδ / L,  r_kin = v tanδ / L  (= V sinβ / l_r with V = v / cosβ).
   // vy and r follow them through a first-order lag of time constant τ = lag_time.
-  auto f = ocp::make_function<kArgs, ego::kSize>([=](const auto* a, const double* q, auto* y) {
-    common_rows(a, q + curv, y);
-    const auto tan_delta = tan(a[ego::kDelta]);
-    const auto r_kin = a[ego::kV] * tan_delta / wheelbase;
+  // a = v, δ, vy, r
+  auto lateral = ocp::make_function<4, 2>([=](const auto* a, const double* q, auto* y) {
+    const auto r_kin = a[0] * tan(a[1]) / wheelbase;
     const double inv_tau = 1.0 / q[lag];
-    y[ego::kVy] = (l_r * r_kin - a[ego::kVy]) * inv_tau;
-    y[ego::kR] = (r_kin - a[ego::kR]) * inv_tau;
+    y[0] = (l_r * r_kin - a[2]) * inv_tau;
+    y[1] = (r_kin - a[3]) * inv_tau;
   });
-  p.add_block(kEgoBlock, ego_variables(), f, ego_dynamics_args());
+  p.add_block(kEgoBlock, ego_variables(), {frenet_part(curv), actuator_part(), {lateral, lateral_args()}});
   return p;
 }
 
@@ -85,20 +91,20 @@ ocp::Primitive make_dbm(const Config& config) {
   //   α_f = δ − atan((vy + l_f r) / v̄),  α_r = −atan((vy − l_r r) / v̄),  v̄ = smooth max(v, v_floor)
   //   F_f = C_f α_f,  F_r = C_r α_r
   //   v̇y = (F_f cosδ + F_r) / m − v r,   ṙ = (l_f F_f cosδ − l_r F_r) / I_z
-  auto f = ocp::make_function<kArgs, ego::kSize>([=](const auto* a, const double* q, auto* y) {
-    common_rows(a, q + curv, y);
-    const auto& v = a[ego::kV];
-    const auto& vy = a[ego::kVy];
-    const auto& r = a[ego::kR];
+  // a = v, δ, vy, r
+  auto lateral = ocp::make_function<4, 2>([=](const auto* a, const double* q, auto* y) {
+    const auto& v = a[0];
+    const auto& vy = a[2];
+    const auto& r = a[3];
     const auto v_bar = smooth_floor(v, q[floor], q[floor_width]);
-    const auto alpha_f = a[ego::kDelta] - atan((vy + veh.l_f * r) / v_bar);
+    const auto alpha_f = a[1] - atan((vy + veh.l_f * r) / v_bar);
     const auto alpha_r = -atan((vy - veh.l_r * r) / v_bar);
-    const auto force_f = veh.cornering_stiffness_front * alpha_f * cos(a[ego::kDelta]);
+    const auto force_f = veh.cornering_stiffness_front * alpha_f * cos(a[1]);
     const auto force_r = veh.cornering_stiffness_rear * alpha_r;
-    y[ego::kVy] = (force_f + force_r) / veh.mass - v * r;
-    y[ego::kR] = (veh.l_f * force_f - veh.l_r * force_r) / veh.yaw_inertia;
+    y[0] = (force_f + force_r) / veh.mass - v * r;
+    y[1] = (veh.l_f * force_f - veh.l_r * force_r) / veh.yaw_inertia;
   });
-  p.add_block(kEgoBlock, ego_variables(), f, ego_dynamics_args());
+  p.add_block(kEgoBlock, ego_variables(), {frenet_part(curv), actuator_part(), {lateral, lateral_args()}});
   return p;
 }
 

@@ -87,7 +87,9 @@ TEST(Batch, JacobianBatchEqualsJacobianInTheChosenDirections) {
     std::vector<const Term*> terms;
     for (const Term& t : member->stage_costs) terms.push_back(&t);
     for (const Term& t : member->inequalities) terms.push_back(&t);
-    for (const StateBlock& b : member->blocks) terms.push_back(&b.dynamics);
+    for (const StateBlock& b : member->blocks) {
+      for (const Term& t : b.dynamics) terms.push_back(&t);
+    }
     for (const Term* t : terms) {
       const Function& f = *t->function;
       const int K = f.num_args(), M = f.num_outputs(), n = 5;
@@ -230,7 +232,8 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
   int checked = 0;
   for (const auto& member : prob.primitive().members()) {
     for (const StateBlock& b : member->blocks) {
-      const Function& f = *b.dynamics.function;
+     for (const Term& part : b.dynamics) {
+      const Function& f = *part.function;
       const int K = f.num_args(), M = f.num_outputs(), n = 11, stride = M + 3;
       Vec a(static_cast<std::size_t>(n * K)), w(static_cast<std::size_t>(n * stride));
       for (double& v : a) v = 2.0 * u(rng);
@@ -250,6 +253,7 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
         }
         checked += scale > 0.0 ? 1 : 0;
       }
+     }
     }
   }
   EXPECT_GE(checked, 2) << "too few curved dynamics were checked";

@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "ocp/test/error_of.hpp"
 #include "ocp/test/test_primitives.hpp"
 
 namespace mpcb::ocp {
@@ -9,6 +10,7 @@ namespace {
 
 using testing::agent;
 using testing::coupling;
+using testing::error_of;
 using testing::speed;
 using testing::tracker;
 using testing::two_inputs;
@@ -78,6 +80,50 @@ TEST(Problem, ControlledBlocksAreThoseTheInputsReach) {
                     {"car.px", "trailer.x"});
   const Problem towed(vehicle() + trailer, two_inputs(), {});
   EXPECT_TRUE(towed.blocks()[1].controlled);
+}
+
+/// A block's dynamics in parts is the same model as in one function: f, ∂f/∂z and which blocks
+/// are controlled (here only the second part reads an input).
+TEST(Problem, DynamicsInPartsEqualOneFunction) {
+  const auto whole = make_function<4, 3>([](const auto* a, const double*, auto* y) {
+    y[0] = a[1] * cos(a[0]);
+    y[1] = a[1] * sin(a[0]);
+    y[2] = a[2] * a[1] + a[3];
+  });
+  Primitive one("one");
+  one.add_block("cart", {"th", "v", "s"}, whole, {"cart.th", "cart.v", "cart.s", "u.jerk"});
+  Primitive parts("parts");
+  parts.add_block("cart", {"th", "v", "s"},
+                  {{make_function<2, 1>([](const auto* a, const double*, auto* y) { y[0] = a[1] * cos(a[0]); }),
+                    {"cart.th", "cart.v"}},
+                   {make_function<4, 2>([](const auto* a, const double*, auto* y) {
+                      y[0] = a[1] * sin(a[0]);
+                      y[1] = a[2] * a[1] + a[3];
+                    }),
+                    {"cart.th", "cart.v", "cart.s", "u.jerk"}}});
+  const Problem p1(one, two_inputs(), {}), p2(parts, two_inputs(), {});
+  ASSERT_EQ(p1.nz(), p2.nz());
+  EXPECT_TRUE(p2.blocks()[0].controlled);
+  std::mt19937 rng(3);
+  const std::vector<double> z = random_point(p1.nz(), rng);
+  std::vector<double> f1(3), f2(3), j1(static_cast<std::size_t>(3 * p1.nz())), j2 = j1;
+  p1.dynamics(z.data(), f1.data());
+  p2.dynamics(z.data(), f2.data());
+  p1.dynamics_jacobian(z.data(), j1.data());
+  p2.dynamics_jacobian(z.data(), j2.data());
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(f1[static_cast<std::size_t>(i)], f2[static_cast<std::size_t>(i)]) << i;
+  for (std::size_t i = 0; i < j1.size(); ++i) EXPECT_DOUBLE_EQ(j1[i], j2[i]) << i;
+  EXPECT_NE(j2[static_cast<std::size_t>(2 * p2.nz() + p2.index_of("u.jerk"))], 0.0);
+
+  Primitive short_parts("short");
+  const std::string msg = error_of([&] {
+    short_parts.add_block("cart", {"th", "v", "s"},
+                          {{make_function<1, 1>([](const auto* a, const double*, auto* y) { y[0] = a[0]; }),
+                            {"cart.v"}}});
+  });
+  EXPECT_NE(msg.find("3 variables but its dynamics give 1"), std::string::npos) << msg;
+  EXPECT_NE(error_of([&] { short_parts.add_block("cart", {"th"}, std::vector<DynamicsPart>{}); }).find("no dynamics"),
+            std::string::npos);
 }
 
 TEST(Problem, CostOfACompositionIsTheSumOfItsParts) {
