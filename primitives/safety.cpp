@@ -6,6 +6,7 @@
 
 #include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
+#include "primitives/detail/vehicle_circle_rows.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::primitives {
@@ -87,8 +88,7 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
   with_circle_count(ego.count, [&](auto ne) {
     with_circle_count(c.footprint.vehicle_circles, [&](auto no) {
       constexpr int kEgo = decltype(ne)::value, kOther = decltype(no)::value;
-      p.add_inequality(
-          "distance", ocp::make_function<kArgs, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
+      auto automatic = ocp::make_function<kArgs, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
             const double length = q[ilength], width = q[iwidth];
             const auto heading = [&] {
               if constexpr (kHeadingState) {
@@ -117,8 +117,12 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
                                                       ey - oy[static_cast<std::size_t>(j)]);
               }
             }
-          }),
-          args);
+          });
+      // The same rows, their barrier sums in the ego's pose written out (the hot path).
+      p.add_inequality("distance",
+                       std::make_shared<VehicleCircleRows<kEgo, kOther, kHeadingState>>(
+                           std::move(automatic), VehicleCircleGeometry{ego, iheading, ilength, iwidth, imargin}),
+                       args);
     });
   });
 }

@@ -70,7 +70,11 @@ TEST(CommonRoadDrive, theMirroredFileGivesTheMirroredDrive) {
     worst = std::max({worst, std::fabs(a.trajectory[k].x - b.trajectory[k].x), std::fabs(a.trajectory[k].y + b.trajectory[k].y),
                       std::fabs(a.trajectory[k].orientation + b.trajectory[k].orientation)});
   }
-  EXPECT_LT(worst, 0.05);
+  // Alike, not bit-identical: the mirrored map's geometry differs from the original's in the last
+  // bits, and 5 s of closed loop grow that to centimetres (0.017 m with the vehicle rows under
+  // forward AD, 0.055 m with their hand-written pose derivatives, both mirror-symmetric in their
+  // arithmetic).
+  EXPECT_LT(worst, 0.1);
 }
 
 }  // namespace

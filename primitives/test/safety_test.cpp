@@ -1,5 +1,7 @@
 // The two cases DESIGN.md names for safety distances, and what one circle per vehicle would do.
 #include <algorithm>
+#include <cmath>
+#include <random>
 
 #include "primitives/test/test_util.hpp"
 
@@ -113,6 +115,88 @@ TEST(SafetyDistance, AvoidObstacleInLaneButNotInTheNextLane) {
   EXPECT_GT(worst(50.0 + 2.25 + 0.75 + 0.5, 0.5), 0.0);  // just ahead, in the lane (offset 0.5 m)
   EXPECT_LT(worst(50.0, 3.5), 0.0);                     // beside, in the next lane
   EXPECT_LT(worst(50.0, 3.0), 0.0);                     // next lane, offset 0.5 m towards the ego
+}
+
+}  // namespace
+}  // namespace mpcb::primitives
+
+namespace mpcb::primitives {
+namespace {
+
+/// The vehicles' distance rows take their barrier sums in the ego's pose from hand-written
+/// derivatives (detail/vehicle_circle_rows.hpp); they equal the chain rule over the rows' forward
+/// AD (Function's own penalized_batch) for every kind of sum, at poses around the other vehicle
+/// (overlapping, near, far, turned), for PV (heading a parameter) and CV (heading a state).
+TEST(SafetyDistance, HandWrittenPoseDerivativesEqualForwardAD) {
+  const Config cfg;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (const bool crossing : {false, true}) {
+    const ocp::Primitive prim = crossing ? make_cv(cfg, 1) : make_pv(cfg, 1);
+    const ocp::PrimitiveDefinition& def = *prim.members()[0];
+    const ocp::Term* rows = nullptr;
+    for (const ocp::Term& t : def.inequalities) {
+      if (t.label == "distance") rows = &t;
+    }
+    ASSERT_NE(rows, nullptr);
+    const ocp::Function& f = *rows->function;
+    const int K = f.num_args(), M = f.num_outputs(), n = 19;  // two lane blocks and a partial one
+    std::vector<double> params(def.parameter_defaults);
+    for (std::size_t i = 0; i < def.parameter_names.size(); ++i) {
+      if (def.parameter_names[i] == "heading") params[i] = 0.4;
+    }
+    std::vector<double> a(static_cast<std::size_t>(n * K));
+    for (int k = 0; k < n; ++k) {
+      double* ak = a.data() + k * K;
+      const double reach = k % 3 == 0 ? 1.0 : (k % 3 == 1 ? 4.0 : 12.0);
+      ak[0] = 100.0 + reach * u(rng);
+      ak[1] = reach * u(rng);
+      ak[2] = 0.6 * u(rng);
+      ak[3] = 100.0 + u(rng);
+      ak[4] = u(rng);
+      if (K == 6) ak[5] = 1.2 * u(rng);
+    }
+    // A smooth penalty with row-dependent slope and curvature.
+    const ocp::Function::RowPenalty penalty{
+        [](const void*, int row, const double* g, int count, double* psi, double* slope, double* curvature) {
+          for (int l = 0; l < count; ++l) {
+            const double w = 1.0 + 0.1 * row;
+            psi[l] = w * (g[l] * g[l] * g[l] / 3.0 + g[l]);
+            slope[l] = w * (g[l] * g[l] + 1.0);
+            curvature[l] = w * 2.0 * g[l];
+          }
+        },
+        nullptr};
+    const int seeds[3] = {0, 1, 2};
+    using What = ocp::Function::PenaltyDerivatives;
+    for (const What what : {What::kGradient, What::kHessian, What::kGaussNewton}) {
+      std::vector<double> psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * 3)),
+          hess(static_cast<std::size_t>(n * 6), -7.0);
+      std::vector<double> psi_ad = psi, grad_ad = grad, hess_ad = hess;
+      f.penalized_batch(what, n, a.data(), params.data(), 3, seeds, 2, penalty, psi.data(), grad.data(), hess.data());
+      f.Function::penalized_batch(what, n, a.data(), params.data(), 3, seeds, 2, penalty, psi_ad.data(),
+                                  grad_ad.data(), hess_ad.data());
+      for (std::size_t i = 0; i < psi.size(); ++i) EXPECT_NEAR(psi[i], psi_ad[i], 1e-12 * (1.0 + std::abs(psi_ad[i])));
+      for (std::size_t i = 0; i < grad.size(); ++i) {
+        EXPECT_NEAR(grad[i], grad_ad[i], 1e-10 * (1.0 + std::abs(grad_ad[i]))) << "grad " << i;
+      }
+      for (std::size_t i = 0; i < hess.size(); ++i) {
+        EXPECT_NEAR(hess[i], hess_ad[i], 1e-10 * (1.0 + std::abs(hess_ad[i]))) << "hess " << i;
+      }
+      ++compared;
+    }
+    // Other directions go to the AD: the agent's position too.
+    const int all[5] = {0, 1, 2, 3, 4};
+    std::vector<double> psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * 5)),
+        hess(static_cast<std::size_t>(n * 15)), psi_ad = psi, grad_ad = grad, hess_ad = hess;
+    f.penalized_batch(What::kHessian, n, a.data(), params.data(), 5, all, 0, penalty, psi.data(), grad.data(), hess.data());
+    f.Function::penalized_batch(What::kHessian, n, a.data(), params.data(), 5, all, 0, penalty, psi_ad.data(),
+                                grad_ad.data(), hess_ad.data());
+    for (std::size_t i = 0; i < grad.size(); ++i) EXPECT_NEAR(grad[i], grad_ad[i], 1e-10 * (1.0 + std::abs(grad_ad[i])));
+    for (std::size_t i = 0; i < hess.size(); ++i) EXPECT_NEAR(hess[i], hess_ad[i], 1e-10 * (1.0 + std::abs(hess_ad[i])));
+  }
+  EXPECT_EQ(compared, 6);
 }
 
 }  // namespace

@@ -1,0 +1,179 @@
+#pragma once
+/// The distance rows of PV and CV, d_safe − ‖c_i − o_j‖ for every ego circle i and circle j of the
+/// other vehicle, with their barrier sums in the ego's pose (x, y, θ) written out by hand. That
+/// call — penalized_batch() in the directions of the ego's pose, every stage of every update — is
+/// where forward AD spent most of an update with vehicles around (docs/solver.md). Everything else
+/// (values, other directions, full Jacobians and Hessians) goes to the same rows under forward AD;
+/// a test holds the two equal.
+///
+/// Per row, with (dx, dy) = c_i − o_j, D = √(dx² + dy² + ε²), u = (dx, dy)/D and the circle's offset
+/// o along the ego's heading (∂c/∂θ = o (−sinθ, cosθ) = j, ∂²c/∂θ² = −o (cosθ, sinθ)):
+///   ∇y = −(u_x, u_y, u·j),  ∇²y = −(Jᵀ H J + (u·∂²c/∂θ²) e_θ e_θᵀ),  H = (I − u uᵀ)/D,
+/// J = ∂(dx, dy)/∂(x, y, θ) = [e_x + j_x e_θ; e_y + j_y e_θ].
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <utility>
+
+#include "ocp/function.hpp"
+#include "primitives/detail/ego_circles.hpp"
+#include "primitives/detail/math.hpp"
+
+namespace mpcb::primitives::detail {
+
+/// Where the rows find their geometry: the ego's circles and the other vehicle's parameters.
+struct VehicleCircleGeometry {
+  EgoCircles ego;
+  int heading = -1;  ///< parameter index of the other's heading, or −1: argument 5 is its heading
+  int length = 0, width = 0, margin = 0;  ///< parameter indices
+};
+
+/// Arguments: ego x, y, θ, the other's x, y [, heading]; kEgo × kOther rows, ego circle major.
+template <int kEgo, int kOther, bool kHeadingState>
+class VehicleCircleRows final : public ocp::Function {
+ public:
+  static constexpr int kArgs = kHeadingState ? 6 : 5, kRows = kEgo * kOther;
+
+  VehicleCircleRows(std::shared_ptr<const ocp::Function> automatic, VehicleCircleGeometry geometry)
+      : ad_(std::move(automatic)), geometry_(geometry) {}
+
+  int num_args() const override { return kArgs; }
+  int num_outputs() const override { return kRows; }
+  void value(const double* a, const double* p, double* y) const override { ad_->value(a, p, y); }
+  void jacobian(const double* a, const double* p, double* y, double* jac) const override {
+    ad_->jacobian(a, p, y, jac);
+  }
+  void jacobian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
+                      double* jac) const override {
+    ad_->jacobian_batch(n, a, p, num_seeds, seeds, y, jac);
+  }
+  void hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
+                     double* jac, double* hess) const override {
+    ad_->hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
+  }
+  void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
+                              const double* w, int w_stride, double* hess) const override {
+    ad_->weighted_hessian_batch(n, a, p, num_seeds, seeds, w, w_stride, hess);
+  }
+
+  void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p, int num_seeds,
+                       const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
+                       double* hess) const override {
+    if (num_seeds != 3 || seeds[0] != 0 || seeds[1] != 1 || seeds[2] != 2) {
+      ad_->penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess);
+      return;
+    }
+    switch (what) {
+      case PenaltyDerivatives::kGradient: return pose_rows<0>(n, a, p, row0, penalty, psi, grad, hess);
+      case PenaltyDerivatives::kHessian: return pose_rows<1>(n, a, p, row0, penalty, psi, grad, hess);
+      case PenaltyDerivatives::kGaussNewton: return pose_rows<2>(n, a, p, row0, penalty, psi, grad, hess);
+    }
+  }
+
+ private:
+  static constexpr int L = ocp::kLanes;
+
+  /// penalized_batch in the directions x, y, θ: kWhat 0 gradient, 1 Hessian, 2 Gauss–Newton.
+  template <int kWhat>
+  void pose_rows(int n, const double* a, const double* p, int row0, const RowPenalty& penalty, double* psi,
+                 double* grad, double* hess) const {
+    constexpr bool kTriangle = kWhat != 0, kCurved = kWhat == 1;
+    const VehicleCircleGeometry& g = geometry_;
+    const double length = p[g.length], width = p[g.width];
+    const double d_safe = g.ego.radius + circle_radius(length, width, kOther) + p[g.margin];
+    std::array<double, kOther> along{};
+    for (int j = 0; j < kOther; ++j) along[static_cast<std::size_t>(j)] = circle_offset(length, kOther, j);
+    double fixed_cos = 1.0, fixed_sin = 0.0;
+    if constexpr (!kHeadingState) {
+      fixed_cos = std::cos(p[g.heading]);
+      fixed_sin = std::sin(p[g.heading]);
+    }
+    constexpr double kEps2 = kDistanceEpsilon * kDistanceEpsilon;
+    for (int k0 = 0; k0 < n; k0 += L) {
+      const int m = std::min(L, n - k0);
+      alignas(64) double x[L], y[L], th[L], px[L], py[L], hd[L], ct[L], st[L], ch[L], sh[L];
+      for (int l = 0; l < L; ++l) {  // lanes past the end repeat the last point
+        const double* ak = a + static_cast<std::ptrdiff_t>(k0 + std::min(l, m - 1)) * kArgs;
+        x[l] = ak[0];
+        y[l] = ak[1];
+        th[l] = ak[2];
+        px[l] = ak[3];
+        py[l] = ak[4];
+        hd[l] = kHeadingState ? ak[5] : 0.0;
+      }
+      ocp::detail::vector_sincos<L>(th, st, ct);
+      if constexpr (kHeadingState) {
+        ocp::detail::vector_sincos<L>(hd, sh, ch);
+      } else {
+        for (int l = 0; l < L; ++l) {
+          ch[l] = fixed_cos;
+          sh[l] = fixed_sin;
+        }
+      }
+      alignas(64) double gs[3][L] = {}, hs[6][L] = {};
+      for (int i = 0; i < kEgo; ++i) {
+        const double o = g.ego.offsets[static_cast<std::size_t>(i)];
+        alignas(64) double ex[L], ey[L], jx[L], jy[L];
+        for (int l = 0; l < L; ++l) {
+          ex[l] = x[l] + o * ct[l];
+          ey[l] = y[l] + o * st[l];
+          jx[l] = -o * st[l];
+          jy[l] = o * ct[l];
+        }
+        for (int j = 0; j < kOther; ++j) {
+          const double c = along[static_cast<std::size_t>(j)];
+          const int r = i * kOther + j;
+          alignas(64) double row[L], ux[L], uy[L], inv[L], ps[L], sl[L], cu[L];
+          for (int l = 0; l < L; ++l) {
+            const double dx = ex[l] - (px[l] + c * ch[l]), dy = ey[l] - (py[l] + c * sh[l]);
+            const double d = std::sqrt(dx * dx + dy * dy + kEps2);
+            row[l] = d_safe - d;
+            inv[l] = 1.0 / d;
+            ux[l] = dx * inv[l];
+            uy[l] = dy * inv[l];
+          }
+          penalty.apply(penalty.self, row0 + r, row, L, ps, sl, cu);
+          for (int l = 0; l < m; ++l) psi[(k0 + l) * kRows + r] = ps[l];
+          for (int l = 0; l < L; ++l) {
+            const double gx = -ux[l], gy = -uy[l], gt = -(ux[l] * jx[l] + uy[l] * jy[l]);
+            gs[0][l] += sl[l] * gx;
+            gs[1][l] += sl[l] * gy;
+            gs[2][l] += sl[l] * gt;
+            if constexpr (kTriangle) {
+              const double gv[3] = {gx, gy, gt};
+              double h[6] = {gv[0] * gv[0], gv[0] * gv[1], gv[0] * gv[2], gv[1] * gv[1], gv[1] * gv[2], gv[2] * gv[2]};
+              for (double& e : h) e *= cu[l];
+              if constexpr (kCurved) {
+                // −∇²D: H = (I − u uᵀ)/D through J, and u · ∂²c/∂θ² on θθ.
+                const double hxx = (1.0 - ux[l] * ux[l]) * inv[l], hxy = -ux[l] * uy[l] * inv[l],
+                             hyy = (1.0 - uy[l] * uy[l]) * inv[l];
+                const double hxt = hxx * jx[l] + hxy * jy[l], hyt = hxy * jx[l] + hyy * jy[l];
+                const double htt = jx[l] * hxt + jy[l] * hyt - o * (ux[l] * ct[l] + uy[l] * st[l]);
+                h[0] -= sl[l] * hxx;
+                h[1] -= sl[l] * hxy;
+                h[2] -= sl[l] * hxt;
+                h[3] -= sl[l] * hyy;
+                h[4] -= sl[l] * hyt;
+                h[5] -= sl[l] * htt;
+              }
+              for (int t = 0; t < 6; ++t) hs[t][l] += h[t];
+            }
+          }
+        }
+      }
+      for (int l = 0; l < m; ++l) {
+        for (int s = 0; s < 3; ++s) grad[(k0 + l) * 3 + s] = gs[s][l];
+        if constexpr (kTriangle) {
+          for (int t = 0; t < 6; ++t) hess[(k0 + l) * 6 + t] = hs[t][l];
+        }
+      }
+    }
+  }
+
+  std::shared_ptr<const ocp::Function> ad_;
+  VehicleCircleGeometry geometry_;
+};
+
+}  // namespace mpcb::primitives::detail
