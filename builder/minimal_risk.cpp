@@ -57,13 +57,13 @@ void MinimalRiskManoeuvre::trust(std::span<const double> inputs, int nu, double 
   nu_ = nu;
   trusted_time_ = time;
   have_plan_ = nu >= 2 && !plan_.empty();
-  engaged_ = false;
+  braking_ = false;
 }
 
 void MinimalRiskManoeuvre::reset() {
   plan_.clear();
   have_plan_ = false;
-  engaged_ = false;
+  braking_ = false;
 }
 
 std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservation& e,
@@ -122,8 +122,9 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
                                           const Observation& obs, const TaskCommand& task,
                                           std::span<const double> solver_plan,
                                           std::span<const double> lane_centres) {
-  if (!engaged_) {
-    engaged_ = true;
+  // The lane braking holds is chosen when braking begins: a shifted plan or a cruise applied
+  // before it may have carried the ego across a lane line since the fallback engaged.
+  if (!braking_) {
     held_d_ = std::abs(obs.ego.d - task.d_ref) <= settings_.lane_capture ? task.d_ref : obs.ego.d;
   }
   const double whole = problem.horizon().steps * stage_dt;
@@ -196,8 +197,12 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
+  const auto chosen = [&](const Candidate& c) {
+    braking_ = c.kind == FallbackKind::kBrakeInLane || c.kind == FallbackKind::kBrakeHard;
+    return FallbackInput{c.kind, c.ddelta, c.da, c.worst};
+  };
   for (const Candidate& c : candidates) {
-    if (c.keeps_clear) return {c.kind, c.ddelta, c.da, c.worst};
+    if (c.keeps_clear) return chosen(c);
   }
   // Least-bad below: cruising is chosen only when it keeps clear (it does not aim at a low
   // impact speed).
@@ -212,7 +217,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     const bool tie = best && std::abs(c.impact - best->impact) <= 0.05;
     if (!best || (tie ? c.da < best->da : c.impact < best->impact)) best = &c;
   }
-  return {best->kind, best->ddelta, best->da, best->worst};
+  return chosen(*best);
 }
 
 }  // namespace mpcb::builder

@@ -10,7 +10,8 @@
 ///  2. brake in lane: ȧ drives a towards −`deceleration` (a small holding deceleration once
 ///     stopped); δ̇ drives δ towards a Stanley steering angle that holds the lane the ego is in
 ///     (the task's lane centre when within `lane_capture` of it, otherwise the lateral offset it
-///     had when the fallback began). Both within the plant's input limits;
+///     had when braking began: a shifted plan or a cruise may have moved it since the fallback
+///     engaged). Both within the plant's input limits;
 ///  3. cruise to a lane centre, for each lane centre given (the task's target lane, then the lane
 ///     a lane change started from), unless the task is to stop: a drives towards the task's speed
 ///     (P gain `speed_gain`, within −`deceleration` and limits.a_max), δ towards the Stanley angle
@@ -104,8 +105,8 @@ class MinimalRiskManoeuvre {
   int nu_ = 0;
   double trusted_time_ = 0.0;
   bool have_plan_ = false;
-  bool engaged_ = false;  ///< on the fallback since the last trusted plan
-  double held_d_ = 0.0;   ///< the lateral offset braking in lane holds
+  bool braking_ = false;  ///< the last input was a braking candidate (2. or 4.), no trusted plan since
+  double held_d_ = 0.0;   ///< the lateral offset braking in lane holds, chosen when braking began
   std::vector<double> shifted_z_, brake_z_, hard_z_, f_;
   std::vector<std::vector<double>> cruise_z_;  ///< one rollout per lane centre
 };

@@ -207,6 +207,38 @@ TEST(MinimalRisk, FollowsTheLastTrustedPlanForItsHoldTimeThenBrakes) {
   EXPECT_LT(f.da, 0.0);
 }
 
+/// Braking in lane holds the lane the ego is in when braking begins, not where it was when the
+/// fallback engaged: a shifted plan may have carried it across the lane line in between.
+TEST(MinimalRisk, BrakingHoldsTheLaneTheEgoIsInWhenBrakingBegins) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.ego.v = 10.0;
+  road.o.d_min = -5.25;  // three lanes: centres -3.5, 0, 3.5
+  road.o.d_max = 5.25;
+  TaskCommand t;
+  t.v_ref = 10.0;
+  t.d_ref = 3.5;  // changing to the left lane
+  b.step(road.o, t);
+  const ocp::Problem& p = *b.problem();
+  std::vector<double> x0(b.trajectory().begin(), b.trajectory().begin() + p.nx());
+  const auto iy = static_cast<std::size_t>(p.index_of("ego.y"));
+  MinimalRiskSettings s;
+  MinimalRiskManoeuvre m(s, primitives::Config{});
+  PlanCheck check{PlanCheckSettings{}};
+  m.trust(std::vector<double>(600, 0.0), 2, 5.0);
+  road.o.time = 5.2;  // engaged in the lane the change started from (d = 0)
+  ASSERT_EQ(m.input(p, check, x0, 0.01, road.o, t, {}).kind, FallbackKind::kShiftedPlan);
+  road.o.time = 5.0 + s.hold_time + 0.01;  // the shifted plan has carried it to d = 2.8
+  road.o.ego.d = x0[iy] = 2.8;
+  FallbackInput f = m.input(p, check, x0, 0.01, road.o, t, {});
+  ASSERT_EQ(f.kind, FallbackKind::kBrakeInLane);
+  EXPECT_GT(f.ddelta, 0.0) << "holds the target lane it is now in (3.5), not d = 0";
+  road.o.ego.d = x0[iy] = 2.0;  // braking on: the held lane stays
+  f = m.input(p, check, x0, 0.01, road.o, t, {});
+  ASSERT_EQ(f.kind, FallbackKind::kBrakeInLane);
+  EXPECT_GT(f.ddelta, 0.0);
+}
+
 TEST(MinimalRisk, WithAFasterCarCloseBehindItCruisesInsteadOfBraking) {
   MpcBuilder b{MpcBuilderSettings{}};
   StraightRoad road;
