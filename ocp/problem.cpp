@@ -82,17 +82,17 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon)
   }
 
   // Resolve every term, member by member: f, J, g and h stack in member order.
-  int state_row = 0;
+  int state_row = 0, block = 0;  // blocks_ is in the same member and block order
   for (std::size_t m = 0; m < members.size(); ++m) {
     const PrimitiveDefinition& def = *members[m];
     const int mi = static_cast<int>(m);
     MemberLayout& ml = members_[m];
     for (const StateBlock& b : def.blocks) {
-      const int block = find_block(b.name);
       for (auto& r : resolve(b.dynamics, def.name, mi, ml.parameter_offset, state_row, false)) {
         r.block = block;
         dynamics_.push_back(r);
       }
+      ++block;
     }
     int unused = 0;
     for (auto& r : resolve(def.stage_costs, def.name, mi, ml.parameter_offset, unused, false)) {

@@ -66,8 +66,8 @@ void add_speed_cost(ocp::Primitive& p, const SpeedCostConfig& s, const std::stri
 }
 
 /// d_safe − ‖c_i − c_j‖ ≤ 0 for every pair of an ego circle i and a circle j of the other
-/// vehicle (n_ego × n_other rows, i major), as one term "distance": the ego heading's sine and
-/// cosine and the other's circle centres are computed once for all pairs. The other's circles lie
+/// vehicle (n_ego × n_other rows, i major), as one term "distance" (detail/vehicle_circle_rows.hpp:
+/// forward AD, and the solver's barrier sums in the ego's pose written out). The other's circles lie
 /// along its heading (a parameter, observed) and follow its length and width (parameters):
 ///   d_safe = r_ego + r_other + margin.
 /// kHeadingState: the other's heading is its block's state `heading` (CV, a sixth argument);
@@ -80,48 +80,14 @@ void add_vehicle_circles(ocp::Primitive& p, const Config& c, const VehicleAgentC
   const int ilength = p.add_parameter("length", v.length);
   const int iwidth = p.add_parameter("width", v.width);
   const int imargin = p.add_parameter("margin", v.margin);
-  const EgoCircles ego = ego_circles(c);
+  const VehicleCircleGeometry geometry{ego_circles(c), iheading, ilength, iwidth, imargin};
   std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
                                    block + ".x", block + ".y"};
   if (kHeadingState) args.push_back(block + ".heading");
-  constexpr int kArgs = kHeadingState ? 6 : 5;
-  with_circle_count(ego.count, [&](auto ne) {
+  with_circle_count(geometry.ego.count, [&](auto ne) {
     with_circle_count(c.footprint.vehicle_circles, [&](auto no) {
       constexpr int kEgo = decltype(ne)::value, kOther = decltype(no)::value;
-      auto automatic = ocp::make_function<kArgs, kEgo * kOther>([=](const auto* a, const double* q, auto* y) {
-            const double length = q[ilength], width = q[iwidth];
-            const auto heading = [&] {
-              if constexpr (kHeadingState) {
-                return a[5];
-              } else {
-                return q[iheading];
-              }
-            }();
-            const auto ch = cos(heading);
-            const auto sh = sin(heading);
-            const double d_safe = ego.radius + circle_radius(length, width, kOther) + q[imargin];
-            const auto ct = cos(a[2]);
-            const auto st = sin(a[2]);
-            // The other's circle centres once, not once per ego circle.
-            using Scalar = std::decay_t<decltype(a[3] + ch)>;
-            std::array<Scalar, kOther> ox, oy;
-            for (int j = 0; j < kOther; ++j) {
-              const double oj = circle_offset(length, kOther, j);
-              ox[static_cast<std::size_t>(j)] = a[3] + oj * ch;
-              oy[static_cast<std::size_t>(j)] = a[4] + oj * sh;
-            }
-            for (int i = 0; i < kEgo; ++i) {
-              const auto [ex, ey] = ego.centre(i, a[0], a[1], ct, st);
-              for (int j = 0; j < kOther; ++j) {
-                y[i * kOther + j] = d_safe - distance(ex - ox[static_cast<std::size_t>(j)],
-                                                      ey - oy[static_cast<std::size_t>(j)]);
-              }
-            }
-          });
-      // The same rows, their barrier sums in the ego's pose written out (the hot path).
-      p.add_inequality("distance",
-                       std::make_shared<VehicleCircleRows<kEgo, kOther, kHeadingState>>(
-                           std::move(automatic), VehicleCircleGeometry{ego, iheading, ilength, iwidth, imargin}),
+      p.add_inequality("distance", std::make_shared<VehicleCircleRows<kEgo, kOther, kHeadingState>>(geometry),
                        args);
     });
   });

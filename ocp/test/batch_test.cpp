@@ -232,28 +232,28 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
   int checked = 0;
   for (const auto& member : prob.primitive().members()) {
     for (const StateBlock& b : member->blocks) {
-     for (const Term& part : b.dynamics) {
-      const Function& f = *part.function;
-      const int K = f.num_args(), M = f.num_outputs(), n = 11, stride = M + 3;
-      Vec a(static_cast<std::size_t>(n * K)), w(static_cast<std::size_t>(n * stride));
-      for (double& v : a) v = 2.0 * u(rng);
-      for (double& v : w) v = u(rng);
-      for (const int step : {1, 2}) {  // every direction, every other one
-        std::vector<int> seeds;
-        for (int i = 0; i < K; i += step) seeds.push_back(i);
-        const int S = static_cast<int>(seeds.size()), T = S * (S + 1) / 2;
-        Vec hess(static_cast<std::size_t>(n * T)), ref = hess;
-        f.weighted_hessian_batch(n, a.data(), params.data(), S, seeds.data(), w.data(), stride, hess.data());
-        f.Function::weighted_hessian_batch(n, a.data(), params.data(), S, seeds.data(), w.data(), stride,
-                                           ref.data());
-        double scale = 0.0;
-        for (double h : ref) scale = std::max(scale, std::abs(h));
-        for (std::size_t i = 0; i < hess.size(); ++i) {
-          EXPECT_NEAR(hess[i], ref[i], 1e-13 * std::max(1.0, scale)) << b.name << " entry " << i;
+      for (const Term& part : b.dynamics) {
+        const Function& f = *part.function;
+        const int K = f.num_args(), M = f.num_outputs(), n = 11, stride = M + 3;
+        Vec a(static_cast<std::size_t>(n * K)), w(static_cast<std::size_t>(n * stride));
+        for (double& v : a) v = 2.0 * u(rng);
+        for (double& v : w) v = u(rng);
+        for (const int step : {1, 2}) {  // every direction, every other one
+          std::vector<int> seeds;
+          for (int i = 0; i < K; i += step) seeds.push_back(i);
+          const int S = static_cast<int>(seeds.size()), T = S * (S + 1) / 2;
+          Vec hess(static_cast<std::size_t>(n * T)), ref = hess;
+          f.weighted_hessian_batch(n, a.data(), params.data(), S, seeds.data(), w.data(), stride, hess.data());
+          f.Function::weighted_hessian_batch(n, a.data(), params.data(), S, seeds.data(), w.data(), stride,
+                                             ref.data());
+          double scale = 0.0;
+          for (double h : ref) scale = std::max(scale, std::abs(h));
+          for (std::size_t i = 0; i < hess.size(); ++i) {
+            EXPECT_NEAR(hess[i], ref[i], 1e-13 * std::max(1.0, scale)) << b.name << " entry " << i;
+          }
+          checked += scale > 0.0 ? 1 : 0;
         }
-        checked += scale > 0.0 ? 1 : 0;
       }
-     }
     }
   }
   EXPECT_GE(checked, 2) << "too few curved dynamics were checked";

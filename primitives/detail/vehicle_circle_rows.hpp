@@ -3,8 +3,8 @@
 /// other vehicle, with their barrier sums in the ego's pose (x, y, θ) written out by hand. That
 /// call — penalized_batch() in the directions of the ego's pose, every stage of every update — is
 /// where forward AD spent most of an update with vehicles around (docs/solver.md). Everything else
-/// (values, other directions, full Jacobians and Hessians) goes to the same rows under forward AD;
-/// a test holds the two equal.
+/// (values, other directions, full Jacobians and Hessians) goes to the same rows under forward AD,
+/// defined beside it (automatic()); a test holds the two equal.
 ///
 /// Per row, with (dx, dy) = c_i − o_j, D = √(dx² + dy² + ε²), u = (dx, dy)/D and the circle's offset
 /// o along the ego's heading (∂c/∂θ = o (−sinθ, cosθ) = j, ∂²c/∂θ² = −o (cosθ, sinθ)):
@@ -15,7 +15,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <utility>
+#include <type_traits>
 
 #include "ocp/function.hpp"
 #include "primitives/detail/ego_circles.hpp"
@@ -36,8 +36,8 @@ class VehicleCircleRows final : public ocp::Function {
  public:
   static constexpr int kArgs = kHeadingState ? 6 : 5, kRows = kEgo * kOther;
 
-  VehicleCircleRows(std::shared_ptr<const ocp::Function> automatic, VehicleCircleGeometry geometry)
-      : ad_(std::move(automatic)), geometry_(geometry) {}
+  explicit VehicleCircleRows(VehicleCircleGeometry geometry)
+      : ad_(automatic(geometry)), geometry_(geometry) {}
 
   int num_args() const override { return kArgs; }
   int num_outputs() const override { return kRows; }
@@ -75,14 +75,52 @@ class VehicleCircleRows final : public ocp::Function {
  private:
   static constexpr int L = ocp::kLanes;
 
+  /// d_safe = r_ego + r_other + margin, for the other's parameters p.
+  static double safe_distance(const VehicleCircleGeometry& g, const double* p) {
+    return g.ego.radius + circle_radius(p[g.length], p[g.width], kOther) + p[g.margin];
+  }
+
+  /// The rows under forward AD: the other's circles along its heading, their centres and the
+  /// ego heading's sine and cosine once for all pairs.
+  static std::shared_ptr<const ocp::Function> automatic(const VehicleCircleGeometry& g) {
+    return ocp::make_function<kArgs, kRows>([g](const auto* a, const double* q, auto* y) {
+      const double length = q[g.length];
+      const auto heading = [&] {
+        if constexpr (kHeadingState) {
+          return a[5];
+        } else {
+          return q[g.heading];
+        }
+      }();
+      const auto ch = cos(heading);
+      const auto sh = sin(heading);
+      const double d_safe = safe_distance(g, q);
+      const auto ct = cos(a[2]);
+      const auto st = sin(a[2]);
+      using Scalar = std::decay_t<decltype(a[3] + ch)>;
+      std::array<Scalar, kOther> ox, oy;
+      for (int j = 0; j < kOther; ++j) {
+        const double oj = circle_offset(length, kOther, j);
+        ox[static_cast<std::size_t>(j)] = a[3] + oj * ch;
+        oy[static_cast<std::size_t>(j)] = a[4] + oj * sh;
+      }
+      for (int i = 0; i < kEgo; ++i) {
+        const auto [ex, ey] = g.ego.centre(i, a[0], a[1], ct, st);
+        for (int j = 0; j < kOther; ++j) {
+          y[i * kOther + j] = d_safe - distance(ex - ox[static_cast<std::size_t>(j)], ey - oy[static_cast<std::size_t>(j)]);
+        }
+      }
+    });
+  }
+
   /// penalized_batch in the directions x, y, θ: kWhat 0 gradient, 1 Hessian, 2 Gauss–Newton.
   template <int kWhat>
   void pose_rows(int n, const double* a, const double* p, int row0, const RowPenalty& penalty, double* psi,
                  double* grad, double* hess) const {
     constexpr bool kTriangle = kWhat != 0, kCurved = kWhat == 1;
     const VehicleCircleGeometry& g = geometry_;
-    const double length = p[g.length], width = p[g.width];
-    const double d_safe = g.ego.radius + circle_radius(length, width, kOther) + p[g.margin];
+    const double length = p[g.length];
+    const double d_safe = safe_distance(g, p);
     std::array<double, kOther> along{};
     for (int j = 0; j < kOther; ++j) along[static_cast<std::size_t>(j)] = circle_offset(length, kOther, j);
     double fixed_cos = 1.0, fixed_sin = 0.0;
