@@ -139,17 +139,42 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   // Riding beside (or closing on) a vehicle of the target lane that the ego cannot pass (its set
   // speed, or its lead's, is not clearly faster) keeps the gap shut: fall in behind it instead.
   const double reachable = lead ? std::min(task.v_ref, lead->vs) : task.v_ref;
-  if (blocker->s - obs.ego.s > -0.5 * (ego_length_ + blocker->length) &&
-      reachable < blocker->vs + s.drop_speed) {
-    const double v_drop = std::max(0.0, std::min(task.v_ref, blocker->vs - s.drop_speed));
-    effective_.v_ref = v_drop;
-    // ACC on a lead faster than that would hold the ego at the lead's speed, beside the blocker
-    // (ACC has no set speed): cruise at v_drop and let the lead pull away.
-    if (lead && lead->vs > v_drop) {
+  const bool behind = blocker->s - obs.ego.s <= -0.5 * (ego_length_ + blocker->length);
+  if (!behind && reachable < blocker->vs + s.drop_speed) {
+    drop_back(task, *blocker, lead);
+    return;
+  }
+  // A vehicle close behind in the target lane that is not clearly faster stays there: pull ahead
+  // of it if the ego's lead lets it, else let it pass.
+  if (behind && blocker->vs < reachable + s.drop_speed) {
+    const double v_up = blocker->vs + s.drop_speed;
+    if (v_up <= task.v_ref + 2.0 * s.drop_speed && (!lead || lead->vs >= v_up)) {
       effective_.longitudinal = LongitudinalTask::kConstantSpeed;
-      dropping_back_ = true;
+      effective_.v_ref = v_up;
+    } else if (!faster_close_behind(obs, lane_d_ref_, blocker->vs - s.drop_speed)) {
+      drop_back(task, *blocker, lead);
     }
   }
+}
+
+void GapAcceptance::drop_back(const TaskCommand& task, const AgentObservation& blocker, const AgentObservation* lead) {
+  const double v_drop = std::max(0.0, std::min(task.v_ref, blocker.vs - settings_.lane_change.drop_speed));
+  effective_.v_ref = v_drop;
+  // ACC on a lead faster than that would hold the ego at the lead's speed, beside the blocker
+  // (ACC has no set speed): cruise at v_drop and let the lead pull away.
+  if (lead && lead->vs > v_drop) {
+    effective_.longitudinal = LongitudinalTask::kConstantSpeed;
+    dropping_back_ = true;
+  }
+}
+
+bool GapAcceptance::faster_close_behind(const Observation& obs, double d_ref, double v) const {
+  for (const AgentObservation& a : obs.agents) {
+    if (a.s >= obs.ego.s || !in_lane(a, d_ref, settings_.lane_change.lane_half_width)) continue;
+    const double gap = obs.ego.s - a.s - 0.5 * (ego_length_ + a.length);
+    if (gap < settings_.follow.gap && a.vs > v) return true;
+  }
+  return false;
 }
 
 double GapAcceptance::lane_closing_time(const Observation& obs, double d_ref) const {
@@ -174,8 +199,18 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   const double v_merge = v + std::clamp(task.v_ref - v, -dv_max, dv_max);  // mean over the merge
   // Where the ego and each vehicle are when the merge ends: the vehicles just ahead and behind.
   const double ego_end = obs.ego.s + v_merge * s.merge_time;
-  const AgentObservation *front = nullptr, *rear = nullptr;
   const auto end_of = [&](const AgentObservation& a) { return a.s + a.vs * s.merge_time; };
+  // A squeeze: squeeze_time after the merge the ego must still fit behind every vehicle that is
+  // ahead of it at the end of the merge and ahead of every one behind it. Other road users do
+  // not react and pass through each other here, so a faster follower further back or a slower
+  // vehicle beyond the one just ahead closes the room as surely as the nearest ones do. The
+  // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
+  // ends of the span, it is there throughout.
+  const double t_squeeze = s.merge_time + scale * s.squeeze_time;
+  double room_ahead = std::numeric_limits<double>::infinity();
+  double room_behind = -std::numeric_limits<double>::infinity();
+  const AgentObservation* squeezer = nullptr;  // the vehicle behind that bounds the room at t_squeeze
+  bool any_ahead = false;
   for (const AgentObservation& a : obs.agents) {
     if (!in_lane(a, task.d_ref, s.lane_half_width)) continue;
     const double ds = a.s - obs.ego.s;
@@ -189,19 +224,16 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     const double need =
         s.min_gap + (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
     if (gap_now < scale * s.min_gap || gap_end < scale * need) return &a;
+    const double at_squeeze = a.s + a.vs * t_squeeze;
     if (end_of(a) >= ego_end) {
-      if (!front || end_of(a) < end_of(*front)) front = &a;
-    } else if (!rear || end_of(a) > end_of(*rear)) {
-      rear = &a;
+      any_ahead = true;
+      room_ahead = std::min(room_ahead, at_squeeze - 0.5 * a.length);
+    } else if (at_squeeze + 0.5 * a.length > room_behind) {
+      room_behind = at_squeeze + 0.5 * a.length;
+      squeezer = &a;
     }
   }
-  // A squeeze: the vehicle behind is faster than the one ahead; the room the ego would hold
-  // between them closes at their speed difference.
-  if (front && rear && rear->vs > front->vs) {
-    const double room = end_of(*front) - end_of(*rear) - 0.5 * (front->length + rear->length) - ego_length_ -
-                        2.0 * s.min_gap;
-    if (room < scale * (rear->vs - front->vs) * s.squeeze_time) return rear;
-  }
+  if (any_ahead && squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
   return nullptr;
 }
 
@@ -221,11 +253,7 @@ void GapAcceptance::follow(const Observation& obs) {
   if (dropping_back_ && lead->vs >= effective_.v_ref) return;
   // Boxed in: a faster vehicle close behind in the lane. Slowing to the lead's speed is what
   // gets the ego hit (other road users do not react here); the MPC keeps its distances to both.
-  for (const AgentObservation& a : obs.agents) {
-    if (a.s >= obs.ego.s || !in_lane(a, effective_.d_ref, settings_.lane_change.lane_half_width)) continue;
-    const double behind = obs.ego.s - a.s - 0.5 * (ego_length_ + a.length);
-    if (behind < f.gap && a.vs > lead->vs) return;
-  }
+  if (faster_close_behind(obs, effective_.d_ref, lead->vs)) return;
   const double gap = lead->s - obs.ego.s - 0.5 * (ego_length_ + lead->length);
   const double closing = std::max(obs.ego.v - lead->vs, 0.0);
   const double scale = lead->id == was ? 1.0 + settings_.release_extra : 1.0;

@@ -128,6 +128,10 @@ class GapAcceptance {
   void collect_crossing_zones(const Observation& obs, const TaskCommand& task);
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
+  /// While waiting: cruise at `blocker`'s speed less drop_speed, to fall in behind it.
+  void drop_back(const TaskCommand& task, const AgentObservation& blocker, const AgentObservation* lead);
+  /// A vehicle within follow.gap behind the ego in the lane at `d_ref`, faster than `v`.
+  bool faster_close_behind(const Observation& obs, double d_ref, double v) const;
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
   /// `merge_acceleration` towards v_ref.
   const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,

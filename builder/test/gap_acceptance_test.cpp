@@ -295,6 +295,25 @@ TEST_F(LaneChange, ASqueezeBetweenASlowerLeaderAndAFasterFollowerIsNoGap) {
   EXPECT_FALSE((plain.apply(obs, change), plain.waiting_for_gap()));
 }
 
+TEST_F(LaneChange, ASqueezeCountsEveryVehicleOfTheLaneNotOnlyTheNearest) {
+  // Others pass through each other here: a slower car beyond a faster leader bounds the room
+  // ahead, a faster car beyond a slower follower the room behind. Each gap alone is wide enough;
+  // 23 s from now (the merge and squeeze_time) the room must still hold the ego and 3 m each side.
+  obs.agents = {car(1, 160.0, -3.5, 24.0), car(3, 200.0, -3.5, 17.0), car(2, 50.0, -3.5, 21.0)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));  // 588.75 − 535.25 = 53.5 m ≥ 10.5
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents[2] = car(2, 50.0, -3.5, 23.0);  // 588.75 − 581.25 = 7.5 m: car 3 closes it
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  gap.reset();
+  gap.apply(obs, keep);
+  // Behind: the nearest follower at the leader's speed, a faster one 60 m further back.
+  obs.agents = {car(1, 160.0, -3.5, 20.0), car(2, 80.0, -3.5, 20.0)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  obs.agents.push_back(car(3, 20.0, -3.5, 26.0));  // at 23 s 2.5 m ahead of the leader's rear
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+}
+
 TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
   // The ego at 14 m/s behind its lane's lead (24 m centre to centre, at 14.15 m/s); a target-lane car 13 m behind (8.5 m bumper gap) at 17.66 m/s. Merging at 2 m/s²
   // (mean 17 m/s over the 3 s) it closes 2 m: 6.5 < 3 + 0.3 s × 17.66 = 8.3 needed, wait.
@@ -325,6 +344,34 @@ TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
   never.apply(obs, keep);
   EXPECT_TRUE((never.apply(obs, change), never.waiting_for_gap()));
   EXPECT_FALSE(never.urgent());
+}
+
+TEST_F(LaneChange, ACarCloseBehindThatDoesNotPassIsLeftBehindOrLetPast) {
+  // 2.5 m behind in the target lane at 22 m/s, no faster than the ego will go: it would stay
+  // there. With no lead in its own lane the ego pulls ahead of it at its speed + drop_speed.
+  obs.agents = {car(1, 93.0, -3.5, 22.0)};
+  const TaskCommand& ahead = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(ahead.longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_DOUBLE_EQ(ahead.v_ref, 24.0);
+  // A lead at 21 m/s in its own lane keeps it from pulling ahead: it lets the car past instead,
+  // cruising 2 m/s below it (following the lead would hold it beside the car).
+  obs.agents.push_back(car(2, 130.0, 0.0, 21.0));
+  const TaskCommand& past = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(past.longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_DOUBLE_EQ(past.v_ref, 20.0);
+  // Not with a faster car close behind it in its own lane: it follows its lead as before.
+  obs.agents.push_back(car(3, 85.0, 0.0, 21.0));
+  const TaskCommand& boxed = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(boxed.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_DOUBLE_EQ(boxed.v_ref, 22.0);
+  // Behind a lead at 18 m/s the car at 22 passes by itself (4 m/s faster): nothing changes.
+  obs.agents = {car(1, 93.0, -3.5, 22.0), car(2, 130.0, 0.0, 18.0)};
+  const TaskCommand& by_itself = gap.apply(obs, change);
+  EXPECT_EQ(by_itself.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_DOUBLE_EQ(by_itself.v_ref, 22.0);
 }
 
 TEST_F(LaneChange, BesideACarItCannotPassItDropsBehindIt) {
