@@ -134,7 +134,10 @@ void GapAcceptance::lane_change(const Observation& obs, const TaskCommand& task)
   if (lead) {
     effective_.longitudinal = LongitudinalTask::kAdaptiveCruise;
     effective_.lead_id = lead->id;
-    effective_.gap = s.follow_gap;
+    // In a closing lane the room behind is what runs out: close up to the lead (the gap the
+    // merge asks for ahead), which leaves the faster follower the rest.
+    effective_.gap = urgent_ ? std::min(s.follow_gap, s.min_gap + s.time_gap_ahead * std::max(obs.ego.v, 0.0))
+                             : s.follow_gap;
   }
   // Riding beside (or closing on) a vehicle of the target lane that the ego cannot pass (its set
   // speed, or its lead's, is not clearly faster) keeps the gap shut: fall in behind it instead.

@@ -314,6 +314,26 @@ TEST_F(LaneChange, ASqueezeCountsEveryVehicleOfTheLaneNotOnlyTheNearest) {
   EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
 }
 
+TEST_F(LaneChange, WaitingInAClosingOwnLaneItClosesUpToTheLead) {
+  // A slow car alongside in the target lane keeps it waiting behind its lead (14 m/s, 30 m ahead).
+  obs.ego.v = 15.0;
+  gap.apply(obs, keep);
+  obs.agents = {car(1, 101.0, -3.5, 10.0), car(2, 130.0, 0.0, 14.0)};
+  const TaskCommand& calm = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  EXPECT_EQ(calm.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_DOUBLE_EQ(calm.gap, 20.0);  // follow_gap
+  // A faster follower in its own lane closes the room behind it (47 − 13.5 m at 4 m/s: 8.4 s):
+  // it follows at the gap a merge asks for ahead, 3 m + 0.3 s × 15 m/s, leaving the follower
+  // the rest of the room.
+  obs.agents.push_back(car(3, 83.0, 0.0, 18.0));
+  const TaskCommand& urgent = gap.apply(obs, change);
+  ASSERT_TRUE(gap.waiting_for_gap());
+  ASSERT_TRUE(gap.urgent());
+  EXPECT_EQ(urgent.longitudinal, LongitudinalTask::kAdaptiveCruise);
+  EXPECT_DOUBLE_EQ(urgent.gap, 7.5);
+}
+
 TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
   // The ego at 14 m/s behind its lane's lead (24 m centre to centre, at 14.15 m/s); a target-lane car 13 m behind (8.5 m bumper gap) at 17.66 m/s. Merging at 2 m/s²
   // (mean 17 m/s over the 3 s) it closes 2 m: 6.5 < 3 + 0.3 s × 17.66 = 8.3 needed, wait.
