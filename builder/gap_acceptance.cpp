@@ -260,8 +260,10 @@ void GapAcceptance::follow(const Observation& obs) {
   const double gap = lead->s - obs.ego.s - 0.5 * (ego_length_ + lead->length);
   const double closing = std::max(obs.ego.v - lead->vs, 0.0);
   const double scale = lead->id == was ? 1.0 + settings_.release_extra : 1.0;
-  const bool slower = lead->vs < effective_.v_ref;
-  if (gap < scale * f.gap || (slower && gap < scale * (f.gap + closing * f.look_ahead_time))) {
+  // A lead not slower than the set speed pulls away from a cruising ego; following it (ACC has
+  // no set speed) would take the ego past the set speed behind it.
+  if (lead->vs >= effective_.v_ref) return;
+  if (gap < scale * (f.gap + closing * f.look_ahead_time)) {
     // A lead already nearer than the gap: ACC's gap cost would brake hard to open it (with
     // whoever follows close behind); hold the gap found instead, down to half the target.
     if (lead->id != was) follow_target_ = std::clamp(gap, 0.5 * f.gap, f.gap);

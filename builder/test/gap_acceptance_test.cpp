@@ -443,6 +443,11 @@ TEST_F(LaneChange, CruisingBehindASlowerCarFollowsIt) {
   gap.reset();
   obs.agents = {car(1, 117.0, 0.0, 15.0)};
   EXPECT_DOUBLE_EQ(gap.apply(obs, keep).gap, 12.5);
+  // A lead that speeds up to the set speed or past it is let go (ACC has no set speed and would
+  // take the ego past 20 m/s behind it), even nearer than the gap.
+  obs.agents[0].vs = 20.0;
+  EXPECT_EQ(gap.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
+  EXPECT_EQ(gap.following(), -1);
   // Boxed in by a faster car close behind: no following.
   gap.reset();
   obs.agents = {car(1, 130.0, 0.0, 15.0), car(2, 90.0, 0.0, 22.0)};
