@@ -19,21 +19,26 @@
 ///    Over the merge the ego closes on a target-lane vehicle ahead only from a speed above that
 ///    vehicle's (behind it, the follow rule holds it at the vehicle's speed).
 ///    Once the ego has left its lane (lateral offset from it above `started_offset`) the change
-///    is committed; before that a gap that closes again sends it back to waiting. A gap between a
-///    slower vehicle ahead and a faster one behind is a squeeze: it is taken only if it stays
-///    open for `squeeze_time` after the merge (the ego cannot leave it by braking or by speeding
-///    up). When the ego's own lane closes the same way (a faster follower, a slower lead), staying
-///    is no option: the merge is judged at the plant's acceleration instead of a comfortable one.
-///    While a vehicle ahead in the target lane or alongside blocks the gap, the ego drops
-///    its set speed below that vehicle's by `drop_speed`, so that it falls in behind it instead
-///    of riding beside it; it then cruises at that speed rather than following a lead in its own
-///    lane that is faster (ACC would hold it at the lead's speed, beside the blocker).
+///    is committed; before that a gap that closes again sends it back to waiting. A gap that
+///    slower vehicles ahead and faster ones behind close (any of them: others pass through each
+///    other here) is a squeeze: it is taken only if it stays open for `squeeze_time` after the
+///    merge (the ego cannot leave it by braking or by speeding up). When the ego's own lane
+///    closes the same way (a faster follower, a slower lead), staying is no option: the merge is
+///    judged at the plant's acceleration instead of a comfortable one, and the ego waits close
+///    behind its lead. While a vehicle ahead in the target lane or alongside blocks the gap, the
+///    ego drops its set speed below that vehicle's by `drop_speed`, so that it falls in behind it
+///    instead of riding beside it; it then cruises at that speed rather than following a lead in
+///    its own lane that is faster (ACC would hold it at the lead's speed, beside the blocker). A
+///    blocking vehicle close behind that does not pass is left behind (the ego speeds up past it)
+///    or, with a slower lead in the way, let past.
 ///  - Following. Constant speed is a cruise control that never drives into a slower vehicle:
 ///    when a vehicle ahead in the lane of the lateral task (lane keep or lane change) is slower
 ///    than the reference and the ego would close to within `gap` of it in `look_ahead_time`, the
 ///    longitudinal task becomes ACC on it (the reference speed stays the set speed; the ACC gap is
 ///    the smaller of `gap` and the gap when following began, at least half of `gap`) — unless a
-///    vehicle faster than that lead is within `gap` behind the ego in the lane. Left alone,
+///    vehicle faster than that lead is within `gap` behind the ego in the lane. A lead at or above
+///    the set speed is not followed: it pulls away by itself, and ACC (no set speed) would take
+///    the ego past the set speed behind it. Left alone,
 ///    the MPC's soft distance rows let it close in at the cruise speed and then swerve out of the
 ///    lane around the slower vehicle.
 

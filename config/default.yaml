@@ -204,10 +204,11 @@ gap_acceptance:
     lane_half_width: 1.75   # a vehicle this close to a lane centre is in the lane [m] (> 0)
     follow_gap: 20.0        # ACC's target gap to the vehicle ahead while waiting [m] (> 0)
     started_offset: 0.5     # this far from its lane's centre the ego is committed to the change [m] (≥ 0)
-    squeeze_time: 20.0      # a gap between a slower vehicle ahead and a faster one behind must stay open
+    squeeze_time: 20.0      # a gap that slower vehicles ahead and faster ones behind close must stay open
                             #   this long after the merge [s] (≥ 0; 0: not checked)
     drop_speed: 2.0         # while waiting, the set speed drops this far below a blocking vehicle ahead
-                            #   or alongside in the target lane, to fall in behind it [m/s] (≥ 0)
+                            #   or alongside in the target lane, to fall in behind it, or rises this far
+                            #   above one close behind that does not pass [m/s] (≥ 0)
     urgent_time: 10.0       # the ego's own lane is closing when a faster follower and a slower lead leave
                             #   it less room than this [s] (≥ 0; 0: never); the merge is then judged at
     urgent_acceleration: 3.0 #  this instead of merge_acceleration [m/s²] (≥ 0)
