@@ -200,7 +200,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   const double v = std::max(obs.ego.v, 0.0);
   const double dv_max = 0.5 * merge_acceleration * s.merge_time;
   const double v_merge = v + std::clamp(task.v_ref - v, -dv_max, dv_max);  // mean over the merge
-  // Where the ego and each vehicle are when the merge ends: the vehicles just ahead and behind.
+  // Where the ego and each vehicle are when the merge ends: which vehicles are ahead of it then.
   const double ego_end = obs.ego.s + v_merge * s.merge_time;
   const auto end_of = [&](const AgentObservation& a) { return a.s + a.vs * s.merge_time; };
   // A squeeze: squeeze_time after the merge the ego must still fit behind every vehicle that is
@@ -210,10 +210,10 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
   // ends of the span, it is there throughout.
   const double t_squeeze = s.merge_time + scale * s.squeeze_time;
+  // Infinite while no vehicle bounds that side: the room is then never short.
   double room_ahead = std::numeric_limits<double>::infinity();
   double room_behind = -std::numeric_limits<double>::infinity();
   const AgentObservation* squeezer = nullptr;  // the vehicle behind that bounds the room at t_squeeze
-  bool any_ahead = false;
   for (const AgentObservation& a : obs.agents) {
     if (!in_lane(a, task.d_ref, s.lane_half_width)) continue;
     const double ds = a.s - obs.ego.s;
@@ -229,14 +229,13 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     if (gap_now < scale * s.min_gap || gap_end < scale * need) return &a;
     const double at_squeeze = a.s + a.vs * t_squeeze;
     if (end_of(a) >= ego_end) {
-      any_ahead = true;
       room_ahead = std::min(room_ahead, at_squeeze - 0.5 * a.length);
     } else if (at_squeeze + 0.5 * a.length > room_behind) {
       room_behind = at_squeeze + 0.5 * a.length;
       squeezer = &a;
     }
   }
-  if (any_ahead && squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
+  if (squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
   return nullptr;
 }
 

@@ -155,8 +155,9 @@ class VehicleCircleRows final : public ocp::Function {
         const double o = g.ego.offsets[static_cast<std::size_t>(i)];
         alignas(64) double ex[L], ey[L], jx[L], jy[L];
         for (int l = 0; l < L; ++l) {
-          ex[l] = x[l] + o * ct[l];
-          ey[l] = y[l] + o * st[l];
+          const auto [cx, cy] = g.ego.centre(i, x[l], y[l], ct[l], st[l]);
+          ex[l] = cx;
+          ey[l] = cy;
           jx[l] = -o * st[l];
           jy[l] = o * ct[l];
         }
