@@ -36,13 +36,15 @@ set_tests_properties(test_outputs.fresh PROPERTIES FIXTURES_SETUP fresh_outputs)
 
 # One drive of each scenario with the MPC Builder in the loop; its outcome is checked. The seeds are
 # drives that succeed with today's build (docs/results.md): a regression in any part shows here.
+# OA 89 stands beside its obstacle for good unless the stall watch discards the plan
+# (builder/stall_watch.hpp; it fails with --set builder.stall_watch.enabled=false).
 # Labelled closed_loop: at sanitizer speed these take many minutes, so `make test-sanitize` skips them.
-foreach(drive "AL;0" "OA;0" "TI;2" "SD;2")
+foreach(drive "AL;0" "OA;0" "TI;2" "SD;2" "OA;89")
   list(GET drive 0 scenario)
   list(GET drive 1 seed)
   add_test(NAME mpcb.run_${scenario}_seed_${seed}
            COMMAND mpcb run --scenario ${scenario} --drives 1 --seed ${seed} --jobs 1
-                   --out ${CMAKE_BINARY_DIR}/scenario_test/${scenario})
+                   --out ${CMAKE_BINARY_DIR}/scenario_test/${scenario}_${seed})
   set_tests_properties(mpcb.run_${scenario}_seed_${seed} PROPERTIES LABELS closed_loop FIXTURES_REQUIRED fresh_outputs
                        PASS_REGULAR_EXPRESSION "\n${scenario} +1 +1 +100.0 %")
 endforeach()

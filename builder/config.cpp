@@ -138,6 +138,13 @@ void describe(Fields& f, MpcBuilderSettings& s) {
       m.real("grip_use", v.grip_use, Rule::kPositive);
       m.real("assumed_friction", v.assumed_friction, Rule::kPositive);
     });
+    c.section("stall_watch", [&](Fields& w) {
+      StallWatchSettings& v = s.stall_watch;
+      w.boolean("enabled", v.enabled);
+      w.real("speed", v.speed, Rule::kPositive);
+      w.real("time", v.time, Rule::kPositive);
+      w.integer("newton_iterations", v.newton_iterations, 1, kMaxIterations);
+    });
   });
 }
 

@@ -46,6 +46,7 @@ MpcBuilder::MpcBuilder(MpcBuilderSettings settings)
                       settings_.primitives.vehicle.length, settings_.primitives.vehicle.width),
       plan_check_(settings_.plan_check),
       minimal_risk_(settings_.minimal_risk, settings_.primitives),
+      stall_watch_(settings_.stall_watch),
       composer_(pool_, primitives::input_space(), settings_.primitives.horizon) {
   solver_settings(settings_).validate();
   if (settings_.task_change_newton_iterations < 0) {
@@ -149,6 +150,8 @@ const StepResult& MpcBuilder::step(const Observation& obs, const TaskCommand& co
     have_origin_lane_ = true;
   }
   problem_ = &problem;
+  result_.plan_discarded = stall_watch_.due(obs.time, obs.ego.v, task);
+  if (result_.plan_discarded) solver_->discard_plan(settings_.stall_watch.newton_iterations);
   const solver::UpdateReport report = solver_->update(obs.time, x0_);
   result_.residual = report.residual;
   result_.gmres_iterations = report.gmres_iterations;
@@ -207,6 +210,7 @@ void MpcBuilder::reset() {
   aggregator_.reset();
   gap_acceptance_.reset();
   minimal_risk_.reset();
+  stall_watch_.reset();
 }
 
 }  // namespace mpcb::builder

@@ -26,6 +26,7 @@
 #include "builder/observation.hpp"
 #include "builder/plan_check.hpp"
 #include "builder/primitive_pool.hpp"
+#include "builder/stall_watch.hpp"
 #include "builder/task_command.hpp"
 #include "primitives/config.hpp"
 #include "solver/cgmres.hpp"
@@ -73,6 +74,8 @@ struct MpcBuilderSettings {
   /// When a plan is trusted, and what is applied when it is not (docs/builder.md).
   PlanCheckSettings plan_check;
   MinimalRiskSettings minimal_risk;
+  /// When a plan that stands against a constant-speed task is discarded (builder/stall_watch.hpp).
+  StallWatchSettings stall_watch;
 };
 
 /// The settings the builder's solver runs with: settings.solver with N and Δτ of
@@ -96,6 +99,7 @@ struct StepResult {
   bool switched = false;          ///< the problem differs from the previous cycle's
   bool yielding = false;          ///< gap acceptance replaced the longitudinal task by Stop
   bool waiting_for_gap = false;   ///< gap acceptance kept the ego in its lane (lane change)
+  bool plan_discarded = false;    ///< the stall watch discarded the plan this cycle
   double build_ms = 0.0;          ///< select + compose + parameters + initial state
   double solve_ms = 0.0;          ///< the C/GMRES update
   double residual = 0.0;          ///< ‖F‖ the solver tracks
@@ -159,6 +163,7 @@ class MpcBuilder {
   GapAcceptance gap_acceptance_;
   PlanCheck plan_check_;
   MinimalRiskManoeuvre minimal_risk_;
+  StallWatch stall_watch_;
   Composer composer_;
   std::map<const ocp::Problem*, Bindings> bindings_;  ///< per cached problem, one per member
   std::unique_ptr<solver::CGMRES> solver_;

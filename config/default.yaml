@@ -245,6 +245,15 @@ builder:
     grip_use: 0.8         # share of the lateral grip the friction circle leaves beside the acceleration
                           #   target that the steering may ask for: v² tan δ / L within it (0 < · ≤ 1)
     assumed_friction: 1.0 # μ for that limit when the road's friction is not observed (> 0)
+  # A plan that keeps the ego standing under a constant-speed task is discarded (builder/stall_watch.hpp):
+  # at v = 0 steering moves nothing, and the continuation can settle on a plan that never drives off.
+  stall_watch:
+    enabled: true
+    speed: 0.1            # [m/s] below this the ego stands (> 0)
+    time: 2.0             # [s] standing this long under a constant-speed task discards the plan, and again
+                          #   every this long while it still stands (> 0)
+    newton_iterations: 5  # Newton-GMRES iterations from zero inputs, within the cycle's evaluation budget
+                          #   (integer ≥ 1)
 
 # The MPC Builder as the simulator's controller (sim/drive/mpc_controller.hpp).
 controller:

@@ -799,6 +799,12 @@ InitializeReport CGMRES::restart(double t, std::span<const double> x0, double dt
   return rep;
 }
 
+void CGMRES::discard_plan(int iterations) {
+  std::fill(u_.begin(), u_.begin() + n_, 0.0);
+  std::fill(udot_.begin(), udot_.begin() + n_, 0.0);
+  schedule_newton(iterations);
+}
+
 void CGMRES::shift_previous_into(double* out) const {
   // Previous solution shifted by one stage; the last stage repeated.
   const auto nw = static_cast<std::ptrdiff_t>(nw_);

@@ -125,6 +125,10 @@ class CGMRES {
   /// Schedules `iterations` Newton-GMRES iterations for the next update()s (as a switch does),
   /// run within Settings::evaluation_budget: the way a controller asks for them in real time.
   void schedule_newton(int iterations) { pending_newton_ += std::max(0, iterations); }
+  /// Forgets the plan: U ← 0 (inputs and multipliers, the point a cold start begins from),
+  /// U̇ ← 0, and `iterations` Newton-GMRES iterations scheduled as by schedule_newton(). For a
+  /// continuation settled on a stationary point its controller knows to be poor.
+  void discard_plan(int iterations);
 
   /// One continuation step at time t and measured state x0 (size nx of the current problem).
   UpdateReport update(double t, std::span<const double> x0);

@@ -271,3 +271,40 @@ TEST(MpcBuilder, ResetBuilderDrivesLikeAFreshOne) {
 
 }  // namespace
 }  // namespace mpcb::builder
+
+namespace mpcb::builder {
+namespace {
+
+/// The stall watch discards a plan that stands under a constant-speed task. Held by a stopped
+/// car ahead (the follow rule off, so the task stays constant speed), the new plan stands as
+/// well: the discards cost no more than the cycle's budget and never move the ego into the car;
+/// once the car drives off, so does the ego, and the discards stop.
+TEST(MpcBuilder, DiscardedPlansOfAnEgoHeldByAStoppedCarStandAgainWithinTheBudget) {
+  MpcBuilderSettings s;
+  s.gap_acceptance.follow.enabled = false;
+  MpcBuilder b{s};
+  Observation o;
+  o.ego.v = 0.0;
+  o.agents = {testing::car(3, 6.8, 0.0, 0.0)};  // 2.3 m bumper to bumper: as close as the barrier lets it
+  TaskCommand t;
+  t.v_ref = 10.0;
+  std::vector<double> discarded;
+  double closest = 1e9;
+  for (int k = 0; k < 1200; ++k) {
+    if (k == 700) o.agents[0].vs = 8.0;
+    const StepResult& r = b.step(o, t);
+    ASSERT_EQ(r.status, solver::Status::kOk) << "cycle " << k;
+    EXPECT_LE(r.evaluations, s.solver.evaluation_budget) << "cycle " << k;
+    if (r.plan_discarded) discarded.push_back(o.time);
+    advance(b, o, 0.01);
+    closest = std::min(closest, o.agents[0].s - o.ego.s - 4.5);
+  }
+  ASSERT_GE(discarded.size(), 2u) << "the ego stood behind the car from the start";
+  EXPECT_LT(discarded.front(), 2.5);
+  EXPECT_LT(discarded.back(), 7.0);  // none once the car had left
+  EXPECT_GT(closest, 0.5);
+  EXPECT_GT(o.ego.v, 3.0);
+}
+
+}  // namespace
+}  // namespace mpcb::builder
