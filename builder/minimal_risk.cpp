@@ -7,6 +7,7 @@
 
 #include "builder/friction_limits.hpp"
 #include "primitives/ego_state.hpp"
+#include "primitives/primitives.hpp"
 
 namespace mpcb::builder {
 
@@ -117,6 +118,44 @@ void MinimalRiskManoeuvre::roll_out(const ocp::Problem& problem, std::span<const
   }
 }
 
+namespace {
+
+/// How hard the ego meets what safety row `row` keeps it from at stage k of `z`. Against another
+/// vehicle (a PV or CV row) the relative speed of the two, from their predicted positions at
+/// stages k and k + 1: that is a collision's severity, and slowing down in front of a faster
+/// follower makes it worse. Against anything else (a pedestrian, an obstacle, the road edge) the
+/// ego's own speed: a standing ego is the least harm a pedestrian can come to.
+double closing_speed(const ocp::Problem& problem, std::span<const double> z, double stage_dt, int k, int row) {
+  const int nz = problem.nz();
+  const int rows = static_cast<int>(z.size()) / nz;
+  const int k0 = std::min(k, rows - 2), k1 = k0 + 1;
+  const auto velocity = [&](int offset) {
+    const double* a = z.data() + static_cast<std::ptrdiff_t>(k0) * nz + offset;
+    const double* b = z.data() + static_cast<std::ptrdiff_t>(k1) * nz + offset;
+    return std::pair{(b[0] - a[0]) / stage_dt, (b[1] - a[1]) / stage_dt};
+  };
+  const auto [vx, vy] = velocity(problem.index_of(ego::var(ego::kX)));
+  const auto is_vehicle = [](const std::string& name) {
+    const auto kind = [&](const char* prefix) { return name.rfind(std::string(prefix) + "(", 0) == 0; };
+    return kind(primitives::kPv) || kind(primitives::kCv);
+  };
+  int member = -1;
+  for (std::size_t m = 0; m < problem.members().size(); ++m) {
+    const ocp::MemberLayout& l = problem.members()[m];
+    if (row >= l.inequality_offset && row < l.inequality_offset + l.num_inequalities && is_vehicle(l.name)) {
+      member = static_cast<int>(m);
+    }
+  }
+  for (const ocp::BlockLayout& b : problem.blocks()) {
+    if (b.member != member || b.controlled || b.size() < 2) continue;
+    const auto [ax, ay] = velocity(b.offset);
+    return std::hypot(vx - ax, vy - ay);
+  }
+  return std::hypot(vx, vy);
+}
+
+}  // namespace
+
 FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck& check,
                                           std::span<const double> x0, double stage_dt,
                                           const Observation& obs, const TaskCommand& task,
@@ -129,7 +168,6 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   }
   const double whole = problem.horizon().steps * stage_dt;
   const int iu = problem.nx();  // u_k follows x_k in z_k; δ̇ then ȧ (primitives/ego_state.hpp)
-  const int nz = problem.nz();
   const int is = problem.index_of(ego::var(ego::kX)), id = problem.index_of(ego::var(ego::kY)),
             ih = problem.index_of(ego::var(ego::kTheta)), iv = problem.index_of(ego::var(ego::kV)),
             ia = problem.index_of(ego::var(ego::kA)), idelta = problem.index_of(ego::var(ego::kDelta));
@@ -138,7 +176,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     double ddelta, da;
     bool keeps_clear;  ///< no further intrusion over the whole horizon
     double worst;   ///< largest safety row over the horizon
-    double impact;  ///< the ego's speed where it first intrudes further (0: it does not)
+    double impact;  ///< the closing speed where it first intrudes further (0: it does not)
   };
   std::vector<Candidate> candidates;
   candidates.reserve(5 + lane_centres.size());
@@ -148,7 +186,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     const int k = scanned.first.stage;
     return Candidate{kind, z[static_cast<std::size_t>(iu)], z[static_cast<std::size_t>(iu + 1)],
                      k < 0, scanned.worst,
-                     k < 0 ? 0.0 : std::abs(z[static_cast<std::size_t>(k * nz + iv)])};
+                     k < 0 ? 0.0 : closing_speed(problem, z, stage_dt, k, scanned.first.row)};
   };
   const double age = obs.time - trusted_time_;
   if (have_plan_ && age <= settings_.hold_time + 1e-9) {

@@ -239,16 +239,34 @@ TEST(MinimalRisk, BrakingHoldsTheLaneTheEgoIsInWhenBrakingBegins) {
   EXPECT_GT(f.ddelta, 0.0);
 }
 
-TEST(MinimalRisk, WithAFasterCarCloseBehindItCruisesInsteadOfBraking) {
-  MpcBuilder b{MpcBuilderSettings{}};
+/// One builder cycle on `o`: its problem's predicted trajectory and the initial state in it.
+struct FirstCycle {
+  const ocp::Problem* problem;
+  std::vector<double> z, x0;
+};
+FirstCycle first_cycle(MpcBuilder& b, const Observation& o, const TaskCommand& t) {
+  b.step(o, t);
+  FirstCycle c{b.problem(), {b.trajectory().begin(), b.trajectory().end()}, {}};
+  c.x0.assign(c.z.begin(), c.z.begin() + c.problem->nx());
+  return c;
+}
+
+/// The ego at 20 m/s with a car 6.5 m (bumper to bumper) behind it in its lane at `speed`.
+StraightRoad car_close_behind(double speed) {
   StraightRoad road;
   road.o.ego.v = 20.0;
-  road.o.agents = {testing::car(3, -11.0, 0.0, 21.0)};  // 6.5 m bumper gap, closing at 1 m/s
+  road.o.agents = {testing::car(3, -11.0, 0.0, speed)};
+  return road;
+}
+
+TEST(MinimalRisk, WithAFasterCarCloseBehindItCruisesInsteadOfBraking) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road = car_close_behind(21.0);  // closing at 1 m/s
   TaskCommand t;
   t.v_ref = 24.0;
-  b.step(road.o, t);
-  const ocp::Problem& p = *b.problem();
-  const std::vector<double> x0(b.trajectory().begin(), b.trajectory().begin() + p.nx());
+  const FirstCycle c = first_cycle(b, road.o, t);
+  const ocp::Problem& p = *c.problem;
+  const std::vector<double>& x0 = c.x0;
   MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
   PlanCheck check{PlanCheckSettings{}};
   // Braking lets the car behind run into the ego; cruising on towards 24 m/s opens the gap.
@@ -262,6 +280,28 @@ TEST(MinimalRisk, WithAFasterCarCloseBehindItCruisesInsteadOfBraking) {
   stop.longitudinal = LongitudinalTask::kStop;
   stop.s_stop = 200.0;
   EXPECT_NE(m.input(p, check, x0, 0.01, road.o, stop, {}, lane).kind, FallbackKind::kCruiseToLane);
+}
+
+/// When every candidate runs into another vehicle, the least harm is the least closing speed, not
+/// the least speed of the ego: braking in front of a faster follower only makes it hit harder.
+TEST(MinimalRisk, WithAFasterCarBehindAndNoWayClearItTakesTheLeastClosingSpeed) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road = car_close_behind(26.0);  // closing at 6 m/s
+  TaskCommand t;
+  t.v_ref = 20.0;
+  const FirstCycle c = first_cycle(b, road.o, t);
+  MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
+  PlanCheck check{PlanCheckSettings{}};
+  // No lane to cruise to: braking in lane, braking hard and the solver's plan (which keeps its
+  // speed) all intrude; the plan meets the follower at the lowest relative speed.
+  const FallbackInput f = m.input(*c.problem, check, c.x0, 0.01, road.o, t, c.z, {});
+  EXPECT_EQ(f.kind, FallbackKind::kSolverPlan);
+  EXPECT_GT(f.da, -1.0);
+  // Against a pedestrian the ego's own speed still decides: standing is the least harm.
+  road.o.agents = {pedestrian(4, 12.0, 0.0)};
+  b.reset();
+  const FirstCycle q = first_cycle(b, road.o, t);
+  EXPECT_EQ(m.input(*q.problem, check, q.x0, 0.01, road.o, t, q.z, {}).kind, FallbackKind::kBrakeHard);
 }
 
 TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhenItIsGone) {
