@@ -120,11 +120,13 @@ void MinimalRiskManoeuvre::roll_out(const ocp::Problem& problem, std::span<const
 
 namespace {
 
-/// How hard the ego meets what safety row `row` keeps it from at stage k of `z`. Against another
-/// vehicle (a PV or CV row) the relative speed of the two, from their predicted positions at
-/// stages k and k + 1: that is a collision's severity, and slowing down in front of a faster
-/// follower makes it worse. Against anything else (a pedestrian, an obstacle, the road edge) the
-/// ego's own speed: a standing ego is the least harm a pedestrian can come to.
+/// How hard the ego meets what safety row `row` keeps it from at stage k of `z`. Against a vehicle
+/// (a PV or CV row) behind the ego there, the relative speed of the two, from their predicted
+/// positions at stages k and k + 1: slowing down in front of a faster follower only makes it hit
+/// harder. Against anything else — a vehicle ahead, alongside or crossing, a pedestrian, an
+/// obstacle, the road edge — the ego's own speed: there the ego is the one that strikes, and the
+/// speed it has shed is what it controls (a standing ego is the least harm a pedestrian can come
+/// to; a crossing car's own speed would swamp the relative one).
 double closing_speed(const ocp::Problem& problem, std::span<const double> z, double stage_dt, int k, int row) {
   const int nz = problem.nz();
   const int rows = static_cast<int>(z.size()) / nz;
@@ -134,7 +136,8 @@ double closing_speed(const ocp::Problem& problem, std::span<const double> z, dou
     const double* b = z.data() + static_cast<std::ptrdiff_t>(k1) * nz + offset;
     return std::pair{(b[0] - a[0]) / stage_dt, (b[1] - a[1]) / stage_dt};
   };
-  const auto [vx, vy] = velocity(problem.index_of(ego::var(ego::kX)));
+  const int ix = problem.index_of(ego::var(ego::kX));
+  const auto [vx, vy] = velocity(ix);
   const auto is_vehicle = [](const std::string& name) {
     const auto kind = [&](const char* prefix) { return name.rfind(std::string(prefix) + "(", 0) == 0; };
     return kind(primitives::kPv) || kind(primitives::kCv);
@@ -148,6 +151,8 @@ double closing_speed(const ocp::Problem& problem, std::span<const double> z, dou
   }
   for (const ocp::BlockLayout& b : problem.blocks()) {
     if (b.member != member || b.controlled || b.size() < 2) continue;
+    const double* zk = z.data() + static_cast<std::ptrdiff_t>(k0) * nz;
+    if (zk[b.offset] >= zk[ix]) break;  // ahead, alongside or crossing: the ego's speed
     const auto [ax, ay] = velocity(b.offset);
     return std::hypot(vx - ax, vy - ay);
   }
