@@ -127,7 +127,9 @@ namespace {
 /// obstacle, the road edge — the ego's own speed: there the ego is the one that strikes, and the
 /// speed it has shed is what it controls (a standing ego is the least harm a pedestrian can come
 /// to; a crossing car's own speed would swamp the relative one).
-double closing_speed(const ocp::Problem& problem, std::span<const double> z, double stage_dt, int k, int row) {
+/// `ix`: the index of the ego's x in z.
+double closing_speed(const ocp::Problem& problem, std::span<const double> z, double stage_dt, int ix, int k,
+                     int row) {
   const int nz = problem.nz();
   const int rows = static_cast<int>(z.size()) / nz;
   const int k0 = std::min(k, rows - 2), k1 = k0 + 1;
@@ -136,19 +138,15 @@ double closing_speed(const ocp::Problem& problem, std::span<const double> z, dou
     const double* b = z.data() + static_cast<std::ptrdiff_t>(k1) * nz + offset;
     return std::pair{(b[0] - a[0]) / stage_dt, (b[1] - a[1]) / stage_dt};
   };
-  const int ix = problem.index_of(ego::var(ego::kX));
   const auto [vx, vy] = velocity(ix);
-  const auto is_vehicle = [](const std::string& name) {
-    const auto kind = [&](const char* prefix) { return name.rfind(std::string(prefix) + "(", 0) == 0; };
-    return kind(primitives::kPv) || kind(primitives::kCv);
-  };
-  int member = -1;
-  for (std::size_t m = 0; m < problem.members().size(); ++m) {
-    const ocp::MemberLayout& l = problem.members()[m];
-    if (row >= l.inequality_offset && row < l.inequality_offset + l.num_inequalities && is_vehicle(l.name)) {
-      member = static_cast<int>(m);
-    }
-  }
+  // The member whose rows hold `row` (their ranges are disjoint), if it is a vehicle's.
+  const auto members = problem.members();
+  const auto owner = std::find_if(members.begin(), members.end(), [&](const ocp::MemberLayout& l) {
+    return row >= l.inequality_offset && row < l.inequality_offset + l.num_inequalities;
+  });
+  const auto kind = [&](const char* prefix) { return owner->name.rfind(std::string(prefix) + "(", 0) == 0; };
+  if (owner == members.end() || !(kind(primitives::kPv) || kind(primitives::kCv))) return std::hypot(vx, vy);
+  const int member = static_cast<int>(owner - members.begin());
   for (const ocp::BlockLayout& b : problem.blocks()) {
     if (b.member != member || b.controlled || b.size() < 2) continue;
     const double* zk = z.data() + static_cast<std::ptrdiff_t>(k0) * nz;
@@ -191,7 +189,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     const int k = scanned.first.stage;
     return Candidate{kind, z[static_cast<std::size_t>(iu)], z[static_cast<std::size_t>(iu + 1)],
                      k < 0, scanned.worst,
-                     k < 0 ? 0.0 : closing_speed(problem, z, stage_dt, k, scanned.first.row)};
+                     k < 0 ? 0.0 : closing_speed(problem, z, stage_dt, is, k, scanned.first.row)};
   };
   const double age = obs.time - trusted_time_;
   if (have_plan_ && age <= settings_.hold_time + 1e-9) {

@@ -30,7 +30,6 @@ class StallWatch {
   /// Called every cycle before the solver's update: whether to discard the plan now.
   bool due(double time, double ego_speed, const TaskCommand& task);
   void reset() { standing_ = false; }
-  const StallWatchSettings& settings() const { return settings_; }
 
  private:
   StallWatchSettings settings_;

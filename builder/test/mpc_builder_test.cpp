@@ -269,12 +269,6 @@ TEST(MpcBuilder, ResetBuilderDrivesLikeAFreshOne) {
   }
 }
 
-}  // namespace
-}  // namespace mpcb::builder
-
-namespace mpcb::builder {
-namespace {
-
 /// The stall watch discards a plan that stands under a constant-speed task. Held by a stopped
 /// car ahead (the follow rule off, so the task stays constant speed), the new plan stands as
 /// well: the discards cost no more than the cycle's budget and never move the ego into the car;
