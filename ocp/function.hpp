@@ -56,14 +56,26 @@ class Function {
   /// Gauss–Newton part Σ ψ''∇g∇gᵀ only (the rows differentiated once).
   enum class PenaltyDerivatives { kGradient, kHessian, kGaussNewton };
 
+  /// An optional output of penalized_batch(): the derivative of its gradient along a direction
+  /// of the arguments, d/dε ∇Σ_r ψ(y_r(a + ε t)) at ε = 0, in the S seeded directions (gradient:
+  /// n × S), t per point (direction: n × K; a solver moves the arguments it does not seed, an
+  /// agent's predicted state). The default is a forward difference of step `step` (both points at
+  /// first order); a Function may compute it exactly in the same pass.
+  struct GradientTangent {
+    const double* direction;
+    double step;
+    double* gradient;
+  };
+
   /// The rows y_r(a) of an inequality term through a penalty, summed, at n points: psi (n × M)
   /// gets ψ(y_r) per row (row indices row0 + r), grad (n × S) ∇Σ_r ψ(y_r) in the S seeded
-  /// directions, and hess (n × T, unless kGradient) its packed upper triangle. Equal, to rounding,
-  /// to hessian_batch()/jacobian_batch() followed by the chain rule; AutoDiffFunction reduces the
-  /// rows inside the lanes, so that only one gradient and triangle per point leave them.
+  /// directions, and hess (n × T, unless kGradient) its packed upper triangle; with a tangent
+  /// (else nullptr), its gradient too. Equal, to rounding, to hessian_batch()/jacobian_batch()
+  /// followed by the chain rule; AutoDiffFunction reduces the rows inside the lanes, so that only
+  /// one gradient and triangle per point leave them.
   virtual void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p,
                                int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
-                               double* psi, double* grad, double* hess) const;
+                               double* psi, double* grad, double* hess, const GradientTangent* tangent) const;
 
   /// Σ_r w_k[r] ∂²y_r/∂a² at n points in the S seeded directions, w_k = w + k·w_stride (M
   /// weights per point; a solver passes the costates that weight the dynamics): hess n × T,
@@ -74,7 +86,37 @@ class Function {
 
   /// Largest K × M of the default jacobian_batch's scratch (ocp::Problem checks its terms).
   static constexpr int kMaxJacobianSize = 32 * 32;
+
+ protected:
+  /// The default GradientTangent: penalized_batch(kGradient) at a and at a + step · direction,
+  /// differenced.
+  void penalized_tangent_by_difference(int n, const double* a, const double* p, int num_seeds, const int* seeds,
+                                       int row0, const RowPenalty& penalty, const GradientTangent& tangent) const;
 };
+
+inline void Function::penalized_tangent_by_difference(int n, const double* a, const double* p, int num_seeds,
+                                                      const int* seeds, int row0, const RowPenalty& penalty,
+                                                      const GradientTangent& tangent) const {
+  // Eight points (one lane block) at a time on the stack: K, M ≤ 32 as everywhere here.
+  constexpr int kChunk = 8, kWidest = 32;
+  const int K = num_args(), S = num_seeds;
+  std::array<double, kChunk * kWidest> shifted, psi, g0, g1;
+  for (int k0 = 0; k0 < n; k0 += kChunk) {
+    const int m = std::min(kChunk, n - k0);
+    const double* ak = a + k0 * K;
+    const double* dk = tangent.direction + k0 * K;
+    for (int i = 0; i < m * K; ++i) shifted[static_cast<std::size_t>(i)] = ak[i] + tangent.step * dk[i];
+    penalized_batch(PenaltyDerivatives::kGradient, m, ak, p, S, seeds, row0, penalty, psi.data(), g0.data(), nullptr,
+                    nullptr);
+    penalized_batch(PenaltyDerivatives::kGradient, m, shifted.data(), p, S, seeds, row0, penalty, psi.data(),
+                    g1.data(), nullptr, nullptr);
+    double* out = tangent.gradient + k0 * S;
+    for (int i = 0; i < m * S; ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      out[i] = (g1[j] - g0[j]) / tangent.step;
+    }
+  }
+}
 
 inline void Function::weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds,
                                              const int* seeds, const double* w, int w_stride,
@@ -98,7 +140,8 @@ inline void Function::weighted_hessian_batch(int n, const double* a, const doubl
 
 inline void Function::penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p,
                                       int num_seeds, const int* seeds, int row0, const RowPenalty& penalty,
-                                      double* psi, double* grad, double* hess) const {
+                                      double* psi, double* grad, double* hess, const GradientTangent* tangent) const {
+  if (tangent != nullptr) penalized_tangent_by_difference(n, a, p, num_seeds, seeds, row0, penalty, *tangent);
   const int K = num_args(), M = num_outputs(), S = num_seeds, T = triangle_size(S);
   std::array<double, 32> y{}, slope{}, curvature{};
   std::array<double, kMaxJacobianSize> jac{};
@@ -235,13 +278,14 @@ class AutoDiffFunction final : public Function {
 
   void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p, int num_seeds,
                        const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
-                       double* hess) const override {
+                       double* hess, const GradientTangent* tangent) const override {
     if constexpr (K <= kMaxSeededArgs) {
+      if (tangent != nullptr) penalized_tangent_by_difference(n, a, p, num_seeds, seeds, row0, penalty, *tangent);
       const auto& table = penalized_table(std::make_integer_sequence<int, K + 1>{});
       table[static_cast<std::size_t>(what)][static_cast<std::size_t>(num_seeds)](
           this, n, a, p, seeds, row0, penalty, psi, grad, hess);
     } else {
-      Function::penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess);
+      Function::penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
     }
   }
 

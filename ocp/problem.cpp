@@ -555,6 +555,29 @@ void Problem::add_term_hessian(int M, int S, const int* zidx, const double* w, c
   }
 }
 
+void Problem::cost_tangent(const Resolved& r, int n, const double* Z, int z_stride,
+                           const UncontrolledTangent& tangent, int g_stride) const {
+  constexpr int kChunk = 32;
+  double a[kChunk * kMaxTermArgs], moved[kChunk * kMaxTermArgs], direction[kChunk * kMaxTermArgs],
+      y[kChunk * kMaxTermOutputs], jac0[kChunk * kMaxTermArgs], jac1[kChunk * kMaxTermArgs];
+  const int K = r.num_args, S = r.num_seeds;
+  const int* positions = seed_position_.data() + r.seed_begin;
+  const int* zidx = seed_index_.data() + r.seed_begin;
+  const double* p = parameters_.data() + r.param_offset;
+  for (int k0 = 0; k0 < n; k0 += kChunk) {
+    const int m = std::min(kChunk, n - k0);
+    gather_stages(r, k0, m, Z, z_stride, a);
+    gather_stages(r, k0, m, tangent.direction, z_stride, direction);
+    for (int i = 0; i < m * K; ++i) moved[i] = a[i] + tangent.step * direction[i];
+    r.function->jacobian_batch(m, a, p, S, positions, y, jac0);
+    r.function->jacobian_batch(m, moved, p, S, positions, y, jac1);
+    for (int k = 0; k < m; ++k) {
+      double* g = tangent.gradient + static_cast<std::ptrdiff_t>(k0 + k) * g_stride;
+      for (int c = 0; c < S; ++c) g[zidx[c]] += (jac1[k * S + c] - jac0[k * S + c]) / tangent.step;
+    }
+  }
+}
+
 void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
                                 double* Q, int q_stride) const {
   // Σ_r w[r] ∇²f_r of a term formed inside its lanes (Function::weighted_hessian_batch): one

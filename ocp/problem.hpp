@@ -43,10 +43,17 @@ enum class Blocks { kAll, kControlled, kUncontrolled };
 /// needs; an agent's position then costs no derivative lanes in a distance constraint).
 enum class Directions { kAll, kControlled };
 
-/// Which stage terms (costs and inequalities) a batched evaluation covers: all, or only those
-/// that read a state of an uncontrolled block (an agent's position in a distance row): what
-/// changes when only the agents' predicted motion moves.
-enum class Terms { kAll, kReadingUncontrolled };
+/// A direction of the uncontrolled blocks' states at every stage (`direction`, laid out as the
+/// stages Z, zero in every other entry), and where Problem::stage_hessians() adds the derivative
+/// along it of the gradients of the stage terms that read those states (`gradient`, laid out as
+/// the gradients G, controlled directions). A solver passes the agents' predicted motion as the
+/// measured state moves (F_x ẋ). Terms that do not differentiate it exactly
+/// (Function::GradientTangent) take a forward difference of step `step`.
+struct UncontrolledTangent {
+  const double* direction;
+  double step;
+  double* gradient;
+};
 
 /// How a second-order evaluation treats the curvature of the inequality rows inside a penalty
 /// ψ(g): exactly (ψ'' ∇g∇gᵀ + ψ' ∇²g), or Gauss–Newton (ψ'' ∇g∇gᵀ only: positive semidefinite,
@@ -117,7 +124,7 @@ class Problem {
   std::span<const int> controlled_positions() const { return controlled_position_; }
   /// True when states of uncontrolled blocks are read by costs and inequalities only (not by a
   /// controlled block's dynamics or an equality): then F depends on them through the stage terms
-  /// of Terms::kReadingUncontrolled and the terminal cost alone.
+  /// that read them (UncontrolledTangent) and the terminal cost alone.
   bool uncontrolled_read_by_costs_only() const { return uncontrolled_read_by_costs_only_; }
   /// Whether any stage cost or inequality reads a state of an uncontrolled block.
   bool stage_terms_read_uncontrolled() const { return stage_terms_read_uncontrolled_; }
@@ -171,12 +178,10 @@ class Problem {
   /// and returns Σ_k (ℓ(z_k) + Σ_i ψ(g_i(z_k))). Per stage this is stage_cost_gradient()
   /// followed by penalized_inequalities(), to rounding (an inequality term's rows are summed
   /// inside its lanes, Function::penalized_batch). With Directions::kControlled only the entries
-  /// of G for inputs and controlled states are computed; the others are left untouched. `terms`
-  /// selects the terms summed (and returned).
+  /// of G for inputs and controlled states are computed; the others are left untouched.
   template <class Penalty>
   double stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
-                         int g_stride, Directions directions = Directions::kAll,
-                         Terms terms = Terms::kAll) const;
+                         int g_stride, Directions directions = Directions::kAll) const;
 
   /// stage_gradients() and, in the controlled coordinates, the Hessians of the same sums:
   ///   Q_k += ∇²ℓ(z_k) + Σ_i [ψ''(g_i) ∇g_i ∇g_iᵀ + ψ'(g_i) ∇²g_i],   Q_k = Q + k·q_stride (nzc × nzc).
@@ -184,13 +189,14 @@ class Problem {
   /// rows are then differentiated once only).
   /// G_k and the returned sum are those of stage_gradients(…, Directions::kControlled) (to
   /// rounding: the second-order arithmetic orders some operations differently). Penalty: `void operator()(double g, int row, double& psi, double& slope,
-  /// double& curvature) const`. With `G_reading` (stride g_stride), the gradients of the terms
-  /// of Terms::kReadingUncontrolled are also added there, alone.
+  /// double& curvature) const`. With a tangent, the derivative of G_k along its direction is
+  /// added to its gradient as well (exactly where a term computes it in the same pass: the
+  /// vehicles' distance rows).
   template <class Penalty>
   double stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty, double* G,
                         int g_stride, double* Q, int q_stride,
                         ConstraintCurvature curvature = ConstraintCurvature::kExact,
-                        double* G_reading = nullptr) const;
+                        const UncontrolledTangent* tangent = nullptr) const;
   /// Q_k += Σ_r w_k[r] ∇²f_r(z_k) over the controlled blocks' dynamics, in the controlled
   /// coordinates; w_k = W + k·w_stride has nx entries (a solver passes the costate λ_{k+1}).
   void dynamics_hessians(int n, const double* Z, int z_stride, const double* W, int w_stride,
@@ -249,10 +255,16 @@ class Problem {
                                Visit&& visit) const;
   /// Inequality term r through the penalty over n stages in chunks (Function::penalized_batch):
   /// visit(k, ψ of each row, ∇Σψ (S), its packed triangle (S(S+1)/2; nullptr for kGradient), S,
-  /// z indices of the S directions) per stage; S = 0 visits the ψ only.
+  /// z indices of the S directions, ∇Σψ's derivative along the tangent (S; nullptr without a
+  /// tangent or when r reads no uncontrolled state)) per stage; S = 0 visits the ψ only.
   template <class Penalty, bool kCurvature, class Visit>
   void batch_penalized(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
-                       Function::PenaltyDerivatives what, const Penalty& penalty, Visit&& visit) const;
+                       Function::PenaltyDerivatives what, const Penalty& penalty,
+                       const UncontrolledTangent* tangent, Visit&& visit) const;
+  /// The tangent's part of a stage cost r reading uncontrolled states: a forward difference of its
+  /// gradient (controlled directions), added to tangent.gradient (stride g_stride).
+  void cost_tangent(const Resolved& r, int n, const double* Z, int z_stride, const UncontrolledTangent& tangent,
+                    int g_stride) const;
   /// Q += Σ_r w[r] H_r (when w is given) + Σ_r c[r] jac_r jac_rᵀ (when c is given) for one term's
   /// M outputs in its S directions (z indices zidx), scattered to the controlled coordinates.
   void add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
@@ -276,9 +288,6 @@ class Problem {
   }
   void gather(const Resolved& r, const double* z, double* a) const;
   static bool selected(const Resolved& r, Blocks which);
-  static bool selected(const Resolved& r, Terms which) {
-    return which == Terms::kAll || r.reads_uncontrolled;
-  }
 
   Primitive primitive_;
   InputSpace inputs_;
@@ -399,10 +408,11 @@ void Problem::batch_term_second_order(const Resolved& r, int n, const double* Z,
 
 template <class Penalty, bool kCurvature, class Visit>
 void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_stride, Directions directions,
-                              Function::PenaltyDerivatives what, const Penalty& penalty, Visit&& visit) const {
+                              Function::PenaltyDerivatives what, const Penalty& penalty,
+                              const UncontrolledTangent* tangent, Visit&& visit) const {
   constexpr int kChunk = 32, kTriangle = kMaxTermArgs * (kMaxTermArgs + 1) / 2;
   double a[kChunk * kMaxTermArgs], psi[kChunk * kMaxTermOutputs], grad[kChunk * kMaxTermArgs],
-      hess[4 * kTriangle];
+      hess[4 * kTriangle], direction[kChunk * kMaxTermArgs], moved[kChunk * kMaxTermArgs];
   const int K = r.num_args, M = r.num_outputs;
   const bool all = directions == Directions::kAll;
   const int S = all ? K : r.num_seeds, T = S * (S + 1) / 2;
@@ -410,9 +420,11 @@ void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_s
   const int* zidx = all ? args_of(r) : seed_index_.data() + r.seed_begin;
   const double* p = parameters_.data() + r.param_offset;
   const bool triangle = what != Function::PenaltyDerivatives::kGradient;
+  const bool moving = tangent != nullptr && r.reads_uncontrolled && S > 0;
   const int chunk = detail::whole_lanes(std::min(kChunk, triangle ? 4 * kTriangle / std::max(1, T) : kChunk));
   const Function::RowPenalty row_penalty{
-      [](const void* self, int row, const double* g, int count, double* ps, double* slope, double* curvature) {
+      [](const void* self, int row, const double* __restrict g, int count, double* __restrict ps,
+         double* __restrict slope, double* __restrict curvature) {
         const Penalty& pen = *static_cast<const Penalty*>(self);
         for (int l = 0; l < count; ++l) {
           if constexpr (kCurvature) {
@@ -432,14 +444,18 @@ void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_s
         r.function->value(a + k * K, p, y);
         for (int i = 0; i < M; ++i) row_penalty.apply(&penalty, r.out_offset + i, y + i, 1, psi + i, unused + i, unused + i);
         visit(k0 + k, static_cast<const double*>(psi), static_cast<const double*>(nullptr),
-              static_cast<const double*>(nullptr), 0, zidx);
+              static_cast<const double*>(nullptr), 0, zidx, static_cast<const double*>(nullptr));
       }
       continue;
     }
-    r.function->penalized_batch(what, m, a, p, S, positions, r.out_offset, row_penalty, psi, grad, hess);
+    Function::GradientTangent along{direction, moving ? tangent->step : 0.0, moved};
+    if (moving) gather_stages(r, k0, m, tangent->direction, z_stride, direction);
+    r.function->penalized_batch(what, m, a, p, S, positions, r.out_offset, row_penalty, psi, grad, hess,
+                                moving ? &along : nullptr);
     for (int k = 0; k < m; ++k) {
       visit(k0 + k, static_cast<const double*>(psi + k * M), static_cast<const double*>(grad + k * S),
-            triangle ? static_cast<const double*>(hess + k * T) : nullptr, S, zidx);
+            triangle ? static_cast<const double*>(hess + k * T) : nullptr, S, zidx,
+            moving ? static_cast<const double*>(moved + k * S) : nullptr);
     }
   }
 }
@@ -447,15 +463,9 @@ void Problem::batch_penalized(const Resolved& r, int n, const double* Z, int z_s
 template <class Penalty>
 double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penalty& penalty,
                                double* G, int g_stride, double* Q, int q_stride,
-                               ConstraintCurvature curvature, double* G_reading) const {
+                               ConstraintCurvature curvature, const UncontrolledTangent* tangent) const {
   double total = 0.0;
   static constexpr double kOne[1] = {1.0};
-  // The gradient of a term reading uncontrolled states, also into G_reading.
-  const auto add_reading = [&](const Resolved& r, int k, const double* grad, int S, const int* zidx) {
-    if (G_reading == nullptr || !r.reads_uncontrolled) return;
-    double* g = G_reading + static_cast<std::ptrdiff_t>(k) * g_stride;
-    for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
-  };
   for (const Resolved& r : stage_costs_) {
     batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
                                                    const double* hess, int S, const int* zidx) {
@@ -463,35 +473,39 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
       if (S == 0) return;
       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
       for (int c = 0; c < S; ++c) g[zidx[c]] += jac[c];
-      add_reading(r, k, jac, S, zidx);
       add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
     });
+    if (tangent != nullptr && r.reads_uncontrolled && r.num_seeds > 0) {
+      cost_tangent(r, n, Z, z_stride, *tangent, g_stride);
+    }
   }
   static constexpr double kOneRow[1] = {1.0};
   const auto what = curvature == ConstraintCurvature::kExact ? Function::PenaltyDerivatives::kHessian
                                                              : Function::PenaltyDerivatives::kGaussNewton;
   for (const Resolved& r : inequalities_) {
-    batch_penalized<Penalty, true>(r, n, Z, z_stride, Directions::kControlled, what, penalty,
-                                   [&](int k, const double* psi, const double* grad, const double* hess,
-                                       int S, const int* zidx) {
-                                     for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
-                                     if (S == 0) return;
-                                     double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
-                                     for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
-                                     add_reading(r, k, grad, S, zidx);
-                                     add_term_hessian(1, S, zidx, kOneRow, nullptr, grad, hess,
-                                                      Q + static_cast<std::ptrdiff_t>(k) * q_stride);
-                                   });
+    batch_penalized<Penalty, true>(
+        r, n, Z, z_stride, Directions::kControlled, what, penalty, tangent,
+        [&](int k, const double* psi, const double* grad, const double* hess, int S, const int* zidx,
+            const double* moved) {
+          for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+          if (S == 0) return;
+          double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
+          for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
+          if (moved != nullptr) {
+            double* t = tangent->gradient + static_cast<std::ptrdiff_t>(k) * g_stride;
+            for (int c = 0; c < S; ++c) t[zidx[c]] += moved[c];
+          }
+          add_term_hessian(1, S, zidx, kOneRow, nullptr, grad, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+        });
   }
   return total;
 }
 
 template <class Penalty>
 double Problem::stage_gradients(int n, const double* Z, int z_stride, const Penalty& penalty,
-                                double* G, int g_stride, Directions directions, Terms terms) const {
+                                double* G, int g_stride, Directions directions) const {
   double total = 0.0;
   for (const Resolved& r : stage_costs_) {
-    if (!selected(r, terms)) continue;
     batch_term(r, n, Z, z_stride, directions,
                [&](int k, const double* y, const double* jac, int S, const int* zidx) {
                  total += y[0];
@@ -500,11 +514,10 @@ double Problem::stage_gradients(int n, const double* Z, int z_stride, const Pena
                });
   }
   for (const Resolved& r : inequalities_) {
-    if (!selected(r, terms)) continue;
     batch_penalized<Penalty, false>(r, n, Z, z_stride, directions, Function::PenaltyDerivatives::kGradient,
-                                    penalty,
+                                    penalty, nullptr,
                                     [&](int k, const double* psi, const double* grad, const double*, int S,
-                                        const int* zidx) {
+                                        const int* zidx, const double*) {
                                       for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
                                       if (S == 0) return;
                                       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;

@@ -122,8 +122,10 @@ void CGMRES::adopt(const ocp::Problem& p) {
                                  settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_costs_only();
   stage_terms_read_agents_ = linearized_state_derivative_ && p.stage_terms_read_uncontrolled();
   const std::size_t reading = stage_terms_read_agents_ ? N : 0;
-  size_to(grad_reading_, reading * static_cast<std::size_t>(nz_));
-  size_to(grad_reading1_, reading * static_cast<std::size_t>(nz_));
+  size_to(agent_tangent_, linearized_state_derivative_ ? (N + 1) * static_cast<std::size_t>(nz_) : 0);
+  std::fill(agent_tangent_.begin(), agent_tangent_.end(), 0.0);
+  agent_tangent_ready_ = false;
+  size_to(tangent_gradient_, reading * static_cast<std::size_t>(nz_));
   size_to(source_, reading * nzc);
   size_to(dx0_, nxc);
   size_to(terminal_source_, nxc);
@@ -228,11 +230,15 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
     if (linearize) {
       double* Q = q_.data() + b * qsize;
       std::fill(Q, Q + (e - b) * qsize, 0.0);
-      // The gradients of the terms reading agents, alone too, for linearized_state_derivative().
-      double* Gr = stage_terms_read_agents_ ? grad_reading_.data() + static_cast<std::ptrdiff_t>(b) * nz_ : nullptr;
-      if (Gr != nullptr) std::fill(Gr, Gr + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+      // In an update, the terms reading agents differentiated along their motion too, for
+      // linearized_state_derivative().
+      const bool along = stage_terms_read_agents_ && agent_tangent_ready_;
+      double* Gt = tangent_gradient_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+      if (along) std::fill(Gt, Gt + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+      const ocp::UncontrolledTangent tangent{agent_tangent_.data() + static_cast<std::ptrdiff_t>(b) * nz_,
+                                             settings_.difference_step, Gt};
       p.stage_hessians(e - b, Zb, nz_, barrier_.slope_curvature(), G, nz_, Q,
-                       static_cast<int>(qsize), settings_.constraint_curvature, Gr);
+                       static_cast<int>(qsize), settings_.constraint_curvature, along ? &tangent : nullptr);
     } else {
       p.stage_gradients(e - b, Zb, nz_, barrier_.slope_only(), G, nz_, ocp::Directions::kControlled);
     }
@@ -506,14 +512,32 @@ void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, c
   jacobian_product_kernel(L, v, out);
 }
 
+void CGMRES::prepare_agent_tangent(std::span<const double> x0, double h, double dtau) {
+  const ocp::Problem& p = *problem_;
+  double* z = tmp_.data();
+  std::copy(x0.begin(), x0.end(), z);
+  std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
+  p.dynamics(z, xdot_.data());  // the agents' part reads no input
+  for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
+  prepare_slot(1, x1_.data(), dtau);
+  prepare_slot(0, x0.data(), dtau);
+  const double* Z0 = z_[0].data();
+  const double* Z1 = z_[1].data();
+  for (int k = 0; k <= steps_; ++k) {
+    const auto at = static_cast<std::ptrdiff_t>(k) * nz_;
+    for (int i : uncontrolled_) agent_tangent_[static_cast<std::size_t>(at + i)] = (Z1[at + i] - Z0[at + i]) / h;
+  }
+  agent_tangent_ready_ = true;
+}
+
 void CGMRES::linearized_state_derivative(const double* udot, const double* xdot, double h, double* out) {
   const ocp::Problem& p = *problem_;
   const std::span<const int> position = p.controlled_positions();
-  // out (controlled coordinates) ← (g1 − g0) / h over the first `count` z entries.
-  const auto controlled_quotient = [&](const double* g0, const double* g1, int count, double* q) {
+  // z entries (the first `count`) into the controlled coordinates.
+  const auto controlled = [&](const double* g, int count, double* q) {
     for (int i = 0; i < count; ++i) {
       const int c = position[static_cast<std::size_t>(i)];
-      if (c >= 0) q[c] = (g1[i] - g0[i]) / h;
+      if (c >= 0) q[c] = g[i];
     }
   };
   for (int i : controlled_) dx0_[static_cast<std::size_t>(position[static_cast<std::size_t>(i)])] = xdot[i];
@@ -521,40 +545,30 @@ void CGMRES::linearized_state_derivative(const double* udot, const double* xdot,
     jacobian_product(udot, out, dx0_.data());
     return;
   }
-  // Slot 1 holds the agents' predictions from x₁ (prepare_slot); give it slot 0's controlled
-  // states and inputs, so that only the agents moved.
-  const double* Z0 = z_[0].data();
-  double* Z1 = z_[1].data();
-  for (int k = 0; k <= steps_; ++k) {
-    const double* z0 = Z0 + static_cast<std::ptrdiff_t>(k) * nz_;
-    double* z1 = Z1 + static_cast<std::ptrdiff_t>(k) * nz_;
-    for (int i : controlled_) z1[i] = z0[i];
-    std::copy(z0 + nx_, z0 + nz_, z1 + nx_);
-  }
-  // The stage terms reading agents, alone, there: s_k = (G_r(slot 1) − G_r(slot 0)) / h.
+  // The stage terms reading agents: their gradients' derivative along the agents' motion, made
+  // by the linearisation.
   const double* source = nullptr;
   if (stage_terms_read_agents_) {
-    worker_.run(steps_, [&](int b, int e) {
-      double* G = grad_reading1_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
-      std::fill(G, G + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
-      p.stage_gradients(e - b, Z1 + static_cast<std::ptrdiff_t>(b) * nz_, nz_, barrier_.slope_only(), G, nz_,
-                        ocp::Directions::kControlled, ocp::Terms::kReadingUncontrolled);
-    });
     for (int k = 0; k < steps_; ++k) {
-      const auto at = static_cast<std::ptrdiff_t>(k) * nz_;
-      controlled_quotient(grad_reading_.data() + at, grad_reading1_.data() + at, nz_,
-                          source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_);
+      controlled(tangent_gradient_.data() + static_cast<std::ptrdiff_t>(k) * nz_, nz_,
+                 source_.data() + static_cast<std::ptrdiff_t>(k) * nzc_);
     }
     source = source_.data();
   }
-  // The terminal cost's gradient likewise (it may read an agent: a lead's gap); cheap, one stage.
+  // The terminal cost's gradient by a difference along the same motion (it may read an agent: a
+  // lead's gap); cheap, one stage.
+  const double* zN = z_[0].data() + static_cast<std::ptrdiff_t>(steps_) * nz_;
+  const double* tN = agent_tangent_.data() + static_cast<std::ptrdiff_t>(steps_) * nz_;
   double* g0 = lambda_.data();
   double* g1 = tmp_.data();
+  double* moved = fbuf_.data();
+  for (int i = 0; i < nz_; ++i) moved[i] = zN[i] + h * tN[i];
   std::fill(g0, g0 + nx_, 0.0);
   std::fill(g1, g1 + nx_, 0.0);
-  p.terminal_cost_gradient(Z0 + static_cast<std::ptrdiff_t>(steps_) * nz_, g0);
-  p.terminal_cost_gradient(Z1 + static_cast<std::ptrdiff_t>(steps_) * nz_, g1);
-  controlled_quotient(g0, g1, nx_, terminal_source_.data());
+  p.terminal_cost_gradient(zN, g0);
+  p.terminal_cost_gradient(moved, g1);
+  for (int i = 0; i < nx_; ++i) g1[i] = (g1[i] - g0[i]) / h;
+  controlled(g1, nx_, terminal_source_.data());
   jacobian_product(udot, out, dx0_.data(), source, terminal_source_.data());
 }
 
@@ -848,6 +862,9 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   const double h = settings_.difference_step;
   const double dtau = stage_dt(t), dtau1 = stage_dt(t + h);
   bool linearized = false;  // slot 0 holds the linearisation at (u_, x0)
+  // The agents' motion first: every linearisation of this update, Newton's included,
+  // differentiates the terms reading them along it.
+  if (linearized_state_derivative_ && !uncontrolled_.empty()) prepare_agent_tangent(x0, h, dtau);
   if (pending_newton_ > 0) {
     const InitializeReport nr =
         newton(t, x0, pending_newton_, settings_.newton_forcing, running_tolerance(), newton_budget(), false);
@@ -865,7 +882,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   p.dynamics(z, xdot_.data());
   for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
   const bool from_linearization = linearized_state_derivative_;  // a fixed horizon: dtau1 == dtau
-  if (!from_linearization || !uncontrolled_.empty()) prepare_slot(1, x1_.data(), dtau1);
+  if (!from_linearization) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {
     prepare_slot(0, x0.data(), dtau);
     residual(u_.data(), 0, dtau, f0_.data(), true);
@@ -888,6 +905,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
     rep.residual = norm(f0_.data(), n_);
   }
   const auto finish = [&] {
+    agent_tangent_ready_ = false;
     rep.evaluations = static_cast<int>(evaluations_ - e0);
     rep.products = static_cast<int>(products_ - p0);
     rep.time_us = micros_since(start);

@@ -206,8 +206,13 @@ class CGMRES {
   void jacobian_product(const double* v, double* out, const double* dx0 = nullptr,
                         const double* source = nullptr, const double* terminal_source = nullptr);
   /// out = F_U U̇ + F_x ẋ from the linearisation at slot 0 (Settings::StateDerivative): `xdot`
-  /// (nx) = f(x, u_0); slot 1 prepared with x₁ = x + h ẋ.
+  /// (nx) = f(x, u_0); the agents' motion from prepare_agent_tangent(), the change of the stage
+  /// terms reading them from the linearisation.
   void linearized_state_derivative(const double* udot, const double* xdot, double h, double* out);
+  /// The agents' predicted motion per stage as x moves along ẋ (uncontrolled states only):
+  /// (prediction from x + h ẋ − prediction from x) / h, slots 1 and 0 prepared for them. The
+  /// linearisations of the update that follows differentiate the stage terms along it.
+  void prepare_agent_tangent(std::span<const double> x0, double h, double dtau);
   /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
   double cost(const double* U, int slot, double dtau);
   /// The Newton line search's merit at x0 (slot 0 prepared): J without equalities, else ‖F‖.
@@ -248,12 +253,13 @@ class CGMRES {
   std::vector<double> grad_;  ///< ∇_z(ℓ + Σψ + νᵀh), N × nz
   std::vector<double> fbuf_, lambda_, tmp_, x1_, xdot_, gbuf_;
   // StateDerivative::kLinearized: whether the problem allows it, and whether a stage term reads
-  // an agent; at slot 0 the gradients of those terms alone (N × nz, made by the linearisation),
-  // the same at slot 1; their difference quotient (N × nzc), the terminal cost's (nxc) and ẋ of
-  // the controlled states (nxc).
+  // an agent; the agents' motion per stage (N + 1 × nz, zero but in the agents' states) and
+  // whether the current update's is there; the stage terms' gradients' derivative along it (N ×
+  // nz, made by the linearisation) and in the controlled coordinates (N × nzc); the terminal
+  // cost's (nxc) and ẋ of the controlled states (nxc).
   bool linearized_state_derivative_ = false;
-  bool stage_terms_read_agents_ = false;
-  std::vector<double> grad_reading_, grad_reading1_, source_, terminal_source_, dx0_;
+  bool stage_terms_read_agents_ = false, agent_tangent_ready_ = false;
+  std::vector<double> agent_tangent_, tangent_gradient_, source_, terminal_source_, dx0_;
   // The linearisation (controlled coordinates, problem.controlled_positions()): per stage
   // M_k = I + Δτ ∂f/∂x by rows then B_kᵀ = (∂f/∂u)ᵀ (a_, nxc × nzc), M_k by columns (at_),
   // Q_k = ∇²H_k (nzc × nzc), ∂h/∂z (nh × nzc); ∇²φ (nzc × nzc); the costates λ_{k+1} that weight

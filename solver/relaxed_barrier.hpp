@@ -9,6 +9,7 @@
 /// smooth when the constraint is violated (s ≤ 0): a newly added primitive whose constraint does
 /// not hold never makes the problem undefined. As r → 0 and δ → 0 it tends to the hard constraint.
 
+#include <algorithm>
 #include <cmath>
 
 namespace mpcb::solver {
@@ -28,17 +29,19 @@ class RelaxedBarrier {
     const double q = (s - 2.0 * delta_) / delta_;
     return 0.5 * r_ * (q * q - 1.0) - r_ * log_delta_;
   }
-  /// dψ/dg (positive: the barrier grows as g approaches 0).
+  /// dψ/dg (positive: the barrier grows as g approaches 0). Both branches are computed and one
+  /// selected (no jump): the sweeps call this for eight stages of a row at once, and a select
+  /// lets the compiler keep them in one vector.
   double slope(double g) const {
     const double s = -g;
-    if (s >= delta_) return r_ / s;
-    return -r_ * (s - 2.0 * delta_) / (delta_ * delta_);
+    const double logarithmic = r_ / std::max(s, delta_);
+    const double quadratic = r_ * (2.0 * delta_ - s) / (delta_ * delta_);
+    return s >= delta_ ? logarithmic : quadratic;
   }
-  /// d²ψ/dg².
+  /// d²ψ/dg², selected likewise.
   double curvature(double g) const {
-    const double s = -g;
-    if (s >= delta_) return r_ / (s * s);
-    return r_ / (delta_ * delta_);
+    const double s = std::max(-g, delta_);
+    return r_ / (s * s);
   }
 
   /// The Penalty interface of ocp::Problem::penalized_inequalities, slope only (ψ reported as 0):

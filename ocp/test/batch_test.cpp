@@ -198,9 +198,9 @@ TEST(Batch, PenalizedRowsEqualTheChainRuleOfTheRowDerivatives) {
           Vec psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * S)),
               hess(static_cast<std::size_t>(n * T), 7.0), psi_ref = psi, grad_ref = grad, hess_ref = hess;
           f.penalized_batch(what, n, a.data(), params.data(), S, seeds.data(), 3, penalty, psi.data(),
-                            grad.data(), hess.data());
+                            grad.data(), hess.data(), nullptr);
           f.Function::penalized_batch(what, n, a.data(), params.data(), S, seeds.data(), 3, penalty,
-                                      psi_ref.data(), grad_ref.data(), hess_ref.data());
+                                      psi_ref.data(), grad_ref.data(), hess_ref.data(), nullptr);
           const std::string what_s = t.label + " mode " + std::to_string(static_cast<int>(what));
           for (std::size_t i = 0; i < psi.size(); ++i) expect_equal(psi[i], psi_ref[i], what_s + " psi");
           for (std::size_t i = 0; i < grad.size(); ++i) expect_equal(grad[i], grad_ref[i], what_s + " grad");
@@ -259,44 +259,30 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
   EXPECT_GE(checked, 2) << "too few curved dynamics were checked";
 }
 
-/// Terms::kReadingUncontrolled sums exactly the stage terms that read an agent's state: the rest
-/// (all terms less those) does not change when only the agents' states move, those do; the
-/// linearising pass hands out the same gradients (G_reading). The problem flags tell where
-/// agents' states are read.
-TEST(Batch, TermsReadingAgentsAreWhatMovesWithTheAgents) {
+/// The linearising pass's UncontrolledTangent: as only the agents' states move along a direction,
+/// it hands out the derivative of the stage gradients (controlled directions), the central
+/// difference of stage_gradients() along it, costs and inequalities alike; terms reading no agent
+/// add nothing to it. The problem flags tell where agents' states are read.
+TEST(Batch, TheTangentIsHowTheGradientsMoveWithTheAgents) {
   const Problem prob = make_problem();
   ASSERT_TRUE(prob.stage_terms_read_uncontrolled());
   ASSERT_TRUE(prob.uncontrolled_read_by_costs_only());
   const int nz = prob.nz(), n = 45;
   const Vec Z = random_stages(prob, n, 4);
-  Vec Z_moved = Z;  // the agents' states moved, the ego's and the inputs kept
+  Vec T(Z.size(), 0.0);  // the agents' motion, zero in every other entry
   for (const BlockLayout& b : prob.blocks()) {
     if (b.controlled) continue;
     for (int k = 0; k < n; ++k) {
-      for (int v = 0; v < b.size(); ++v) Z_moved[static_cast<std::size_t>(k * nz + b.offset + v)] += 0.3 + 0.1 * v;
+      for (int v = 0; v < b.size(); ++v) T[static_cast<std::size_t>(k * nz + b.offset + v)] = 0.3 + 0.1 * v - 0.01 * k;
     }
   }
   const SmoothPenalty pen;
-  const auto gradients = [&](const Vec& at, Terms terms, double& total) {
-    Vec G(at.size(), 0.0);
-    total = prob.stage_gradients(n, at.data(), nz, pen, G.data(), nz, Directions::kControlled, terms);
+  const auto gradients = [&](double e) {
+    Vec moved = Z, G(Z.size(), 0.0);
+    for (std::size_t j = 0; j < Z.size(); ++j) moved[j] += e * T[j];
+    prob.stage_gradients(n, moved.data(), nz, pen, G.data(), nz, Directions::kControlled);
     return G;
   };
-  double t_all = 0, t_read = 0, t_all_moved = 0, t_read_moved = 0;
-  const Vec G_all = gradients(Z, Terms::kAll, t_all), G_read = gradients(Z, Terms::kReadingUncontrolled, t_read);
-  const Vec G_all_m = gradients(Z_moved, Terms::kAll, t_all_moved);
-  const Vec G_read_m = gradients(Z_moved, Terms::kReadingUncontrolled, t_read_moved);
-  EXPECT_NEAR(t_all - t_read, t_all_moved - t_read_moved, 1e-12 * std::abs(t_all));
-  EXPECT_GT(std::abs(t_read - t_read_moved), 1e-3);
-  double moved = 0.0;
-  for (std::size_t j = 0; j < Z.size(); ++j) {
-    EXPECT_NEAR(G_all[j] - G_read[j], G_all_m[j] - G_read_m[j], 1e-12 * std::max(1.0, std::abs(G_all[j])))
-        << "entry " << j;
-    moved = std::max(moved, std::abs(G_read[j] - G_read_m[j]));
-  }
-  EXPECT_GT(moved, 1e-3) << "no gradient of a term reading agents moved with them";
-
-  // The second-order pass's G_reading: the same gradients, in the controlled directions.
   struct CurvedPenalty {
     void operator()(double g, int row, double& psi, double& slope, double& curvature) const {
       SmoothPenalty{}(g, row, psi, slope);
@@ -305,12 +291,19 @@ TEST(Batch, TermsReadingAgentsAreWhatMovesWithTheAgents) {
     }
   };
   const int nc = prob.nzc();
-  Vec G2(Z.size(), 0.0), Gr(Z.size(), 0.0), Q(static_cast<std::size_t>(n * nc * nc), 0.0);
-  prob.stage_hessians(n, Z.data(), nz, CurvedPenalty{}, G2.data(), nz, Q.data(), nc * nc,
-                      ConstraintCurvature::kExact, Gr.data());
+  Vec G(Z.size(), 0.0), Gt(Z.size(), 0.0), Q(static_cast<std::size_t>(n * nc * nc), 0.0);
+  const UncontrolledTangent tangent{T.data(), 1e-7, Gt.data()};
+  prob.stage_hessians(n, Z.data(), nz, CurvedPenalty{}, G.data(), nz, Q.data(), nc * nc, ConstraintCurvature::kExact,
+                      &tangent);
+  const double e = 1e-5;
+  const Vec plus = gradients(e), minus = gradients(-e);
+  double moved = 0.0;
   for (std::size_t j = 0; j < Z.size(); ++j) {
-    EXPECT_NEAR(Gr[j], G_read[j], 1e-13 * std::max(1.0, std::abs(G_read[j]))) << "entry " << j;
+    const double reference = (plus[j] - minus[j]) / (2.0 * e);
+    EXPECT_NEAR(Gt[j], reference, 1e-5 * std::max(1.0, std::abs(reference))) << "entry " << j;
+    moved = std::max(moved, std::abs(reference));
   }
+  EXPECT_GT(moved, 1e-3) << "no gradient of a term reading agents moved with them";
 
   // An agent's state in an equality: F then depends on it elsewhere than in costs.
   Primitive equality("equality_reads_agent");

@@ -60,15 +60,23 @@ class VehicleCircleRows final : public ocp::Function {
 
   void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p, int num_seeds,
                        const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
-                       double* hess) const override {
+                       double* hess, const GradientTangent* tangent) const override {
     if (num_seeds != 3 || seeds[0] != 0 || seeds[1] != 1 || seeds[2] != 2) {
-      ad_->penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess);
+      ad_->penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
       return;
     }
+    // The exact tangent needs ψ'', which a gradient pass does not get: there, the difference.
+    const auto rows = [&]<int kWhat>() {
+      if (kWhat != 0 && tangent != nullptr) {
+        return pose_rows<kWhat, kWhat != 0>(n, a, p, row0, penalty, psi, grad, hess, tangent);
+      }
+      if (tangent != nullptr) penalized_tangent_by_difference(n, a, p, num_seeds, seeds, row0, penalty, *tangent);
+      pose_rows<kWhat, false>(n, a, p, row0, penalty, psi, grad, hess, nullptr);
+    };
     switch (what) {
-      case PenaltyDerivatives::kGradient: return pose_rows<0>(n, a, p, row0, penalty, psi, grad, hess);
-      case PenaltyDerivatives::kHessian: return pose_rows<1>(n, a, p, row0, penalty, psi, grad, hess);
-      case PenaltyDerivatives::kGaussNewton: return pose_rows<2>(n, a, p, row0, penalty, psi, grad, hess);
+      case PenaltyDerivatives::kGradient: return rows.template operator()<0>();
+      case PenaltyDerivatives::kHessian: return rows.template operator()<1>();
+      case PenaltyDerivatives::kGaussNewton: return rows.template operator()<2>();
     }
   }
 
@@ -113,10 +121,12 @@ class VehicleCircleRows final : public ocp::Function {
     });
   }
 
-  /// penalized_batch in the directions x, y, θ: kWhat 0 gradient, 1 Hessian, 2 Gauss–Newton.
-  template <int kWhat>
+  /// penalized_batch in the directions x, y, θ: kWhat 0 gradient, 1 Hessian, 2 Gauss–Newton;
+  /// kTangent: also the gradient's derivative as the other vehicle moves along the tangent's
+  /// direction (its x, y [, heading]: w = −δo_j moves (dx, dy), δD = u·w, δu = (w − u δD)/D).
+  template <int kWhat, bool kTangent>
   void pose_rows(int n, const double* a, const double* p, int row0, const RowPenalty& penalty, double* psi,
-                 double* grad, double* hess) const {
+                 double* grad, double* hess, const GradientTangent* tangent) const {
     constexpr bool kTriangle = kWhat != 0, kCurved = kWhat == 1;
     const VehicleCircleGeometry& g = geometry_;
     const double length = p[g.length];
@@ -132,14 +142,22 @@ class VehicleCircleRows final : public ocp::Function {
     for (int k0 = 0; k0 < n; k0 += L) {
       const int m = std::min(L, n - k0);
       alignas(64) double x[L], y[L], th[L], px[L], py[L], hd[L], ct[L], st[L], ch[L], sh[L];
+      alignas(64) double tx[L] = {}, ty[L] = {}, th_other[L] = {};  // the other's motion
       for (int l = 0; l < L; ++l) {  // lanes past the end repeat the last point
-        const double* ak = a + static_cast<std::ptrdiff_t>(k0 + std::min(l, m - 1)) * kArgs;
+        const auto at = static_cast<std::ptrdiff_t>(k0 + std::min(l, m - 1)) * kArgs;
+        const double* ak = a + at;
         x[l] = ak[0];
         y[l] = ak[1];
         th[l] = ak[2];
         px[l] = ak[3];
         py[l] = ak[4];
         hd[l] = kHeadingState ? ak[5] : 0.0;
+        if constexpr (kTangent) {
+          const double* tk = tangent->direction + at;
+          tx[l] = tk[3];
+          ty[l] = tk[4];
+          if constexpr (kHeadingState) th_other[l] = tk[5];
+        }
       }
       ocp::detail::vector_sincos<L>(th, st, ct);
       if constexpr (kHeadingState) {
@@ -150,7 +168,7 @@ class VehicleCircleRows final : public ocp::Function {
           sh[l] = fixed_sin;
         }
       }
-      alignas(64) double gs[3][L] = {}, hs[6][L] = {};
+      alignas(64) double gs[3][L] = {}, hs[6][L] = {}, ts[3][L] = {};
       for (int i = 0; i < kEgo; ++i) {
         const double o = g.ego.offsets[static_cast<std::size_t>(i)];
         alignas(64) double ex[L], ey[L], jx[L], jy[L];
@@ -180,6 +198,16 @@ class VehicleCircleRows final : public ocp::Function {
             gs[0][l] += sl[l] * gx;
             gs[1][l] += sl[l] * gy;
             gs[2][l] += sl[l] * gt;
+            if constexpr (kTangent) {
+              // (dx, dy) moves by w = −δo_j; the row by −u·w, its gradient by −(δu, δu·j).
+              const double wx = -(tx[l] - c * sh[l] * th_other[l]), wy = -(ty[l] + c * ch[l] * th_other[l]);
+              const double dd = ux[l] * wx + uy[l] * wy;
+              const double dux = (wx - ux[l] * dd) * inv[l], duy = (wy - uy[l] * dd) * inv[l];
+              const double drow = -dd, ccu = cu[l] * drow;
+              ts[0][l] += ccu * gx - sl[l] * dux;
+              ts[1][l] += ccu * gy - sl[l] * duy;
+              ts[2][l] += ccu * gt - sl[l] * (dux * jx[l] + duy * jy[l]);
+            }
             if constexpr (kTriangle) {
               const double gv[3] = {gx, gy, gt};
               double h[6] = {gv[0] * gv[0], gv[0] * gv[1], gv[0] * gv[2], gv[1] * gv[1], gv[1] * gv[2], gv[2] * gv[2]};
@@ -204,6 +232,9 @@ class VehicleCircleRows final : public ocp::Function {
       }
       for (int l = 0; l < m; ++l) {
         for (int s = 0; s < 3; ++s) grad[(k0 + l) * 3 + s] = gs[s][l];
+        if constexpr (kTangent) {
+          for (int s = 0; s < 3; ++s) tangent->gradient[(k0 + l) * 3 + s] = ts[s][l];
+        }
         if constexpr (kTriangle) {
           for (int t = 0; t < 6; ++t) hess[(k0 + l) * 6 + t] = hs[t][l];
         }

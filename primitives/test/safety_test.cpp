@@ -174,9 +174,10 @@ TEST(SafetyDistance, HandWrittenPoseDerivativesEqualForwardAD) {
       std::vector<double> psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * 3)),
           hess(static_cast<std::size_t>(n * 6), -7.0);
       std::vector<double> psi_ad = psi, grad_ad = grad, hess_ad = hess;
-      f.penalized_batch(what, n, a.data(), params.data(), 3, seeds, 2, penalty, psi.data(), grad.data(), hess.data());
+      f.penalized_batch(what, n, a.data(), params.data(), 3, seeds, 2, penalty, psi.data(), grad.data(), hess.data(),
+                        nullptr);
       f.Function::penalized_batch(what, n, a.data(), params.data(), 3, seeds, 2, penalty, psi_ad.data(),
-                                  grad_ad.data(), hess_ad.data());
+                                  grad_ad.data(), hess_ad.data(), nullptr);
       for (std::size_t i = 0; i < psi.size(); ++i) EXPECT_NEAR(psi[i], psi_ad[i], 1e-12 * (1.0 + std::abs(psi_ad[i])));
       for (std::size_t i = 0; i < grad.size(); ++i) {
         EXPECT_NEAR(grad[i], grad_ad[i], 1e-10 * (1.0 + std::abs(grad_ad[i]))) << "grad " << i;
@@ -190,13 +191,88 @@ TEST(SafetyDistance, HandWrittenPoseDerivativesEqualForwardAD) {
     const int all[5] = {0, 1, 2, 3, 4};
     std::vector<double> psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * 5)),
         hess(static_cast<std::size_t>(n * 15)), psi_ad = psi, grad_ad = grad, hess_ad = hess;
-    f.penalized_batch(What::kHessian, n, a.data(), params.data(), 5, all, 0, penalty, psi.data(), grad.data(), hess.data());
+    f.penalized_batch(What::kHessian, n, a.data(), params.data(), 5, all, 0, penalty, psi.data(), grad.data(),
+                      hess.data(), nullptr);
     f.Function::penalized_batch(What::kHessian, n, a.data(), params.data(), 5, all, 0, penalty, psi_ad.data(),
-                                grad_ad.data(), hess_ad.data());
+                                grad_ad.data(), hess_ad.data(), nullptr);
     for (std::size_t i = 0; i < grad.size(); ++i) EXPECT_NEAR(grad[i], grad_ad[i], 1e-10 * (1.0 + std::abs(grad_ad[i])));
     for (std::size_t i = 0; i < hess.size(); ++i) EXPECT_NEAR(hess[i], hess_ad[i], 1e-10 * (1.0 + std::abs(hess_ad[i])));
   }
   EXPECT_EQ(compared, 6);
+}
+
+/// As the other vehicle moves (its x, y and, for CV, heading along a direction t), the pose
+/// gradient's derivative computed in the second-order passes equals a central difference of the
+/// forward-AD gradient; the gradient pass, which has no ψ'', gives the default forward difference.
+TEST(SafetyDistance, TheGradientsChangeAsTheOtherVehicleMovesIsExact) {
+  const Config cfg;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const bool crossing : {false, true}) {
+    const ocp::Primitive prim = crossing ? make_cv(cfg, 1) : make_pv(cfg, 1);
+    const ocp::PrimitiveDefinition& def = *prim.members()[0];
+    const ocp::Function* f = nullptr;
+    for (const ocp::Term& t : def.inequalities) {
+      if (t.label == "distance") f = t.function.get();
+    }
+    ASSERT_NE(f, nullptr);
+    const int K = f->num_args(), M = f->num_outputs(), n = 13;
+    std::vector<double> params(def.parameter_defaults);
+    for (std::size_t i = 0; i < def.parameter_names.size(); ++i) {
+      if (def.parameter_names[i] == "heading") params[i] = -0.3;
+    }
+    std::vector<double> a(static_cast<std::size_t>(n * K)), t(a.size(), 0.0);
+    for (int k = 0; k < n; ++k) {
+      double* ak = a.data() + k * K;
+      const double reach = k % 2 == 0 ? 2.0 : 6.0;
+      ak[0] = 50.0 + reach * u(rng);
+      ak[1] = reach * u(rng);
+      ak[2] = 0.5 * u(rng);
+      ak[3] = 50.0 + u(rng);
+      ak[4] = u(rng);
+      if (K == 6) ak[5] = u(rng);
+      for (int i = 3; i < K; ++i) t[static_cast<std::size_t>(k * K + i)] = 10.0 * u(rng);
+    }
+    // A barrier-like penalty: slope and curvature grow towards the constraint.
+    const ocp::Function::RowPenalty penalty{
+        [](const void*, int, const double* g, int count, double* psi, double* slope, double* curvature) {
+          for (int l = 0; l < count; ++l) {
+            const double s = 4.0 - g[l];  // the rows stay below 4 m here
+            psi[l] = -std::log(s);
+            slope[l] = 1.0 / s;
+            curvature[l] = 1.0 / (s * s);
+          }
+        },
+        nullptr};
+    const int seeds[3] = {0, 1, 2};
+    using What = ocp::Function::PenaltyDerivatives;
+    std::vector<double> psi(static_cast<std::size_t>(n * M)), grad(static_cast<std::size_t>(n * 3)),
+        hess(static_cast<std::size_t>(n * 6)), plus = grad, minus = grad;
+    const auto ad_gradient = [&](double e, std::vector<double>& out) {
+      std::vector<double> moved = a;
+      for (std::size_t i = 0; i < a.size(); ++i) moved[i] += e * t[i];
+      f->Function::penalized_batch(What::kGradient, n, moved.data(), params.data(), 3, seeds, 0, penalty,
+                                   psi.data(), out.data(), nullptr, nullptr);
+    };
+    const double e = 1e-6;
+    ad_gradient(e, plus);
+    ad_gradient(-e, minus);
+    double largest = 0.0;
+    for (const What what : {What::kHessian, What::kGaussNewton, What::kGradient}) {
+      std::vector<double> moved(static_cast<std::size_t>(n * 3), -7.0);
+      const ocp::Function::GradientTangent tangent{t.data(), 1e-8, moved.data()};
+      f->penalized_batch(what, n, a.data(), params.data(), 3, seeds, 0, penalty, psi.data(), grad.data(), hess.data(),
+                         &tangent);
+      const double tolerance = what == What::kGradient ? 1e-5 : 1e-7;
+      for (std::size_t i = 0; i < moved.size(); ++i) {
+        const double reference = (plus[i] - minus[i]) / (2.0 * e);
+        EXPECT_NEAR(moved[i], reference, tolerance * (1.0 + std::abs(reference)))
+            << (crossing ? "CV" : "PV") << " entry " << i << " of pass " << static_cast<int>(what);
+        largest = std::max(largest, std::abs(reference));
+      }
+    }
+    EXPECT_GT(largest, 1e-2) << "the gradients did not move with the other vehicle";
+  }
 }
 
 }  // namespace
