@@ -864,7 +864,8 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   bool linearized = false;  // slot 0 holds the linearisation at (u_, x0)
   // The agents' motion first: every linearisation of this update, Newton's included,
   // differentiates the terms reading them along it.
-  if (linearized_state_derivative_ && !uncontrolled_.empty()) prepare_agent_tangent(x0, h, dtau);
+  const bool agents_prepared = linearized_state_derivative_ && !uncontrolled_.empty();  // slot 0 at x0
+  if (agents_prepared) prepare_agent_tangent(x0, h, dtau);
   if (pending_newton_ > 0) {
     const InitializeReport nr =
         newton(t, x0, pending_newton_, settings_.newton_forcing, running_tolerance(), newton_budget(), false);
@@ -884,7 +885,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   const bool from_linearization = linearized_state_derivative_;  // a fixed horizon: dtau1 == dtau
   if (!from_linearization) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {
-    prepare_slot(0, x0.data(), dtau);
+    if (!agents_prepared) prepare_slot(0, x0.data(), dtau);
     residual(u_.data(), 0, dtau, f0_.data(), true);
   }
   rep.residual = norm(f0_.data(), n_);
