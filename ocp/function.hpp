@@ -84,6 +84,12 @@ class Function {
   virtual void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds,
                                       const int* seeds, const double* w, int w_stride, double* hess) const;
 
+  /// Euler steps of a block whose dynamics this Function is, reading only the block's own states:
+  /// for k < n, x_{k+1} = x_k + dtau · F(a_k; p), x_k = x + k · stride (M entries, the block's
+  /// states), a_k[i] = x_k[args[i]]. The default calls value() per step; AutoDiffFunction runs its
+  /// functor inline (an agent's prediction, two per update, without a virtual call per stage).
+  virtual void euler_steps(int n, double dtau, const double* p, const int* args, double* x, int stride) const;
+
   /// Largest K × M of the default jacobian_batch's scratch (ocp::Problem checks its terms).
   static constexpr int kMaxJacobianSize = 32 * 32;
 
@@ -115,6 +121,19 @@ inline void Function::penalized_tangent_by_difference(int n, const double* a, co
       const auto j = static_cast<std::size_t>(i);
       out[i] = (g1[j] - g0[j]) / tangent.step;
     }
+  }
+}
+
+inline void Function::euler_steps(int n, double dtau, const double* p, const int* args, double* x,
+                                  int stride) const {
+  const int K = num_args(), M = num_outputs();
+  std::array<double, 32> a{}, f{};
+  for (int k = 0; k < n; ++k) {
+    const double* xk = x + static_cast<std::ptrdiff_t>(k) * stride;
+    double* next = x + static_cast<std::ptrdiff_t>(k + 1) * stride;
+    for (int i = 0; i < K; ++i) a[static_cast<std::size_t>(i)] = xk[args[i]];
+    value(a.data(), p, f.data());
+    for (int r = 0; r < M; ++r) next[r] = xk[r] + dtau * f[static_cast<std::size_t>(r)];
   }
 }
 
@@ -236,6 +255,17 @@ class AutoDiffFunction final : public Function {
   int num_outputs() const override { return M; }
 
   void value(const double* a, const double* p, double* y) const override { f_(a, p, y); }
+
+  void euler_steps(int n, double dtau, const double* p, const int* args, double* x, int stride) const override {
+    double a[K], f[M];
+    for (int k = 0; k < n; ++k) {
+      const double* xk = x + static_cast<std::ptrdiff_t>(k) * stride;
+      double* next = x + static_cast<std::ptrdiff_t>(k + 1) * stride;
+      for (int i = 0; i < K; ++i) a[i] = xk[args[i]];
+      f_(static_cast<const double*>(a), p, static_cast<double*>(f));
+      for (int r = 0; r < M; ++r) next[r] = xk[r] + dtau * f[r];
+    }
+  }
 
   /// One point on the lanes as well (broadcast): the same code as jacobian_batch with every seed.
   void jacobian(const double* a, const double* p, double* y, double* jac) const override {

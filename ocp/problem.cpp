@@ -133,6 +133,16 @@ Problem::Problem(const Primitive& composed, InputSpace inputs, Horizon horizon)
     }
   }
   for (Resolved& r : dynamics_) r.controlled = blocks_[static_cast<std::size_t>(r.block)].controlled;
+  // Uncontrolled blocks whose one dynamics term reads only their own states: stepped alone.
+  for (Resolved& r : dynamics_) {
+    const BlockLayout& b = blocks_[static_cast<std::size_t>(r.block)];
+    const int* idx = args_of(r);
+    const bool alone = !r.controlled && r.num_outputs == b.size() && r.out_offset == b.offset &&
+                       std::all_of(idx, idx + r.num_args, [&](int i) { return i >= b.offset && i < b.offset + b.size(); });
+    if (!alone) continue;
+    r.own_args_begin = static_cast<int>(own_args_.size());
+    for (int i = 0; i < r.num_args; ++i) own_args_.push_back(idx[i] - b.offset);
+  }
   resolve_seeds(controlled_var);
   controlled_position_.assign(static_cast<std::size_t>(nz()), -1);
   int position = 0;
@@ -313,6 +323,31 @@ void Problem::dynamics(const double* z, double* f, Blocks which) const {
     if (!selected(r, which)) continue;
     gather(r, z, a);
     r.function->value(a, parameters_.data() + r.param_offset, f + r.out_offset);
+  }
+}
+
+void Problem::propagate_uncontrolled(int n, double dtau, double* Z, int z_stride) const {
+  bool rest = false;
+  for (const Resolved& r : dynamics_) {
+    if (r.controlled) continue;
+    if (r.own_args_begin < 0) {
+      rest = true;
+      continue;
+    }
+    r.function->euler_steps(n, dtau, parameters_.data() + r.param_offset, own_args_.data() + r.own_args_begin,
+                            Z + r.out_offset, z_stride);
+  }
+  if (!rest) return;
+  double a[kMaxTermArgs], f[kMaxTermOutputs];
+  for (int k = 0; k < n; ++k) {
+    const double* z = Z + static_cast<std::ptrdiff_t>(k) * z_stride;
+    double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * z_stride;
+    for (const Resolved& r : dynamics_) {
+      if (r.controlled || r.own_args_begin >= 0) continue;
+      gather(r, z, a);
+      r.function->value(a, parameters_.data() + r.param_offset, f);
+      for (int i = 0; i < r.num_outputs; ++i) next[r.out_offset + i] = z[r.out_offset + i] + dtau * f[i];
+    }
   }
 }
 

@@ -132,6 +132,12 @@ class Problem {
   // --- stage evaluation -------------------------------------------------------------------
   /// f(x, u) for the chosen blocks (other entries of f are left untouched).
   void dynamics(const double* z, double* f, Blocks which = Blocks::kAll) const;
+  /// The uncontrolled blocks' states at stages 1 … n by Euler steps from stage 0: z_{k+1} = z_k +
+  /// dtau f(z_k) in their entries (Z stage major, z_stride apart; the other entries untouched).
+  /// A block whose dynamics are one term reading only its own states is stepped through every
+  /// stage in one call (Function::euler_steps), the others stage by stage; the same numbers as
+  /// dynamics(…, Blocks::kUncontrolled) stage by stage.
+  void propagate_uncontrolled(int n, double dtau, double* Z, int z_stride) const;
   /// grad += (∂f/∂z)ᵀ λ over the chosen blocks; λ has nx entries.
   void dynamics_vjp(const double* z, const double* lambda, double* grad,
                     Blocks which = Blocks::kAll) const;
@@ -240,6 +246,8 @@ class Problem {
     bool reads_uncontrolled = false;  // an argument is a state of an uncontrolled block
     int seed_begin = 0;      // into seed_position_ / seed_index_: the arguments that are inputs or
     int num_seeds = 0;       // controlled states (Directions::kControlled)
+    int own_args_begin = -1;  // dynamics of an uncontrolled block alone: its arguments relative to
+                              // the block (into own_args_), or −1
   };
 
   /// Calls jacobian_batch for term r over n stages in chunks, then
@@ -298,7 +306,7 @@ class Problem {
   std::vector<std::string> parameter_names_;
   std::vector<double> parameters_;
   std::vector<int> arg_index_;
-  std::vector<int> seed_position_, seed_index_;
+  std::vector<int> seed_position_, seed_index_, own_args_;
   std::vector<int> controlled_position_;
   int nxc_ = 0;
   bool uncontrolled_read_by_costs_only_ = true, stage_terms_read_uncontrolled_ = false;

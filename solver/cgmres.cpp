@@ -191,14 +191,7 @@ void CGMRES::prepare_slot(int slot, const double* x0, double dtau) {
   std::copy(x0, x0 + nx_, Z);
   std::fill(Z + nx_, Z + nz_, 0.0);
   if (uncontrolled_.empty()) return;
-  const ocp::Problem& p = *problem_;
-  double* f = fbuf_.data();
-  for (int k = 0; k < steps_; ++k) {
-    const double* z = Z + static_cast<std::ptrdiff_t>(k) * nz_;
-    double* next = Z + static_cast<std::ptrdiff_t>(k + 1) * nz_;
-    p.dynamics(z, f, ocp::Blocks::kUncontrolled);
-    for (int i : uncontrolled_) next[i] = z[i] + dtau * f[i];
-  }
+  problem_->propagate_uncontrolled(steps_, dtau, Z, nz_);
 }
 
 void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool linearize) {
@@ -456,6 +449,8 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
   constexpr int nx = 8, nz = 10, nw = 2;
   constexpr std::ptrdiff_t asize = nx * nz, qsize = nz * nz;
   const double dtau = L.dtau;
+  // One pass forward: the recursion of δx is a chain of dependent multiply-adds, and each
+  // stage's q_k = Q_k δz_k, independent of it, fills its latency.
   Vec8 dx = L.dx0 != nullptr ? load8(L.dx0) : Vec8{};
   for (int k = 0; k < L.steps; ++k) {
     double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
@@ -466,9 +461,6 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
     const double* Bt = L.m + k * asize + nx * nx;
     const Vec8 c = load8(Bt) * (dtau * vk[0]) + load8(Bt + 8) * (dtau * vk[1]);
     dx = columns_times8(L.mt + k * asize, dx, c);
-  }
-  for (int k = 0; k < L.steps; ++k) {
-    const double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* Q = L.q + k * qsize;
     double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* src = L.source != nullptr ? L.source + static_cast<std::ptrdiff_t>(k) * nz : nullptr;
@@ -523,9 +515,13 @@ void CGMRES::prepare_agent_tangent(std::span<const double> x0, double h, double 
   prepare_slot(0, x0.data(), dtau);
   const double* Z0 = z_[0].data();
   const double* Z1 = z_[1].data();
+  double* T = agent_tangent_.data();
   for (int k = 0; k <= steps_; ++k) {
     const auto at = static_cast<std::ptrdiff_t>(k) * nz_;
-    for (int i : uncontrolled_) agent_tangent_[static_cast<std::size_t>(at + i)] = (Z1[at + i] - Z0[at + i]) / h;
+    for (const ocp::BlockLayout& b : p.blocks()) {  // block by block: the divisions in vectors
+      if (b.controlled) continue;
+      for (int i = b.offset; i < b.offset + b.size(); ++i) T[at + i] = (Z1[at + i] - Z0[at + i]) / h;
+    }
   }
   agent_tangent_ready_ = true;
 }

@@ -259,6 +259,48 @@ TEST(Batch, WeightedHessiansEqualTheSumOfTheOutputHessians) {
   EXPECT_GE(checked, 2) << "too few curved dynamics were checked";
 }
 
+/// Problem::propagate_uncontrolled steps the agents as dynamics() stage by stage would, to the
+/// bit: blocks whose dynamics read only their own states in one call each (a constant-velocity
+/// agent, one that turns), a block that reads another agent's state stage by stage.
+TEST(Batch, AgentsPropagateAsStageByStage) {
+  Primitive turning("turning");
+  turning.add_block("turner", {"x", "y", "heading", "speed"},
+                    make_function<2, 4>([](const auto* a, const double*, auto* y) {
+                      y[0] = a[1] * cos(a[0]);
+                      y[1] = a[1] * sin(a[0]);
+                      y[2] = 0.3 + 0.0 * a[0];
+                      y[3] = -0.1 * a[1];
+                    }),
+                    {"turner.heading", "turner.speed"});
+  Primitive follower("follower");
+  follower.add_block("chaser", {"x"}, make_function<2, 1>([](const auto* a, const double*, auto* y) {
+                       y[0] = 0.5 * (a[1] - a[0]);
+                     }),
+                     {"chaser.x", "turner.x"});
+  const Problem prob(testing::vehicle() + testing::tracker() + testing::agent(0) + turning + follower,
+                     testing::two_inputs(), {});
+  const int nz = prob.nz(), n = 40;
+  const double dtau = 0.05;
+  Vec Z = random_stages(prob, n + 1, 9), expected = Z;
+  Vec f(static_cast<std::size_t>(prob.nx()));
+  for (int k = 0; k < n; ++k) {
+    const double* z = expected.data() + static_cast<std::ptrdiff_t>(k) * nz;
+    double* next = expected.data() + static_cast<std::ptrdiff_t>(k + 1) * nz;
+    prob.dynamics(z, f.data(), Blocks::kUncontrolled);
+    for (const BlockLayout& b : prob.blocks()) {
+      if (b.controlled) continue;
+      for (int v = 0; v < b.size(); ++v) next[b.offset + v] = z[b.offset + v] + dtau * f[static_cast<std::size_t>(b.offset + v)];
+    }
+  }
+  prob.propagate_uncontrolled(n, dtau, Z.data(), nz);
+  int uncontrolled = 0;
+  for (const BlockLayout& b : prob.blocks()) uncontrolled += b.controlled ? 0 : b.size();
+  EXPECT_EQ(uncontrolled, 9);
+  for (std::size_t j = 0; j < Z.size(); ++j) EXPECT_EQ(Z[j], expected[j]) << "entry " << j;
+  EXPECT_NE(Z[static_cast<std::size_t>(n * nz + prob.index_of("chaser.x"))],
+            Z[static_cast<std::size_t>(prob.index_of("chaser.x"))]);
+}
+
 /// The linearising pass's UncontrolledTangent: as only the agents' states move along a direction,
 /// it hands out the derivative of the stage gradients (controlled directions), the central
 /// difference of stage_gradients() along it, costs and inequalities alike; terms reading no agent
