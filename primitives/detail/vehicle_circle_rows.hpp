@@ -67,10 +67,11 @@ class VehicleCircleRows final : public ocp::Function {
     }
     // The exact tangent needs ψ'', which a gradient pass does not get: there, the difference.
     const auto rows = [&]<int kWhat>() {
-      if (kWhat != 0 && tangent != nullptr) {
-        return pose_rows<kWhat, kWhat != 0>(n, a, p, row0, penalty, psi, grad, hess, tangent);
+      if constexpr (kWhat != 0) {
+        if (tangent != nullptr) return pose_rows<kWhat, true>(n, a, p, row0, penalty, psi, grad, hess, tangent);
+      } else if (tangent != nullptr) {
+        penalized_tangent_by_difference(n, a, p, num_seeds, seeds, row0, penalty, *tangent);
       }
-      if (tangent != nullptr) penalized_tangent_by_difference(n, a, p, num_seeds, seeds, row0, penalty, *tangent);
       pose_rows<kWhat, false>(n, a, p, row0, penalty, psi, grad, hess, nullptr);
     };
     switch (what) {
