@@ -18,6 +18,22 @@
 
 namespace mpcb::ocp {
 
+namespace detail {
+/// Function::euler_steps' loop around `eval(a, f)`, F at one point (K arguments, M outputs, at
+/// most kWidest each): the default passes value(), AutoDiffFunction its functor.
+template <int kWidest, class Eval>
+void euler_loop(int n, int K, int M, double dtau, const int* args, double* x, int stride, Eval&& eval) {
+  double a[kWidest], f[kWidest];
+  for (int k = 0; k < n; ++k) {
+    const double* xk = x + static_cast<std::ptrdiff_t>(k) * stride;
+    double* next = x + static_cast<std::ptrdiff_t>(k + 1) * stride;
+    for (int i = 0; i < K; ++i) a[i] = xk[args[i]];
+    eval(static_cast<const double*>(a), static_cast<double*>(f));
+    for (int r = 0; r < M; ++r) next[r] = xk[r] + dtau * f[r];
+  }
+}
+}  // namespace detail
+
 class Function {
  public:
   virtual ~Function() = default;
@@ -126,15 +142,8 @@ inline void Function::penalized_tangent_by_difference(int n, const double* a, co
 
 inline void Function::euler_steps(int n, double dtau, const double* p, const int* args, double* x,
                                   int stride) const {
-  const int K = num_args(), M = num_outputs();
-  std::array<double, 32> a{}, f{};
-  for (int k = 0; k < n; ++k) {
-    const double* xk = x + static_cast<std::ptrdiff_t>(k) * stride;
-    double* next = x + static_cast<std::ptrdiff_t>(k + 1) * stride;
-    for (int i = 0; i < K; ++i) a[static_cast<std::size_t>(i)] = xk[args[i]];
-    value(a.data(), p, f.data());
-    for (int r = 0; r < M; ++r) next[r] = xk[r] + dtau * f[static_cast<std::size_t>(r)];
-  }
+  detail::euler_loop<32>(n, num_args(), num_outputs(), dtau, args, x, stride,
+                         [&](const double* a, double* f) { value(a, p, f); });
 }
 
 inline void Function::weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds,
@@ -257,14 +266,8 @@ class AutoDiffFunction final : public Function {
   void value(const double* a, const double* p, double* y) const override { f_(a, p, y); }
 
   void euler_steps(int n, double dtau, const double* p, const int* args, double* x, int stride) const override {
-    double a[K], f[M];
-    for (int k = 0; k < n; ++k) {
-      const double* xk = x + static_cast<std::ptrdiff_t>(k) * stride;
-      double* next = x + static_cast<std::ptrdiff_t>(k + 1) * stride;
-      for (int i = 0; i < K; ++i) a[i] = xk[args[i]];
-      f_(static_cast<const double*>(a), p, static_cast<double*>(f));
-      for (int r = 0; r < M; ++r) next[r] = xk[r] + dtau * f[r];
-    }
+    detail::euler_loop<(K > M ? K : M)>(n, K, M, dtau, args, x, stride,
+                                        [&](const double* a, double* f) { f_(a, p, f); });
   }
 
   /// One point on the lanes as well (broadcast): the same code as jacobian_batch with every seed.

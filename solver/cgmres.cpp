@@ -122,7 +122,8 @@ void CGMRES::adopt(const ocp::Problem& p) {
                                  settings_.horizon_growth <= 0.0 && p.uncontrolled_read_by_costs_only();
   stage_terms_read_agents_ = linearized_state_derivative_ && p.stage_terms_read_uncontrolled();
   const std::size_t reading = stage_terms_read_agents_ ? N : 0;
-  size_to(agent_tangent_, linearized_state_derivative_ ? (N + 1) * static_cast<std::size_t>(nz_) : 0);
+  const bool agents_move = linearized_state_derivative_ && !uncontrolled_.empty();
+  size_to(agent_tangent_, agents_move ? (N + 1) * static_cast<std::size_t>(nz_) : 0);
   std::fill(agent_tangent_.begin(), agent_tangent_.end(), 0.0);
   agent_tangent_ready_ = false;
   size_to(tangent_gradient_, reading * static_cast<std::size_t>(nz_));
@@ -225,11 +226,13 @@ void CGMRES::residual(const double* U, int slot, double dtau, double* F, bool li
       std::fill(Q, Q + (e - b) * qsize, 0.0);
       // In an update, the terms reading agents differentiated along their motion too, for
       // linearized_state_derivative().
+      ocp::UncontrolledTangent tangent{nullptr, settings_.difference_step, nullptr};
       const bool along = stage_terms_read_agents_ && agent_tangent_ready_;
-      double* Gt = tangent_gradient_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
-      if (along) std::fill(Gt, Gt + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
-      const ocp::UncontrolledTangent tangent{agent_tangent_.data() + static_cast<std::ptrdiff_t>(b) * nz_,
-                                             settings_.difference_step, Gt};
+      if (along) {
+        tangent.direction = agent_tangent_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+        tangent.gradient = tangent_gradient_.data() + static_cast<std::ptrdiff_t>(b) * nz_;
+        std::fill(tangent.gradient, tangent.gradient + static_cast<std::ptrdiff_t>(e - b) * nz_, 0.0);
+      }
       p.stage_hessians(e - b, Zb, nz_, barrier_.slope_curvature(), G, nz_, Q,
                        static_cast<int>(qsize), settings_.constraint_curvature, along ? &tangent : nullptr);
     } else {
@@ -504,13 +507,17 @@ void CGMRES::jacobian_product(const double* v, double* out, const double* dx0, c
   jacobian_product_kernel(L, v, out);
 }
 
-void CGMRES::prepare_agent_tangent(std::span<const double> x0, double h, double dtau) {
-  const ocp::Problem& p = *problem_;
+void CGMRES::state_rate(std::span<const double> x0, double h) {
   double* z = tmp_.data();
   std::copy(x0.begin(), x0.end(), z);
   std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
-  p.dynamics(z, xdot_.data());  // the agents' part reads no input
+  problem_->dynamics(z, xdot_.data());
   for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
+}
+
+void CGMRES::prepare_agent_tangent(std::span<const double> x0, double h, double dtau) {
+  const ocp::Problem& p = *problem_;
+  state_rate(x0, h);  // the agents' part reads no input: the Newton iterations that follow keep it
   prepare_slot(1, x1_.data(), dtau);
   prepare_slot(0, x0.data(), dtau);
   const double* Z0 = z_[0].data();
@@ -871,13 +878,7 @@ UpdateReport CGMRES::update(double t, std::span<const double> x0) {
   }
   rep.newton_deferred = pending_newton_;
 
-  const ocp::Problem& p = *problem_;
-  // ẋ = f(x, u_0), x₁ = x + h ẋ.
-  double* z = tmp_.data();
-  std::copy(x0.begin(), x0.end(), z);
-  std::copy(u_.begin(), u_.begin() + nu_, z + nx_);
-  p.dynamics(z, xdot_.data());
-  for (int i = 0; i < nx_; ++i) x1_[i] = x0[i] + h * xdot_[i];
+  state_rate(x0, h);  // with u_0 as Newton left it
   const bool from_linearization = linearized_state_derivative_;  // a fixed horizon: dtau1 == dtau
   if (!from_linearization) prepare_slot(1, x1_.data(), dtau1);
   if (!linearized) {

@@ -213,6 +213,8 @@ class CGMRES {
   /// (prediction from x + h ẋ − prediction from x) / h, slots 1 and 0 prepared for them. The
   /// linearisations of the update that follows differentiate the stage terms along it.
   void prepare_agent_tangent(std::span<const double> x0, double h, double dtau);
+  /// ẋ = f(x, u_0) into xdot_ and x₁ = x + h ẋ into x1_.
+  void state_rate(std::span<const double> x0, double h);
   /// J(U) of the discretised problem (forward sweep only), for the Newton line search.
   double cost(const double* U, int slot, double dtau);
   /// The Newton line search's merit at x0 (slot 0 prepared): J without equalities, else ‖F‖.
