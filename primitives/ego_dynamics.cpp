@@ -36,10 +36,12 @@ static_assert(ego::kX == 0 && ego::kY == 1 && ego::kTheta == 2 && ego::kV == 3 &
 /// Rows x, y, θ: the Frenet kinematics. a = x, y, θ, v, vy, r.
 ocp::DynamicsPart frenet_part(int curv) {
   return {ocp::make_function<6, 3>([=](const auto* a, const double* q, auto* y) {
-            const auto fr = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
-            y[0] = fr.s_dot;
-            y[1] = fr.y_dot;
-            y[2] = fr.theta_dot;
+            with_curvature(a[0], q + curv, [&](const auto& kappa) {
+              const auto fr = frenet_rates(kappa, a[1], a[2], a[3], a[4], a[5]);
+              y[0] = fr.s_dot;
+              y[1] = fr.y_dot;
+              y[2] = fr.theta_dot;
+            });
           }),
           {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kV),
            ego::var(ego::kVy), ego::var(ego::kR)}};

@@ -51,13 +51,18 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
 
   // a = x, y, theta, v, vy, r, delta [, ddelta]
   const auto state_part = [=](const auto* a, const double* q) {
-    const auto rates = frenet_rates(a[0], a[1], a[2], a[3], a[4], a[5], q + curv);
-    const auto delta_kappa = atan(wheelbase * rates.kappa);
-    const auto theta_kappa = -atan(cg_to_rear_axle * rates.kappa);
-    auto j = q[iqyd] * square(rates.y_dot) + q[iqth] * square(a[2] - theta_kappa) +
-             q[iqthd] * square(rates.theta_dot) + q[iqd] * square(a[6] - delta_kappa);
-    if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
-    return j;
+    return with_curvature(a[0], q + curv, [&](const auto& kappa) {
+      const auto delta_kappa = atan(wheelbase * kappa);
+      const auto theta_kappa = -atan(cg_to_rear_axle * kappa);
+      const auto c = cos(a[2]);
+      const auto sn = sin(a[2]);
+      const auto y_dot = a[3] * sn + a[4] * c;
+      const auto theta_dot = heading_rate(kappa, a[1], c, sn, a[3], a[4], a[5]);
+      auto j = q[iqyd] * square(y_dot) + q[iqth] * square(a[2] - theta_kappa) +
+               q[iqthd] * square(theta_dot) + q[iqd] * square(a[6] - delta_kappa);
+      if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
+      return j;
+    });
   };
   std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
                                    ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR),
@@ -85,19 +90,20 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
   const double o_rear = -veh.cg_to_rear();
   const double half_width = 0.5 * veh.width;
   p.add_inequality("bounds", ocp::make_function<4, 6>([=](const auto* a, const double* q, auto* y) {
-                     const auto kappa = curvature(a[0], q + curv);
                      const auto st = sin(a[2]);
                      const auto ct = cos(a[2]);
-                     const auto corner = [&](double o, double across) {
-                       const auto e = a[1] + o * st + across * ct;
-                       const auto l = o * ct - across * st;
-                       const auto metric = smooth_floor(1.0 - kappa * e, kMetricFloor, kMetricFloorWidth);
-                       return e - kappa * square(l) / (2.0 * metric);
-                     };
-                     y[0] = q[iymin] - corner(o_front, -half_width);
-                     y[1] = q[iymin] - corner(o_rear, -half_width);
-                     y[2] = corner(o_front, half_width) - q[iymax];
-                     y[3] = corner(o_rear, half_width) - q[iymax];
+                     with_curvature(a[0], q + curv, [&](const auto& kappa) {
+                       const auto corner = [&](double o, double across) {
+                         const auto e = a[1] + o * st + across * ct;
+                         if (straight(kappa)) return e;
+                         const auto l = o * ct - across * st;
+                         return e - kappa * square(l) / (2.0 * frenet_metric(kappa, e));
+                       };
+                       y[0] = q[iymin] - corner(o_front, -half_width);
+                       y[1] = q[iymin] - corner(o_rear, -half_width);
+                       y[2] = corner(o_front, half_width) - q[iymax];
+                       y[3] = corner(o_rear, half_width) - q[iymax];
+                     });
                      y[4] = q[idmin] - a[3];
                      y[5] = a[3] - q[idmax];
                    }),

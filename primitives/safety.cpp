@@ -39,13 +39,13 @@ std::string add_crossing_block(ocp::Primitive& p, const Config& c, int id) {
   const int curv = add_curvature_parameters(p, c);
   p.add_block(block, {crossing::kNames.begin(), crossing::kNames.end()},
               ocp::make_function<4, 4>([=](const auto* a, const double* q, auto* y) {
-                const auto kappa = curvature(a[0], q + curv);
-                const auto metric = smooth_floor(1.0 - kappa * a[1], kMetricFloor, kMetricFloorWidth);
-                const auto s_dot = a[3] * cos(a[2]) / metric;
-                y[0] = s_dot;
-                y[1] = a[3] * sin(a[2]);
-                y[2] = -kappa * s_dot;
-                y[3] = 0.0 * a[3];
+                with_curvature(a[0], q + curv, [&](const auto& kappa) {
+                  const auto s_dot = a[3] * cos(a[2]) / frenet_metric(kappa, a[1]);
+                  y[0] = s_dot;
+                  y[1] = a[3] * sin(a[2]);
+                  y[2] = -kappa * s_dot;
+                  y[3] = 0.0 * a[3];
+                });
               }),
               {block + ".x", block + ".y", block + ".heading", block + ".speed"});
   return block;

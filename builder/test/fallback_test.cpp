@@ -11,6 +11,7 @@
 #include "builder/mpc_builder.hpp"
 #include "builder/plan_check.hpp"
 #include "builder/test/test_agents.hpp"
+#include "primitives/ego_state.hpp"
 
 namespace mpcb::builder {
 namespace {
@@ -251,6 +252,27 @@ FirstCycle first_cycle(MpcBuilder& b, const Observation& o, const TaskCommand& t
   return c;
 }
 
+/// A copy of the predicted trajectory z (stage stride nz) in which the ego drives straight on at
+/// its initial speed, inputs zero; the other blocks as predicted.
+std::vector<double> keeping_speed(const ocp::Problem& p, std::vector<double> z, double dtau) {
+  int ego = -1;
+  for (const ocp::BlockLayout& b : p.blocks()) {
+    if (b.name == primitives::kEgoBlock) ego = b.offset;
+  }
+  const int nz = p.nz();
+  const double x0 = z[static_cast<std::size_t>(ego + primitives::ego::kX)], y0 = z[static_cast<std::size_t>(ego + primitives::ego::kY)];
+  const double v0 = z[static_cast<std::size_t>(ego + primitives::ego::kV)];
+  for (std::size_t k = 0; k * static_cast<std::size_t>(nz) < z.size(); ++k) {
+    double* stage = z.data() + k * static_cast<std::size_t>(nz);
+    for (int i = 0; i < primitives::ego::kSize; ++i) stage[ego + i] = 0.0;
+    stage[ego + primitives::ego::kX] = x0 + v0 * dtau * static_cast<double>(k);
+    stage[ego + primitives::ego::kY] = y0;
+    stage[ego + primitives::ego::kV] = v0;
+    for (int i = p.nx(); i < nz; ++i) stage[i] = 0.0;
+  }
+  return z;
+}
+
 /// The ego at 20 m/s with a car 6.5 m (bumper to bumper) behind it in its lane at `speed`.
 StraightRoad car_close_behind(double speed) {
   StraightRoad road;
@@ -292,9 +314,11 @@ TEST(MinimalRisk, WithAFasterCarBehindAndNoWayClearItTakesTheLeastClosingSpeed) 
   const FirstCycle c = first_cycle(b, road.o, t);
   MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
   PlanCheck check{PlanCheckSettings{}};
-  // No lane to cruise to: braking in lane, braking hard and the solver's plan (which keeps its
-  // speed) all intrude; the plan meets the follower at the lowest relative speed.
-  const FallbackInput f = m.input(*c.problem, check, c.x0, 0.01, road.o, t, c.z, {});
+  // No lane to cruise to: braking in lane, braking hard and a plan that keeps its speed all
+  // intrude; that plan meets the follower at the lowest relative speed. (The plan is written
+  // here, not taken from the cold start, whose local optimum moves with rounding.)
+  const std::vector<double> keep_speed = keeping_speed(*c.problem, c.z, 0.01);
+  const FallbackInput f = m.input(*c.problem, check, c.x0, 0.01, road.o, t, keep_speed, {});
   EXPECT_EQ(f.kind, FallbackKind::kSolverPlan);
   EXPECT_GT(f.da, -1.0);
   // Against a pedestrian the ego's own speed still decides: standing is the least harm.

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -85,25 +86,103 @@ T curvature(const T& s, const double* p) {
   return kappa;
 }
 
+/// Beyond this many widths from a step, σ((s − s_i)/w) is 0 or 1 to the last bit (tanh(20) rounds
+/// to 1) and its derivatives are exactly 0.
+inline constexpr double kCurvatureFlatWidths = 40.0;
+
+/// κ(s) as a plain number when it is constant to the last bit at every point s holds (every
+/// step of the profile at least kCurvatureFlatWidths widths away, all points on the same side):
+/// the value curvature() gives, summed in its order. Otherwise nullopt.
+template <class T>
+std::optional<double> flat_curvature(const T& s, const double* p) {
+  const auto points = [&] {
+    if constexpr (std::is_same_v<T, double>) {
+      return std::array<double, 1>{s};
+    } else {
+      return value(s).v;
+    }
+  }();
+  const double w = p[kCurvatureWidth];
+  double kappa = p[kCurvatureValues];
+  for (int i = 1; i < kMaxCurvatureSegments; ++i) {
+    const double step = p[kCurvatureValues + i] - p[kCurvatureValues + i - 1];
+    if (step == 0.0) continue;
+    bool after = true, before = true;
+    for (double si : points) {
+      const double z = (si - p[kCurvatureStarts + i - 1]) / w;
+      after = after && z >= kCurvatureFlatWidths;
+      before = before && z <= -kCurvatureFlatWidths;
+    }
+    if (after) {
+      kappa = kappa + step;
+    } else if (!before) {
+      return std::nullopt;
+    }
+  }
+  return kappa;
+}
+
+/// f(κ(s)): with κ a double where the profile is flat over the points of s (flat_curvature), so
+/// that a term's derivatives carry no identically zero κ through its arithmetic (on a straight
+/// road, most of the lateral terms' work); otherwise with κ of s's type. f returns the same type
+/// for either.
+template <class T, class F>
+decltype(auto) with_curvature(const T& s, const double* p, F&& f) {
+  if constexpr (!std::is_same_v<T, double>) {
+    if (const std::optional<double> flat = flat_curvature(s, p)) return f(*flat);
+  }
+  return f(curvature(s, p));
+}
+
 /// Below this, 1 − κ y (the Frenet metric factor) is floored smoothly: the model is finite even
 /// when a trial trajectory crosses the centre of curvature (it is meaningless there anyway).
 inline constexpr double kMetricFloor = 0.1;
 inline constexpr double kMetricFloorWidth = 0.02;
 
-/// Frenet rates of the ego: ṡ = (v cosθ − vy sinθ) / (1 − κ y), ẏ = v sinθ + vy cosθ,
-/// θ̇ = r − κ ṡ; and κ(s) itself.
+/// True where κ is known to be exactly 0 over all points (a double from with_curvature: a
+/// straight stretch): terms skip the arithmetic that κ = 0 cancels exactly (bit for bit).
+template <class K>
+bool straight(const K& kappa) {
+  if constexpr (std::is_same_v<K, double>) {
+    return kappa == 0.0;
+  } else {
+    return false;
+  }
+}
+
+/// The Frenet metric 1 − κ y, floored smoothly (kMetricFloor).
+template <class K, class T>
+auto frenet_metric(const K& kappa, const T& y) {
+  return smooth_floor(1.0 - kappa * y, kMetricFloor, kMetricFloorWidth);
+}
+
+/// ṡ = (v cosθ − vy sinθ) / (1 − κ y) from cosθ, sinθ.
+template <class K, class T>
+T path_speed(const K& kappa, const T& y, const T& c, const T& sn, const T& v, const T& vy) {
+  const T along = v * c - vy * sn;
+  if (straight(kappa)) return along / frenet_metric(0.0, 0.0);
+  return along / frenet_metric(kappa, y);
+}
+
+/// θ̇ = r − κ ṡ, the rate of the heading relative to the path.
+template <class K, class T>
+T heading_rate(const K& kappa, const T& y, const T& c, const T& sn, const T& v, const T& vy, const T& r) {
+  if (straight(kappa)) return r;
+  return r - kappa * path_speed(kappa, y, c, sn, v, vy);
+}
+
+/// Frenet rates of the ego at curvature κ (a double or of the states' type): ṡ, ẏ = v sinθ +
+/// vy cosθ and θ̇.
 template <class T>
 struct FrenetRates {
-  T s_dot, y_dot, theta_dot, kappa;
+  T s_dot, y_dot, theta_dot;
 };
-template <class T>
-FrenetRates<T> frenet_rates(const T& s, const T& y, const T& theta, const T& v, const T& vy,
-                            const T& r, const double* curvature_params) {
-  const T kappa = curvature(s, curvature_params);
+template <class T, class K>
+FrenetRates<T> frenet_rates(const K& kappa, const T& y, const T& theta, const T& v, const T& vy,
+                            const T& r) {
   const T c = cos(theta), sn = sin(theta);
-  const T metric = smooth_floor(1.0 - kappa * y, kMetricFloor, kMetricFloorWidth);
-  const T s_dot = (v * c - vy * sn) / metric;
-  return {s_dot, v * sn + vy * c, r - kappa * s_dot, kappa};
+  const T s_dot = path_speed(kappa, y, c, sn, v, vy);
+  return {s_dot, v * sn + vy * c, straight(kappa) ? r : r - kappa * s_dot};
 }
 
 // --- covering circles ---------------------------------------------------------------------------

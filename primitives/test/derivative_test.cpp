@@ -21,18 +21,17 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class Derivatives : public ::testing::TestWithParam<Case> {};
 
-TEST_P(Derivatives, MatchCentralFiniteDifferences) {
+/// The terms' derivatives against central differences at random points with x in [x_lo, x_hi].
+void expect_derivatives_match(const Case& c, const CurvatureProfile* profile, double x_lo, double x_hi) {
   const Config cfg;
-  Stage s(GetParam().make(cfg), cfg);
-  // A curved line: steps at s = 15, 25, 32 (inside the sampled x range).
-  const CurvatureProfile profile{{0.0, 15.0, 25.0, 32.0}, {0.0, 0.08, -0.05, 0.02}};
-  set_curvature(s.problem, curvature_slots(s.problem), profile);
+  Stage s(c.make(cfg), cfg);
+  if (profile != nullptr) set_curvature(s.problem, curvature_slots(s.problem), *profile);
   const ocp::Problem& prob = s.problem;
   std::mt19937 rng(7);
   const auto in = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   for (int trial = 0; trial < 6; ++trial) {
     for (double& v : s.z) v = in(-1.0, 1.0);
-    s.ego(ego::kX) = in(10.0, 35.0);
+    s.ego(ego::kX) = in(x_lo, x_hi);
     s.ego(ego::kV) = trial == 0 ? 0.3 : in(0.5, 15.0);  // includes the low-speed floor of DBM
     for (const auto& b : prob.blocks()) {
       if (b.name == "ego") continue;
@@ -42,6 +41,22 @@ TEST_P(Derivatives, MatchCentralFiniteDifferences) {
     ocp::testing::expect_derivatives_match_finite_differences(prob, s.z, rng, 2e-6);
     ocp::testing::expect_second_derivatives_match_finite_differences(prob, s.z, rng, 2e-5);
   }
+}
+
+TEST_P(Derivatives, MatchCentralFiniteDifferences) {
+  // A curved line: steps at s = 15, 25, 32 (inside the sampled x range).
+  const CurvatureProfile profile{{0.0, 15.0, 25.0, 32.0}, {0.0, 0.08, -0.05, 0.02}};
+  expect_derivatives_match(GetParam(), &profile, 10.0, 35.0);
+}
+
+// Where the profile is flat (a constant arc, its steps far away) and on a straight line, the terms
+// take κ as a number (detail::with_curvature) and skip what κ = 0 cancels: their own code paths.
+TEST_P(Derivatives, MatchCentralFiniteDifferencesOnAConstantArc) {
+  const CurvatureProfile profile{{0.0, 200.0}, {0.03, 0.0}};
+  expect_derivatives_match(GetParam(), &profile, 10.0, 35.0);
+}
+TEST_P(Derivatives, MatchCentralFiniteDifferencesOnAStraightLine) {
+  expect_derivatives_match(GetParam(), nullptr, 10.0, 35.0);
 }
 
 ocp::Primitive with_kbm(const Config& c, ocp::Primitive p) { return make_kbm(c) + p; }
