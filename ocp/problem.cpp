@@ -584,6 +584,9 @@ void Problem::add_term_hessian(int M, int S, const int* zidx, const double* w, c
     case 2: return accumulate_term_hessian<2>(M, S, pos, w, c, jac, hess, nc, Q);
     case 3: return accumulate_term_hessian<3>(M, S, pos, w, c, jac, hess, nc, Q);
     case 4: return accumulate_term_hessian<4>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 5: return accumulate_term_hessian<5>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 6: return accumulate_term_hessian<6>(M, S, pos, w, c, jac, hess, nc, Q);
+    case 7: return accumulate_term_hessian<7>(M, S, pos, w, c, jac, hess, nc, Q);
     case 8: return accumulate_term_hessian<8>(M, S, pos, w, c, jac, hess, nc, Q);
     case 10: return accumulate_term_hessian<10>(M, S, pos, w, c, jac, hess, nc, Q);
     default: return accumulate_term_hessian<0>(M, S, pos, w, c, jac, hess, nc, Q);

@@ -433,16 +433,16 @@ inline void store8(double* p, const Vec8& v) { std::memcpy(p, &v, sizeof v); }
 inline double sum8(const Vec8& v) {
   return ((v[0] + v[1]) + (v[2] + v[3])) + ((v[4] + v[5]) + (v[6] + v[7]));
 }
-/// Σ_j cols_j x[j] over eight columns of eight, as two interleaved sums.
+/// Σ_j cols_j x[j] + init over eight columns of eight, as four interleaved sums: the recursions'
+/// chain from stage to stage is two multiply-adds and two additions deep.
 inline Vec8 columns_times8(const double* cols, const Vec8& x, const Vec8& init) {
-  Vec8 even = init + load8(cols) * x[0], odd = load8(cols + 8) * x[1];
-  even += load8(cols + 16) * x[2];
-  odd += load8(cols + 24) * x[3];
-  even += load8(cols + 32) * x[4];
-  odd += load8(cols + 40) * x[5];
-  even += load8(cols + 48) * x[6];
-  odd += load8(cols + 56) * x[7];
-  return even + odd;
+  Vec8 s0 = init + load8(cols) * x[0], s1 = load8(cols + 8) * x[1];
+  Vec8 s2 = load8(cols + 16) * x[2], s3 = load8(cols + 24) * x[3];
+  s0 += load8(cols + 32) * x[4];
+  s1 += load8(cols + 40) * x[5];
+  s2 += load8(cols + 48) * x[6];
+  s3 += load8(cols + 56) * x[7];
+  return (s0 + s1) + (s2 + s3);
 }
 
 /// jacobian_product_kernel for 8 controlled states, 2 inputs and no equalities (every driving set), on
