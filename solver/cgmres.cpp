@@ -456,8 +456,9 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
   // stage's q_k = Q_k δz_k, independent of it, fills its latency.
   Vec8 dx = L.dx0 != nullptr ? load8(L.dx0) : Vec8{};
   for (int k = 0; k < L.steps; ++k) {
-    double* dz = L.dz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
+    const Vec8 dz8 = dx;
+    double dz[nz];  // δz_k = [δx_k; v_k], needed in this stage only
     store8(dz, dx);
     dz[8] = vk[0];
     dz[9] = vk[1];
@@ -467,18 +468,18 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
     const double* Q = L.q + k * qsize;
     double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* src = L.source != nullptr ? L.source + static_cast<std::ptrdiff_t>(k) * nz : nullptr;
+    // Q is symmetric: the first eight entries by rows (whole registers), the last two as rows 8
+    // and 9 dotted with δz.
     Vec8 lo_even = src != nullptr ? load8(src) : Vec8{}, lo_odd = {};
-    double hi0 = src != nullptr ? src[8] : 0.0, hi1 = src != nullptr ? src[9] : 0.0;
-    for (int i = 0; i < nz; i += 2) {  // Q is symmetric: by rows
-      const double a = dz[i], b = dz[i + 1];
-      lo_even += load8(Q + i * nz) * a;
-      lo_odd += load8(Q + (i + 1) * nz) * b;
-      hi0 += Q[i * nz + 8] * a + Q[(i + 1) * nz + 8] * b;
-      hi1 += Q[i * nz + 9] * a + Q[(i + 1) * nz + 9] * b;
+    for (int i = 0; i < nz; i += 2) {
+      lo_even += load8(Q + i * nz) * dz[i];
+      lo_odd += load8(Q + (i + 1) * nz) * dz[i + 1];
     }
     store8(q, lo_even + lo_odd);
-    q[8] = hi0;
-    q[9] = hi1;
+    const double* row8 = Q + 8 * nz;
+    const double* row9 = Q + 9 * nz;
+    q[8] = (src != nullptr ? src[8] : 0.0) + sum8(load8(row8) * dz8) + (row8[8] * dz[8] + row8[9] * dz[9]);
+    q[9] = (src != nullptr ? src[9] : 0.0) + sum8(load8(row9) * dz8) + (row9[8] * dz[8] + row9[9] * dz[9]);
   }
   double dx_n[nx], dl_n[nx];
   store8(dx_n, dx);
@@ -602,11 +603,7 @@ double CGMRES::input_bound_values(const double* u) const {
   return v;
 }
 
-double CGMRES::norm(const double* v, int n) {
-  double s = 0.0;
-  for (int i = 0; i < n; ++i) s += v[i] * v[i];
-  return std::sqrt(s);
-}
+double CGMRES::norm(const double* v, int n) { return std::sqrt(dot(v, v, n)); }
 
 double CGMRES::residual_norm(double t, std::span<const double> x0) {
   const double dtau = stage_dt(t);

@@ -18,6 +18,20 @@
 
 namespace mpcb::solver {
 
+/// Σ a_l b_l in sixteen partial sums (two registers of eight): a plain loop is one chain of n
+/// dependent additions, which the compiler may not reorder.
+inline double dot(const double* a, const double* b, int n) {
+  double s[16] = {};
+  int l = 0;
+  for (; l + 16 <= n; l += 16) {
+    for (int t = 0; t < 16; ++t) s[t] += a[l + t] * b[l + t];
+  }
+  for (int t = 0; t < 8; ++t) s[t] += s[t + 8];
+  double r = ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  for (; l < n; ++l) r += a[l] * b[l];
+  return r;
+}
+
 struct GmresResult {
   int iterations = 0;
   double initial_residual = 0.0;  ///< ‖r₀‖
@@ -54,9 +68,7 @@ class Gmres {
     }
     GmresResult res;
     if (n == 0 || kmax == 0) return res;
-    double beta = 0.0;
-    for (int i = 0; i < n; ++i) beta += r0[i] * r0[i];
-    beta = std::sqrt(beta);
+    const double beta = std::sqrt(dot(r0, r0, n));
     res.initial_residual = beta;
     res.residual = beta;
     // A zero right-hand side has the solution d = 0; a non-finite one has none (the caller
@@ -80,14 +92,11 @@ class Gmres {
       // Modified Gram–Schmidt against v_0 … v_j.
       for (int i = 0; i <= j; ++i) {
         const double* vi = V(i);
-        double hij = 0.0;
-        for (int l = 0; l < n; ++l) hij += w[l] * vi[l];
+        const double hij = dot(w, vi, n);
         H(i, j) = hij;
         for (int l = 0; l < n; ++l) w[l] -= hij * vi[l];
       }
-      double hnext = 0.0;
-      for (int l = 0; l < n; ++l) hnext += w[l] * w[l];
-      hnext = std::sqrt(hnext);
+      const double hnext = std::sqrt(dot(w, w, n));
       H(j + 1, j) = hnext;
       // Previous rotations on the new column, then a new rotation zeroing H(j+1, j).
       for (int i = 0; i < j; ++i) {
