@@ -457,7 +457,6 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
   Vec8 dx = L.dx0 != nullptr ? load8(L.dx0) : Vec8{};
   for (int k = 0; k < L.steps; ++k) {
     const double* vk = v + static_cast<std::ptrdiff_t>(k) * nw;
-    const Vec8 dz8 = dx;
     double dz[nz];  // δz_k = [δx_k; v_k], needed in this stage only
     store8(dz, dx);
     dz[8] = vk[0];
@@ -468,18 +467,18 @@ void jacobian_product_kernel_8x2(const Linearization& L, const double* __restric
     const double* Q = L.q + k * qsize;
     double* q = L.qdz + static_cast<std::ptrdiff_t>(k) * nz;
     const double* src = L.source != nullptr ? L.source + static_cast<std::ptrdiff_t>(k) * nz : nullptr;
-    // Q is symmetric: the first eight entries by rows (whole registers), the last two as rows 8
-    // and 9 dotted with δz.
     Vec8 lo_even = src != nullptr ? load8(src) : Vec8{}, lo_odd = {};
-    for (int i = 0; i < nz; i += 2) {
-      lo_even += load8(Q + i * nz) * dz[i];
-      lo_odd += load8(Q + (i + 1) * nz) * dz[i + 1];
+    double hi0 = src != nullptr ? src[8] : 0.0, hi1 = src != nullptr ? src[9] : 0.0;
+    for (int i = 0; i < nz; i += 2) {  // Q is symmetric: by rows
+      const double a = dz[i], b = dz[i + 1];
+      lo_even += load8(Q + i * nz) * a;
+      lo_odd += load8(Q + (i + 1) * nz) * b;
+      hi0 += Q[i * nz + 8] * a + Q[(i + 1) * nz + 8] * b;
+      hi1 += Q[i * nz + 9] * a + Q[(i + 1) * nz + 9] * b;
     }
     store8(q, lo_even + lo_odd);
-    const double* row8 = Q + 8 * nz;
-    const double* row9 = Q + 9 * nz;
-    q[8] = (src != nullptr ? src[8] : 0.0) + sum8(load8(row8) * dz8) + (row8[8] * dz[8] + row8[9] * dz[9]);
-    q[9] = (src != nullptr ? src[9] : 0.0) + sum8(load8(row9) * dz8) + (row9[8] * dz[8] + row9[9] * dz[9]);
+    q[8] = hi0;
+    q[9] = hi1;
   }
   double dx_n[nx], dl_n[nx];
   store8(dx_n, dx);
