@@ -17,7 +17,8 @@ namespace mpcb::solver {
 class RelaxedBarrier {
  public:
   RelaxedBarrier(double weight, double relaxation)
-      : r_(weight), delta_(relaxation), log_delta_(std::log(relaxation)) {}
+      : r_(weight), delta_(relaxation), log_delta_(std::log(relaxation)),
+        inv_delta2_(1.0 / (relaxation * relaxation)) {}
 
   double weight() const { return r_; }
   double relaxation() const { return delta_; }
@@ -59,9 +60,14 @@ class RelaxedBarrier {
   struct SlopeCurvature {
     const RelaxedBarrier* barrier;
     void operator()(double g, int /*row*/, double& psi, double& dpsi, double& ddpsi) const {
+      // slope() and curvature() from one reciprocal: the per-row call is eight lanes of this.
+      const double s = -g, r = barrier->r_, delta = barrier->delta_;
+      const double inv = 1.0 / std::max(s, delta);
+      const double logarithmic = r * inv;
+      const double quadratic = r * (2.0 * delta - s) * barrier->inv_delta2_;
       psi = 0.0;
-      dpsi = barrier->slope(g);
-      ddpsi = barrier->curvature(g);
+      dpsi = s >= delta ? logarithmic : quadratic;
+      ddpsi = logarithmic * inv;
     }
   };
   SlopeCurvature slope_curvature() const { return SlopeCurvature{this}; }
@@ -80,7 +86,7 @@ class RelaxedBarrier {
   }
 
  private:
-  double r_, delta_, log_delta_;
+  double r_, delta_, log_delta_, inv_delta2_;
 };
 
 }  // namespace mpcb::solver
