@@ -84,6 +84,8 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("crossing_speed", z.crossing_speed, Rule::kPositive);
       c.real("crossing_margin", z.crossing_margin, Rule::kNonNegative);
       c.real("crossing_horizon", z.crossing_horizon, Rule::kPositive);
+      c.boolean("keep_clear", z.keep_clear);
+      c.real("keep_clear_reach", z.keep_clear_reach, Rule::kNonNegative);
     });
     g.section("lane_change", [&](Fields& c) {
       LaneChangeGapSettings& l = s.lane_change;

@@ -50,6 +50,7 @@ void GapAcceptanceSettings::validate() const {
   check(positive(zones.crossing_speed), "zones.crossing_speed");
   check(non_negative(zones.crossing_margin), "zones.crossing_margin");
   check(positive(zones.crossing_horizon), "zones.crossing_horizon");
+  check(non_negative(zones.keep_clear_reach), "zones.keep_clear_reach");
   check(positive(lane_change.merge_time), "lane_change.merge_time");
   check(non_negative(lane_change.merge_acceleration), "lane_change.merge_acceleration");
   check(non_negative(lane_change.min_gap), "lane_change.min_gap");
@@ -289,14 +290,25 @@ double GapAcceptance::time_to_cover(double distance, double v0, double v_ref) co
 void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCommand& task) {
   const ZoneGapSettings& set = settings_.zones;
   crossing_count_ = 0;
+  keep_clear_.clear();
   if (!set.crossing_pedestrians) return;
   // The corridor the ego sweeps: its width grown by the margin, around where it is and where the
   // lateral task takes it.
   const double half = 0.5 * ego_width_ + set.crossing_margin;
   const double lo = std::min(obs.ego.d, task.d_ref) - half, hi = std::max(obs.ego.d, task.d_ref) + half;
   for (const AgentObservation& a : obs.agents) {
-    if (a.kind != AgentKind::kPedestrian || std::abs(a.vd) < set.crossing_speed) continue;
+    if (a.kind != AgentKind::kPedestrian) continue;
     const double r = 0.5 * std::max(a.length, a.width);
+    if (std::abs(a.vd) < set.crossing_speed) {
+      // Standing beside the corridor (not in it: the PED rows keep the ego off those).
+      const double beside = std::max(lo - r - a.d, a.d - r - hi);
+      if (set.keep_clear && std::hypot(a.vs, a.vd) < set.crossing_speed && beside > 0.0 &&
+          beside <= set.keep_clear_reach) {
+        keep_clear_.push_back({a.s - r - set.crossing_margin - cg_to_front_,
+                               a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_)});
+      }
+      continue;
+    }
     // When its centre is within r of the corridor, walking straight on.
     const double t_a = (lo - r - a.d) / a.vd, t_b = (hi + r - a.d) / a.vd;
     const double t_from = std::max(0.0, std::min(t_a, t_b));
@@ -376,8 +388,26 @@ void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {
   yielding_ = conflict;
   if (yielding_) {
     effective_.longitudinal = LongitudinalTask::kStop;
-    effective_.s_stop = s_wait + cg_to_front_;
+    effective_.s_stop = clear_of_standing(s_wait, s, v) + cg_to_front_;
   }
+}
+
+double GapAcceptance::clear_of_standing(double s_wait, double s, double v) const {
+  const ZoneGapSettings& set = settings_.zones;
+  double wait = s_wait;
+  // Each pass moves the wait behind one way across it overlaps; at most one pass per way.
+  for (std::size_t pass = 0; pass <= keep_clear_.size(); ++pass) {
+    bool moved = false;
+    for (const Interval& w : keep_clear_) {
+      if (w.enter < wait && wait < w.exit) {
+        wait = w.enter - set.stop_margin;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  if (wait <= s || v * v > 2.0 * set.max_deceleration * (wait - s)) return s_wait;
+  return wait;
 }
 
 }  // namespace mpcb::builder

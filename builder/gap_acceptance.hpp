@@ -65,6 +65,13 @@ struct ZoneGapSettings {
   double crossing_speed = 0.2;     ///< [m/s] a pedestrian crosses from this lateral speed
   double crossing_margin = 0.5;    ///< [m] the corridor is the ego's width grown by this each side
   double crossing_horizon = 10.0;  ///< [s] how far ahead its walk is predicted
+  /// A pedestrian standing (slower than crossing_speed) beside the corridor, within
+  /// keep_clear_reach of it, may set off across it at any moment: where the ego waits before a
+  /// zone, its footprint stays out of that pedestrian's straight way across (the corridor's
+  /// margin around it), so that one who sets off walks in front of the standing ego, not into
+  /// it. The ego waits further back when it can still stop there, else where it would have.
+  bool keep_clear = true;
+  double keep_clear_reach = 2.5;   ///< [m]
 };
 
 struct LaneChangeGapSettings {
@@ -131,6 +138,10 @@ class GapAcceptance {
   /// The zones of the pedestrians crossing the ego's corridor (around its lateral offset and the
   /// task's d_ref) ahead of it: the first crossing_count_ of crossing_zones_.
   void collect_crossing_zones(const Observation& obs, const TaskCommand& task);
+  /// `s_wait` (an ego-centre position ahead of `s`) moved back until the footprint keeps clear
+  /// of every standing pedestrian's way across (keep_clear_); `s_wait` itself when the ego at
+  /// speed v cannot stop before the place that would need.
+  double clear_of_standing(double s_wait, double s, double v) const;
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
   /// While waiting: cruise at `blocker`'s speed less drop_speed, to fall in behind it.
@@ -151,6 +162,10 @@ class GapAcceptance {
   double cg_to_front_, ego_length_, ego_width_;
   std::vector<ConflictZone> crossing_zones_;  // this cycle's: the first crossing_count_ (storage
   std::size_t crossing_count_ = 0;            // kept, no allocation once grown)
+  struct Interval {
+    double enter, exit;  // ego-centre positions between which the footprint is in a way across
+  };
+  std::vector<Interval> keep_clear_;          // this cycle's standing pedestrians' ways across
   bool yielding_ = false;
   bool waiting_ = false;
   bool urgent_ = false;

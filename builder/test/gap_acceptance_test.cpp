@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "builder/aggregator.hpp"
 #include "builder/test/test_agents.hpp"
@@ -147,6 +148,42 @@ TEST_F(CrossingPedestrian, OnlyAPedestrianOnItsWayAcrossInTimeCounts) {
   walker(4.0, -1.0);
   EXPECT_EQ(without.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+}
+
+// The walker of WalkingAcrossTheEgosPath... makes the ego wait with its centre at 58.45 (its
+// footprint over [56.2, 60.7] along the line); a pedestrian standing at the kerb beside that
+// footprint could set off across the ego's side.
+TEST_F(CrossingPedestrian, WaitingItKeepsClearOfTheWayAcrossOfAPedestrianStandingBeside) {
+  walker(4.0, -1.0);
+  AgentObservation standing = obs.agents[0];
+  standing.id = 4;
+  standing.s = 59.0;
+  standing.d = -3.3;  // 1.6 m beside the corridor (|d| < 1.4 + its 0.3 m)
+  standing.vd = 0.0;
+  obs.agents.push_back(standing);
+  // Its way across meets the footprint for ego centres in [59 − 0.8 − 2.25, 59 + 0.8 + 2.25]:
+  // the ego waits 0.5 m before 55.95.
+  const TaskCommand& t = gap.apply(obs, task);
+  ASSERT_EQ(t.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(t.s_stop, 55.95 - 0.5 + kFront, 1e-9);
+  // Beyond the reach, walking along, or with the rule off: the wait the crossing walker sets.
+  for (const auto& [d, vs, on] : {std::tuple{-5.0, 0.0, true}, std::tuple{-3.3, 1.0, true}, std::tuple{-3.3, 0.0, false}}) {
+    obs.agents[1].d = d;
+    obs.agents[1].vs = vs;
+    GapAcceptanceSettings settings;
+    settings.zones.keep_clear = on;
+    GapAcceptance other(settings, kFront, 4.5, 1.8);
+    EXPECT_NEAR(other.apply(obs, task).s_stop, 58.95 - 0.5 + kFront, 1e-9) << d << " " << vs << " " << on;
+  }
+  // Too fast to stop before the way across at 3 m/s²: it waits where it would have.
+  obs.agents[1].d = -3.3;
+  obs.agents[1].vs = 0.0;
+  obs.ego.s = 54.0;
+  obs.ego.v = 4.5;
+  GapAcceptance late(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  const TaskCommand& l = late.apply(obs, task);
+  ASSERT_EQ(l.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(l.s_stop, 58.95 - 0.5 + kFront, 1e-9);
 }
 
 TEST_F(OneZone, AStopTaskAndADisabledRuleArePassedThrough) {
