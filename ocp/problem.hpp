@@ -487,10 +487,14 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
       cost_tangent(r, n, Z, z_stride, *tangent, g_stride);
     }
   }
-  static constexpr double kOneRow[1] = {1.0};
   const auto what = curvature == ConstraintCurvature::kExact ? Function::PenaltyDerivatives::kHessian
                                                              : Function::PenaltyDerivatives::kGaussNewton;
+  const int nc = nzc();
   for (const Resolved& r : inequalities_) {
+    // The term's summed rows come as one triangle per stage: straight into Q_k at the controlled
+    // positions of its seeds (the same at every stage: looked up once).
+    int pos[kMaxTermArgs];
+    bool have_pos = false;
     batch_penalized<Penalty, true>(
         r, n, Z, z_stride, Directions::kControlled, what, penalty, tangent,
         [&](int k, const double* psi, const double* grad, const double* hess, int S, const int* zidx,
@@ -503,7 +507,19 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
             double* t = tangent->gradient + static_cast<std::ptrdiff_t>(k) * g_stride;
             for (int c = 0; c < S; ++c) t[zidx[c]] += moved[c];
           }
-          add_term_hessian(1, S, zidx, kOneRow, nullptr, grad, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+          if (!have_pos) {
+            for (int c = 0; c < S; ++c) pos[c] = controlled_position_[static_cast<std::size_t>(zidx[c])];
+            have_pos = true;
+          }
+          double* Qk = Q + static_cast<std::ptrdiff_t>(k) * q_stride;
+          int t = 0;
+          for (int a = 0; a < S; ++a) {
+            Qk[pos[a] * nc + pos[a]] += hess[t++];
+            for (int b = a + 1; b < S; ++b, ++t) {
+              Qk[pos[a] * nc + pos[b]] += hess[t];
+              Qk[pos[b] * nc + pos[a]] += hess[t];
+            }
+          }
         });
   }
   return total;
