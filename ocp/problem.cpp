@@ -563,14 +563,7 @@ void accumulate_term_hessian(int M, int S_any, const int* pos, const double* w, 
       }
     }
   }
-  int t = 0;
-  for (int s = 0; s < S; ++s) {
-    Q[pos[s] * nc + pos[s]] += sum[t++];
-    for (int u = s + 1; u < S; ++u, ++t) {
-      Q[pos[s] * nc + pos[u]] += sum[t];
-      Q[pos[u] * nc + pos[s]] += sum[t];
-    }
-  }
+  detail::scatter_triangle(S, pos, sum, nc, Q);
 }
 }  // namespace
 

@@ -315,6 +315,19 @@ class Problem {
 };
 
 namespace detail {
+/// Q (nc × nc) += the packed upper triangle `tri` of S directions, at rows and columns pos[0..S),
+/// both halves.
+inline void scatter_triangle(int S, const int* pos, const double* tri, int nc, double* Q) {
+  int t = 0;
+  for (int a = 0; a < S; ++a) {
+    Q[pos[a] * nc + pos[a]] += tri[t++];
+    for (int b = a + 1; b < S; ++b, ++t) {
+      Q[pos[a] * nc + pos[b]] += tri[t];
+      Q[pos[b] * nc + pos[a]] += tri[t];
+    }
+  }
+}
+
 /// Σ_i w[i] col[i·stride]: one column of a row-major Jacobian times the row weights, summed in a
 /// register (the scatter then writes each gradient entry once, instead of a chain of
 /// read-modify-writes through memory per row). Rows of zero weight add nothing.
@@ -492,9 +505,11 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
   const int nc = nzc();
   for (const Resolved& r : inequalities_) {
     // The term's summed rows come as one triangle per stage: straight into Q_k at the controlled
-    // positions of its seeds (the same at every stage: looked up once).
+    // positions of its seeds (the same at every stage).
     int pos[kMaxTermArgs];
-    bool have_pos = false;
+    for (int c = 0; c < r.num_seeds; ++c) {
+      pos[c] = controlled_position_[static_cast<std::size_t>(seed_index_[static_cast<std::size_t>(r.seed_begin + c)])];
+    }
     batch_penalized<Penalty, true>(
         r, n, Z, z_stride, Directions::kControlled, what, penalty, tangent,
         [&](int k, const double* psi, const double* grad, const double* hess, int S, const int* zidx,
@@ -507,19 +522,7 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
             double* t = tangent->gradient + static_cast<std::ptrdiff_t>(k) * g_stride;
             for (int c = 0; c < S; ++c) t[zidx[c]] += moved[c];
           }
-          if (!have_pos) {
-            for (int c = 0; c < S; ++c) pos[c] = controlled_position_[static_cast<std::size_t>(zidx[c])];
-            have_pos = true;
-          }
-          double* Qk = Q + static_cast<std::ptrdiff_t>(k) * q_stride;
-          int t = 0;
-          for (int a = 0; a < S; ++a) {
-            Qk[pos[a] * nc + pos[a]] += hess[t++];
-            for (int b = a + 1; b < S; ++b, ++t) {
-              Qk[pos[a] * nc + pos[b]] += hess[t];
-              Qk[pos[b] * nc + pos[a]] += hess[t];
-            }
-          }
+          detail::scatter_triangle(S, pos, hess, nc, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
         });
   }
   return total;
