@@ -614,13 +614,14 @@ void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const doub
   // Σ_r w[r] ∇²f_r of a term formed inside its lanes (Function::weighted_hessian_batch): one
   // triangle per stage to scatter, not one per output.
   constexpr int kChunk = 32, kTriangle = kMaxTermArgs * (kMaxTermArgs + 1) / 2;
-  static constexpr double kOne[1] = {1.0};
   double a[kChunk * kMaxTermArgs], hess[4 * kTriangle];
+  const int nc = nzc();
   for (const Resolved& r : dynamics_) {
     if (!r.controlled || r.num_seeds == 0) continue;
     const int S = r.num_seeds, T = S * (S + 1) / 2;
     const int* positions = seed_position_.data() + r.seed_begin;
-    const int* zidx = seed_index_.data() + r.seed_begin;
+    int pos[kMaxTermArgs];
+    seed_positions(r, pos);
     const double* p = parameters_.data() + r.param_offset;
     const int chunk = detail::whole_lanes(std::min(kChunk, 4 * kTriangle / T));
     for (int k0 = 0; k0 < n; k0 += chunk) {
@@ -630,8 +631,7 @@ void Problem::dynamics_hessians(int n, const double* Z, int z_stride, const doub
                                          W + static_cast<std::ptrdiff_t>(k0) * w_stride + r.out_offset, w_stride,
                                          hess);
       for (int k = 0; k < m; ++k) {
-        add_term_hessian(1, S, zidx, kOne, nullptr, nullptr, hess + k * T,
-                         Q + static_cast<std::ptrdiff_t>(k0 + k) * q_stride);
+        detail::scatter_triangle(S, pos, hess + k * T, nc, Q + static_cast<std::ptrdiff_t>(k0 + k) * q_stride);
       }
     }
   }

@@ -277,6 +277,12 @@ class Problem {
   /// M outputs in its S directions (z indices zidx), scattered to the controlled coordinates.
   void add_term_hessian(int M, int S, const int* zidx, const double* w, const double* c,
                         const double* jac, const double* hess, double* Q) const;
+  /// The controlled positions of term r's seeds (the same at every stage) into pos.
+  void seed_positions(const Resolved& r, int* pos) const {
+    for (int c = 0; c < r.num_seeds; ++c) {
+      pos[c] = controlled_position_[static_cast<std::size_t>(seed_index_[static_cast<std::size_t>(r.seed_begin + c)])];
+    }
+  }
   /// Fills seed_begin/num_seeds of stage-cost and inequality terms (after the controlled blocks
   /// are known).
   void resolve_seeds(const std::vector<char>& controlled_var);
@@ -486,15 +492,18 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
                                double* G, int g_stride, double* Q, int q_stride,
                                ConstraintCurvature curvature, const UncontrolledTangent* tangent) const {
   double total = 0.0;
-  static constexpr double kOne[1] = {1.0};
+  const int nc = nzc();
+  // Each term's triangle goes straight into Q_k at the controlled positions of its seeds.
   for (const Resolved& r : stage_costs_) {
+    int pos[kMaxTermArgs];
+    seed_positions(r, pos);
     batch_term_second_order(r, n, Z, z_stride, [&](int k, const double* y, const double* jac,
                                                    const double* hess, int S, const int* zidx) {
       total += y[0];
       if (S == 0) return;
       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
       for (int c = 0; c < S; ++c) g[zidx[c]] += jac[c];
-      add_term_hessian(1, S, zidx, kOne, nullptr, jac, hess, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
+      detail::scatter_triangle(S, pos, hess, nc, Q + static_cast<std::ptrdiff_t>(k) * q_stride);
     });
     if (tangent != nullptr && r.reads_uncontrolled && r.num_seeds > 0) {
       cost_tangent(r, n, Z, z_stride, *tangent, g_stride);
@@ -502,14 +511,9 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
   }
   const auto what = curvature == ConstraintCurvature::kExact ? Function::PenaltyDerivatives::kHessian
                                                              : Function::PenaltyDerivatives::kGaussNewton;
-  const int nc = nzc();
   for (const Resolved& r : inequalities_) {
-    // The term's summed rows come as one triangle per stage: straight into Q_k at the controlled
-    // positions of its seeds (the same at every stage).
-    int pos[kMaxTermArgs];
-    for (int c = 0; c < r.num_seeds; ++c) {
-      pos[c] = controlled_position_[static_cast<std::size_t>(seed_index_[static_cast<std::size_t>(r.seed_begin + c)])];
-    }
+    int pos[kMaxTermArgs];  // the term's summed rows come as one triangle per stage
+    seed_positions(r, pos);
     batch_penalized<Penalty, true>(
         r, n, Z, z_stride, Directions::kControlled, what, penalty, tangent,
         [&](int k, const double* psi, const double* grad, const double* hess, int S, const int* zidx,
