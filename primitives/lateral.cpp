@@ -1,6 +1,8 @@
 // Lateral task primitives: LK, Avoid, LC (Table I, "Lateral Task").
 #include <array>
 #include <cmath>
+#include <string>
+#include <type_traits>
 
 #include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
@@ -49,33 +51,50 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
   const double wheelbase = c.vehicle.wheelbase;
   const double cg_to_rear_axle = c.vehicle.l_r;
 
-  // a = x, y, theta, v, vy, r, delta [, ddelta]
-  const auto state_part = [=](const auto* a, const double* q) {
+  // The cost's rates and its pose part read different arguments, and forward second-order AD
+  // costs the square of the arguments a term declares: so the stage cost is three terms (the
+  // rates over x, y, θ, v, vy, r; the pose over x, y, θ, δ; δ̇ alone), and their sum the
+  // terminal cost. x only brings κ(s).
+  // a = x, y, theta, v, vy, r
+  const auto rate_part = [=](const auto* a, const double* q) {
     return with_curvature(a[0], q + curv, [&](const auto& kappa) {
-      const auto delta_kappa = atan(wheelbase * kappa);
-      const auto theta_kappa = -atan(cg_to_rear_axle * kappa);
       const auto c = cos(a[2]);
       const auto sn = sin(a[2]);
       const auto y_dot = a[3] * sn + a[4] * c;
       const auto theta_dot = heading_rate(kappa, a[1], c, sn, a[3], a[4], a[5]);
-      auto j = q[iqyd] * square(y_dot) + q[iqth] * square(a[2] - theta_kappa) +
-               q[iqthd] * square(theta_dot) + q[iqd] * square(a[6] - delta_kappa);
+      return q[iqyd] * square(y_dot) + q[iqthd] * square(theta_dot);
+    });
+  };
+  // a = x, y, theta, delta
+  const auto pose_part = [=](const auto* a, const double* q) {
+    return with_curvature(a[0], q + curv, [&](const auto& kappa) {
+      const auto delta_kappa = atan(wheelbase * kappa);
+      const auto theta_kappa = -atan(cg_to_rear_axle * kappa);
+      auto j = q[iqth] * square(a[2] - theta_kappa) + q[iqd] * square(a[3] - delta_kappa);
       if (iyref >= 0) j = j + q[iqy] * square(a[1] - q[iyref]);
       return j;
     });
   };
-  std::vector<std::string> args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
-                                   ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR),
-                                   ego::var(ego::kDelta)};
-  p.add_terminal_cost("J_N", ocp::make_function<7, 1>([=](const auto* a, const double* q, auto* y) {
-                        y[0] = q[iterm] * state_part(a, q);
+  const std::string x = ego::var(ego::kX), y = ego::var(ego::kY), theta = ego::var(ego::kTheta);
+  const std::string delta = ego::var(ego::kDelta);
+  p.add_terminal_cost("J_N", ocp::make_function<7, 1>([=](const auto* a, const double* q, auto* out) {
+                        using T = std::decay_t<decltype(a[0])>;
+                        const std::array<T, 4> pose = {a[0], a[1], a[2], a[6]};
+                        out[0] = q[iterm] * (rate_part(a, q) + pose_part(pose.data(), q));
                       }),
-                      args);
-  args.push_back(input::var(input::kDdelta));
-  p.add_stage_cost("J", ocp::make_function<8, 1>([=](const auto* a, const double* q, auto* y) {
-                     y[0] = state_part(a, q) + q[iqdd] * square(a[7]);
+                      {x, y, theta, ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR), delta});
+  p.add_stage_cost("J_rate", ocp::make_function<6, 1>([=](const auto* a, const double* q, auto* out) {
+                     out[0] = rate_part(a, q);
                    }),
-                   args);
+                   {x, y, theta, ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR)});
+  p.add_stage_cost("J_pose", ocp::make_function<4, 1>([=](const auto* a, const double* q, auto* out) {
+                     out[0] = pose_part(a, q);
+                   }),
+                   {x, y, theta, delta});
+  p.add_stage_cost("J_steer_rate", ocp::make_function<1, 1>([=](const auto* a, const double* q, auto* out) {
+                     out[0] = q[iqdd] * square(a[0]);
+                   }),
+                   {input::var(input::kDdelta)});
   // Footprint bounds. The corner (o, c) of the ego rectangle (o ∈ {cg_to_front, −cg_to_rear}
   // along the body, c = ±w/2 across it) lies at l = o cosθ − c sinθ along the path's tangent and
   // e = y + o sinθ + c cosθ beside it; on a reference of curvature κ its Frenet offset is
