@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/road/reference_path.hpp"
+
 namespace mpcb::sim {
 namespace {
 
@@ -75,6 +77,31 @@ std::string collision(const DriveResult& r) {
   return what;
 }
 
+/// For a drive that timed out while changing lanes: how far the change had come, from the ego's
+/// offset from its reference path against the lane it started in and the target lane's (the
+/// task's d_ref) — waiting in its own lane (since when), part-way across, or in the target lane.
+/// "" when the last task was not a lane change or the log has no reference path.
+std::string lane_change_progress(const DriveLog& log) {
+  const builder::TaskCommand& task = log.cycles.back().task;
+  if (task.lateral != builder::LateralTask::kLaneChange || log.ego_path.size() < 2) return "";
+  const ReferencePath path = ReferencePath::fit(log.ego_path, 1e-3);
+  const auto offset = [&](const CycleRecord& c) { return path.project(Vec2(c.ego.x, c.ego.y)).d; };
+  const double start = offset(log.cycles.front()), end = offset(log.cycles.back());
+  constexpr double kInLane = 0.5;  // [m] this close to a lane's centre the ego is in that lane
+  if (std::abs(end - task.d_ref) < kInLane) return format(", in the target lane (%.1f m from its centre)", std::abs(end - task.d_ref));
+  if (std::abs(end - start) >= kInLane) {
+    return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start));
+  }
+  // Back to the last cycle that was out of the starting lane (or the start of the drive).
+  auto it = log.cycles.rbegin();
+  while (it != log.cycles.rend() && std::abs(offset(*it) - start) < kInLane) ++it;
+  const double since = it == log.cycles.rend() ? log.cycles.front().time : it->time;
+  return it == log.cycles.rend()
+             ? format(", never left its lane for the target lane (waited %.1f s for a gap)", log.cycles.back().time - since)
+             : format(", back in its own lane since %.1f s (left it and returned; %.1f s waiting since)", since,
+                      log.cycles.back().time - since);
+}
+
 }  // namespace
 
 std::string explain_failure(const DriveResult& r) {
@@ -93,6 +120,7 @@ std::string explain_failure(const DriveResult& r) {
     }
     what = stood > 1.0 ? format("stood still for the last %.1f s", stood)
                        : format("still on its way at %.1f m/s", c.ego.v);
+    what += lane_change_progress(r.log);
   } else if (r.reason == "solver_failure") {
     what = "no trusted plan: " + r.message;
   } else {

@@ -61,5 +61,28 @@ TEST(FailureExplanation, TimeoutOffRoadAndSuccess) {
   EXPECT_EQ(explain_failure(r), "");
 }
 
+TEST(FailureExplanation, ATimeoutSaysHowFarTheLaneChangeHadCome) {
+  DriveResult r = drive(AgentKind::kVehicle, 8.0, Vec2(50.0, 3.5), Vec2(8.0, 0.0), 3000);
+  r.reason = "timeout";
+  r.log.ego_path = {Vec2(0.0, 0.0), Vec2(100.0, 0.0), Vec2(400.0, 0.0)};
+  for (CycleRecord& c : r.log.cycles) {
+    c.task.lateral = builder::LateralTask::kLaneChange;
+    c.task.d_ref = 3.5;
+    c.ego.x = 8.0 * c.time;
+  }
+  EXPECT_TRUE(has(explain_failure(r), "never left its lane for the target lane (waited 30.0 s for a gap)"))
+      << explain_failure(r);
+  // Out of its lane from 10 s to 20 s, then back.
+  for (CycleRecord& c : r.log.cycles) c.ego.y = c.time >= 10.0 && c.time < 20.0 ? 1.5 : 0.1;
+  EXPECT_TRUE(has(explain_failure(r), "back in its own lane since 20.0 s")) << explain_failure(r);
+  r.log.cycles.back().ego.y = 2.0;
+  EXPECT_TRUE(has(explain_failure(r), "the lane change part-way: 1.9 m of 3.4 m across")) << explain_failure(r);
+  r.log.cycles.back().ego.y = 3.3;
+  EXPECT_TRUE(has(explain_failure(r), "in the target lane (0.2 m from its centre)")) << explain_failure(r);
+  // Not a lane change in the last cycle: nothing about how far one had come.
+  r.log.cycles.back().task.lateral = builder::LateralTask::kLaneKeep;
+  EXPECT_FALSE(has(explain_failure(r), "target lane")) << explain_failure(r);
+}
+
 }  // namespace
 }  // namespace mpcb::sim
