@@ -89,12 +89,17 @@ std::string lane_change_progress(const DriveLog& log) {
   const double start = offset(log.cycles.front()), end = offset(log.cycles.back());
   constexpr double kInLane = 0.5;  // [m] this close to a lane's centre the ego is in that lane
   if (std::abs(end - task.d_ref) < kInLane) return format(", in the target lane (%.1f m from its centre)", std::abs(end - task.d_ref));
-  if (std::abs(end - start) >= kInLane) {
-    return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start));
+  const auto in_own_lane = [&](const CycleRecord& c) { return std::abs(offset(c) - start) < kInLane; };
+  auto it = log.cycles.rbegin();
+  if (!in_own_lane(*it)) {
+    // Back to the last cycle still in its own lane: when this attempt left it.
+    while (it != log.cycles.rend() && !in_own_lane(*it)) ++it;
+    const double left = it == log.cycles.rend() ? log.cycles.front().time : it->time;
+    return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start)) +
+           format(", out of its lane since %.1f s", left);
   }
   // Back to the last cycle that was out of the starting lane (or the start of the drive).
-  auto it = log.cycles.rbegin();
-  while (it != log.cycles.rend() && std::abs(offset(*it) - start) < kInLane) ++it;
+  while (it != log.cycles.rend() && in_own_lane(*it)) ++it;
   const double since = it == log.cycles.rend() ? log.cycles.front().time : it->time;
   return it == log.cycles.rend()
              ? format(", never left its lane for the target lane (waited %.1f s for a gap)", log.cycles.back().time - since)

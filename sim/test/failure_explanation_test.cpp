@@ -75,8 +75,9 @@ TEST(FailureExplanation, ATimeoutSaysHowFarTheLaneChangeHadCome) {
   // Out of its lane from 10 s to 20 s, then back.
   for (CycleRecord& c : r.log.cycles) c.ego.y = c.time >= 10.0 && c.time < 20.0 ? 1.5 : 0.1;
   EXPECT_TRUE(has(explain_failure(r), "back in its own lane since 20.0 s")) << explain_failure(r);
-  r.log.cycles.back().ego.y = 2.0;
-  EXPECT_TRUE(has(explain_failure(r), "the lane change part-way: 1.9 m of 3.4 m across")) << explain_failure(r);
+  for (CycleRecord& c : r.log.cycles) c.ego.y = c.time >= 25.0 ? 2.0 : 0.1;
+  EXPECT_TRUE(has(explain_failure(r), "the lane change part-way: 1.9 m of 3.4 m across, out of its lane since 25.0 s"))
+      << explain_failure(r);
   r.log.cycles.back().ego.y = 3.3;
   EXPECT_TRUE(has(explain_failure(r), "in the target lane (0.2 m from its centre)")) << explain_failure(r);
   // Not a lane change in the last cycle: nothing about how far one had come.
