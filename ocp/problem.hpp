@@ -334,6 +334,11 @@ inline void scatter_triangle(int S, const int* pos, const double* tri, int nc, d
   }
 }
 
+/// A penalty that reports its values ψ (false: it declares `kReportsValues = false` and reports
+/// 0, as C/GMRES's slope-only ones do): the sums of ψ skip what would only add zeros.
+template <class Penalty>
+inline constexpr bool reports_values = !requires { requires !Penalty::kReportsValues; };
+
 /// Σ_i w[i] col[i·stride]: one column of a row-major Jacobian times the row weights, summed in a
 /// register (the scatter then writes each gradient entry once, instead of a chain of
 /// read-modify-writes through memory per row). Rows of zero weight add nothing.
@@ -518,7 +523,9 @@ double Problem::stage_hessians(int n, const double* Z, int z_stride, const Penal
         r, n, Z, z_stride, Directions::kControlled, what, penalty, tangent,
         [&](int k, const double* psi, const double* grad, const double* hess, int S, const int* zidx,
             const double* moved) {
-          for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+          if constexpr (detail::reports_values<Penalty>) {
+            for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+          }
           if (S == 0) return;
           double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
           for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];
@@ -549,7 +556,9 @@ double Problem::stage_gradients(int n, const double* Z, int z_stride, const Pena
                                     penalty, nullptr,
                                     [&](int k, const double* psi, const double* grad, const double*, int S,
                                         const int* zidx, const double*) {
-                                      for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+                                      if constexpr (detail::reports_values<Penalty>) {
+                                        for (int i = 0; i < r.num_outputs; ++i) total += psi[i];
+                                      }
                                       if (S == 0) return;
                                       double* g = G + static_cast<std::ptrdiff_t>(k) * g_stride;
                                       for (int c = 0; c < S; ++c) g[zidx[c]] += grad[c];

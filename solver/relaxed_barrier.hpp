@@ -48,6 +48,7 @@ class RelaxedBarrier {
   /// The Penalty interface of ocp::Problem::penalized_inequalities, slope only (ψ reported as 0):
   /// the gradient sweeps of C/GMRES need no logarithm.
   struct SlopeOnly {
+    static constexpr bool kReportsValues = false;
     const RelaxedBarrier* barrier;
     void operator()(double g, int /*row*/, double& psi, double& dpsi) const {
       psi = 0.0;
@@ -58,6 +59,7 @@ class RelaxedBarrier {
 
   /// The Penalty interface of ocp::Problem::stage_hessians: slope and curvature (ψ reported as 0).
   struct SlopeCurvature {
+    static constexpr bool kReportsValues = false;
     const RelaxedBarrier* barrier;
     void operator()(double g, int /*row*/, double& psi, double& dpsi, double& ddpsi) const {
       // slope() and curvature() from one reciprocal: the per-row call is eight lanes of this.
