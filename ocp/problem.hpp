@@ -334,10 +334,18 @@ inline void scatter_triangle(int S, const int* pos, const double* tri, int nc, d
   }
 }
 
-/// A penalty that reports its values ψ (false: it declares `kReportsValues = false` and reports
-/// 0, as C/GMRES's slope-only ones do): the sums of ψ skip what would only add zeros.
+/// Whether a penalty reports its values ψ: true unless it declares `kReportsValues = false` (and
+/// reports 0, as C/GMRES's slope-only ones do); the sums of ψ then skip what would only add zeros.
 template <class Penalty>
-inline constexpr bool reports_values = !requires { requires !Penalty::kReportsValues; };
+constexpr bool penalty_reports_values() {
+  if constexpr (requires { Penalty::kReportsValues; }) {
+    return Penalty::kReportsValues;
+  } else {
+    return true;
+  }
+}
+template <class Penalty>
+inline constexpr bool reports_values = penalty_reports_values<Penalty>();
 
 /// Σ_i w[i] col[i·stride]: one column of a row-major Jacobian times the row weights, summed in a
 /// register (the scatter then writes each gradient entry once, instead of a chain of
