@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
@@ -75,22 +76,25 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
       return j;
     });
   };
-  const std::string x = ego::var(ego::kX), y = ego::var(ego::kY), theta = ego::var(ego::kTheta);
+  const std::vector<std::string> rate_args = {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
+                                              ego::var(ego::kV),  ego::var(ego::kVy), ego::var(ego::kR)};
   const std::string delta = ego::var(ego::kDelta);
+  std::vector<std::string> terminal_args = rate_args;  // a = x, y, theta, v, vy, r, delta
+  terminal_args.push_back(delta);
   p.add_terminal_cost("J_N", ocp::make_function<7, 1>([=](const auto* a, const double* q, auto* out) {
                         using T = std::decay_t<decltype(a[0])>;
                         const std::array<T, 4> pose = {a[0], a[1], a[2], a[6]};
                         out[0] = q[iterm] * (rate_part(a, q) + pose_part(pose.data(), q));
                       }),
-                      {x, y, theta, ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR), delta});
+                      terminal_args);
   p.add_stage_cost("J_rate", ocp::make_function<6, 1>([=](const auto* a, const double* q, auto* out) {
                      out[0] = rate_part(a, q);
                    }),
-                   {x, y, theta, ego::var(ego::kV), ego::var(ego::kVy), ego::var(ego::kR)});
+                   rate_args);
   p.add_stage_cost("J_pose", ocp::make_function<4, 1>([=](const auto* a, const double* q, auto* out) {
                      out[0] = pose_part(a, q);
                    }),
-                   {x, y, theta, delta});
+                   {rate_args[0], rate_args[1], rate_args[2], delta});
   p.add_stage_cost("J_steer_rate", ocp::make_function<1, 1>([=](const auto* a, const double* q, auto* out) {
                      out[0] = q[iqdd] * square(a[0]);
                    }),
