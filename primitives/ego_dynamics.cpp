@@ -2,6 +2,7 @@
 // the layout of primitives/ego_state.hpp and share the Frenet kinematics; they differ in how the
 // body-frame lateral velocity vy and the yaw rate r evolve.
 #include "primitives/detail/math.hpp"
+#include "primitives/detail/straight_road_terms.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::primitives {
@@ -35,14 +36,15 @@ static_assert(ego::kX == 0 && ego::kY == 1 && ego::kTheta == 2 && ego::kV == 3 &
 
 /// Rows x, y, θ: the Frenet kinematics. a = x, y, θ, v, vy, r.
 ocp::DynamicsPart frenet_part(int curv) {
-  return {ocp::make_function<6, 3>([=](const auto* a, const double* q, auto* y) {
-            with_curvature(a[0], q + curv, [&](const auto& kappa) {
-              const auto fr = frenet_rates(kappa, a[1], a[2], a[3], a[4], a[5]);
-              y[0] = fr.s_dot;
-              y[1] = fr.y_dot;
-              y[2] = fr.theta_dot;
-            });
-          }),
+  auto rows = ocp::make_function<6, 3>([=](const auto* a, const double* q, auto* y) {
+    with_curvature(a[0], q + curv, [&](const auto& kappa) {
+      const auto fr = frenet_rates(kappa, a[1], a[2], a[3], a[4], a[5]);
+      y[0] = fr.s_dot;
+      y[1] = fr.y_dot;
+      y[2] = fr.theta_dot;
+    });
+  });
+  return {std::make_shared<StraightFrenetRows>(std::move(rows), curv),
           {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kV),
            ego::var(ego::kVy), ego::var(ego::kR)}};
 }

@@ -7,6 +7,7 @@
 
 #include "primitives/detail/ego_circles.hpp"
 #include "primitives/detail/math.hpp"
+#include "primitives/detail/straight_road_terms.hpp"
 #include "primitives/primitives.hpp"
 
 namespace mpcb::primitives {
@@ -87,9 +88,12 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
                         out[0] = q[iterm] * (rate_part(a, q) + pose_part(pose.data(), q));
                       }),
                       terminal_args);
-  p.add_stage_cost("J_rate", ocp::make_function<6, 1>([=](const auto* a, const double* q, auto* out) {
-                     out[0] = rate_part(a, q);
-                   }),
+  p.add_stage_cost("J_rate",
+                   std::make_shared<StraightRateCost>(
+                       ocp::make_function<6, 1>([=](const auto* a, const double* q, auto* out) {
+                         out[0] = rate_part(a, q);
+                       }),
+                       StraightRateCost::Parameters{curv, iqyd, iqthd}),
                    rate_args);
   p.add_stage_cost("J_pose", ocp::make_function<4, 1>([=](const auto* a, const double* q, auto* out) {
                      out[0] = pose_part(a, q);
@@ -112,7 +116,7 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
   const double o_front = veh.cg_to_front();
   const double o_rear = -veh.cg_to_rear();
   const double half_width = 0.5 * veh.width;
-  p.add_inequality("bounds", ocp::make_function<4, 6>([=](const auto* a, const double* q, auto* y) {
+  auto bounds = ocp::make_function<4, 6>([=](const auto* a, const double* q, auto* y) {
                      const auto st = sin(a[2]);
                      const auto ct = cos(a[2]);
                      with_curvature(a[0], q + curv, [&](const auto& kappa) {
@@ -129,9 +133,12 @@ int add_lateral_common(ocp::Primitive& p, const Config& c, const LateralWeights&
                      });
                      y[4] = q[idmin] - a[3];
                      y[5] = a[3] - q[idmax];
-                   }),
-                   {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta),
-                    ego::var(ego::kDelta)});
+                   });
+  p.add_inequality("bounds",
+                   std::make_shared<StraightFootprintBounds>(
+                       std::move(bounds), StraightFootprintBounds::Geometry{curv, iymin, iymax, idmin, idmax,
+                                                                            o_front, o_rear, half_width}),
+                   {ego::var(ego::kX), ego::var(ego::kY), ego::var(ego::kTheta), ego::var(ego::kDelta)});
   return iyref;
 }
 
