@@ -53,6 +53,10 @@ class ForwardAdFunction : public ocp::Function {
 
   const ocp::Function& ad() const { return *ad_; }
 
+ public:
+  /// The same term under forward AD: the reference of the hand-written calls.
+  const ocp::Function& forward_ad() const { return *ad_; }
+
  private:
   std::shared_ptr<const ocp::Function> ad_;
 };

@@ -21,6 +21,14 @@
 
 namespace mpcb::primitives::detail {
 
+/// True when the profile's every κ is 0: a straight reference line, whatever s.
+inline bool straight_everywhere(const double* curvature) {
+  for (int i = 0; i < kMaxCurvatureSegments; ++i) {
+    if (curvature[kCurvatureValues + i] != 0.0) return false;
+  }
+  return true;
+}
+
 /// Lane blocks of a batch: points [k0, k0 + m) and their arguments in lanes, lanes past the end
 /// repeating the last point; `straight` when κ(s) = 0 exactly at each of them (s = argument 0).
 template <int K>
@@ -36,6 +44,7 @@ struct StraightBlock {
       const double* ak = a + static_cast<std::ptrdiff_t>(k0 + std::min(l, m - 1)) * K;
       for (int i = 0; i < K; ++i) arg[i][l] = ak[i];
     }
+    if (straight_everywhere(curvature)) return true;
     for (int l = 0; l < m; ++l) {
       const std::optional<double> kappa = flat_curvature(arg[0][l], curvature);
       if (!kappa || *kappa != 0.0) return false;

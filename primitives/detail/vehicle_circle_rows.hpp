@@ -3,8 +3,8 @@
 /// other vehicle, with their barrier sums in the ego's pose (x, y, θ) written out by hand. That
 /// call — penalized_batch() in the directions of the ego's pose, every stage of every update — is
 /// where forward AD spent most of an update with vehicles around (docs/solver.md). Everything else
-/// (values, other directions, full Jacobians and Hessians) goes to the same rows under forward AD,
-/// defined beside it (automatic()); a test holds the two equal.
+/// (values, other directions, full Jacobians and Hessians) goes to the same rows under forward AD
+/// (ForwardAdFunction), defined beside it (automatic()); a test holds the two equal.
 ///
 /// Per row, with (dx, dy) = c_i − o_j, D = √(dx² + dy² + ε²), u = (dx, dy)/D and the circle's offset
 /// o along the ego's heading (∂c/∂θ = o (−sinθ, cosθ) = j, ∂²c/∂θ² = −o (cosθ, sinθ)):
@@ -19,6 +19,7 @@
 
 #include "ocp/function.hpp"
 #include "primitives/detail/ego_circles.hpp"
+#include "primitives/detail/forward_ad_function.hpp"
 #include "primitives/detail/math.hpp"
 
 namespace mpcb::primitives::detail {
@@ -32,37 +33,18 @@ struct VehicleCircleGeometry {
 
 /// Arguments: ego x, y, θ, the other's x, y [, heading]; kEgo × kOther rows, ego circle major.
 template <int kEgo, int kOther, bool kHeadingState>
-class VehicleCircleRows final : public ocp::Function {
+class VehicleCircleRows final : public ForwardAdFunction {
  public:
   static constexpr int kArgs = kHeadingState ? 6 : 5, kRows = kEgo * kOther;
 
   explicit VehicleCircleRows(VehicleCircleGeometry geometry)
-      : ad_(automatic(geometry)), geometry_(geometry) {}
-
-  int num_args() const override { return kArgs; }
-  int num_outputs() const override { return kRows; }
-  void value(const double* a, const double* p, double* y) const override { ad_->value(a, p, y); }
-  void jacobian(const double* a, const double* p, double* y, double* jac) const override {
-    ad_->jacobian(a, p, y, jac);
-  }
-  void jacobian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
-                      double* jac) const override {
-    ad_->jacobian_batch(n, a, p, num_seeds, seeds, y, jac);
-  }
-  void hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
-                     double* jac, double* hess) const override {
-    ad_->hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
-  }
-  void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
-                              const double* w, int w_stride, double* hess) const override {
-    ad_->weighted_hessian_batch(n, a, p, num_seeds, seeds, w, w_stride, hess);
-  }
+      : ForwardAdFunction(automatic(geometry)), geometry_(geometry) {}
 
   void penalized_batch(PenaltyDerivatives what, int n, const double* a, const double* p, int num_seeds,
                        const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
                        double* hess, const GradientTangent* tangent) const override {
     if (num_seeds != 3 || seeds[0] != 0 || seeds[1] != 1 || seeds[2] != 2) {
-      ad_->penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
+      ad().penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
       return;
     }
     // The exact tangent needs ψ'', which a gradient pass does not get: there, the difference.
@@ -243,7 +225,6 @@ class VehicleCircleRows final : public ocp::Function {
     }
   }
 
-  std::shared_ptr<const ocp::Function> ad_;
   VehicleCircleGeometry geometry_;
 };
 
