@@ -11,8 +11,9 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "ocp/lane_dual.hpp"
