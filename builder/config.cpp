@@ -103,6 +103,12 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("urgent_time", l.urgent_time, Rule::kNonNegative);
       c.real("urgent_acceleration", l.urgent_acceleration, Rule::kNonNegative);
     });
+    g.section("avoid", [&](Fields& c) {
+      AvoidPassSettings& a = s.avoid;
+      c.boolean("enabled", a.enabled);
+      c.real("lane_width", a.lane_width, Rule::kPositive);
+      c.real("standing_speed", a.standing_speed, Rule::kPositive);
+    });
     g.section("follow", [&](Fields& c) {
       FollowSettings& l = s.follow;
       c.boolean("enabled", l.enabled);

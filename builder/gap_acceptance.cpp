@@ -63,6 +63,8 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(lane_change.drop_speed), "lane_change.drop_speed");
   check(non_negative(lane_change.urgent_time), "lane_change.urgent_time");
   check(non_negative(lane_change.urgent_acceleration), "lane_change.urgent_acceleration");
+  check(positive(avoid.lane_width), "avoid.lane_width");
+  check(positive(avoid.standing_speed), "avoid.standing_speed");
   check(positive(follow.gap), "follow.gap");
   check(non_negative(follow.look_ahead_time), "follow.look_ahead_time");
   check(non_negative(release_extra), "release_extra");
@@ -76,17 +78,18 @@ GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front,
 
 void GapAcceptance::reset() {
   yielding_ = waiting_ = urgent_ = dropping_back_ = committed_ = have_lane_ = changing_ = false;
-  following_ = -1;
+  following_ = passing_id_ = -1;
 }
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
   effective_ = task;
   if (!settings_.enabled) {
     yielding_ = waiting_ = urgent_ = dropping_back_ = false;
-    following_ = -1;
+    following_ = passing_id_ = -1;
     return effective_;
   }
   lane_change(obs, task);
+  avoid_side(obs, task);
   follow(obs);
   zones(obs, effective_);
   return effective_;
@@ -238,6 +241,66 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   }
   if (squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
   return nullptr;
+}
+
+// --- Avoid: the passing side ------------------------------------------------------------------
+
+void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) {
+  const AvoidPassSettings& s = settings_.avoid;
+  const AgentObservation* obstacle = task.lateral == LateralTask::kAvoid ? obs.find_agent(task.avoid_id) : nullptr;
+  if (!s.enabled || !obstacle || !std::isnan(task.pass_d)) {  // off, no Avoid, or the task chose
+    passing_id_ = -1;
+    return;
+  }
+  if (passing_id_ != obstacle->id) passing_id_ = -1;
+  const double lane = task.d_ref;  // the obstacle's lane, which the ego was in
+  const double lean = obs.ego.d - lane;
+  const bool centred = std::abs(lean) <= settings_.lane_change.started_offset;
+  // Once the ego has left its lane towards the chosen side, that side stays to the end.
+  if (passing_id_ >= 0 && !centred && (pass_d_ - lane) * lean > 0.0) {
+    effective_.pass_d = pass_d_;
+    return;
+  }
+  const double half = 0.5 * ego_width_;
+  const auto free_side = [&](double d) {
+    if (d - half < obs.d_min || d + half > obs.d_max) return false;  // off the road
+    TaskCommand into = task;
+    into.d_ref = d;
+    return target_lane_blocker(obs, into, 1.0, settings_.lane_change.merge_acceleration) == nullptr;
+  };
+  const double left = lane + s.lane_width, right = lane - s.lane_width;
+  // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
+  // ways round (where the plan brakes until the obstacle rows are steep enough to tip it one
+  // way); with one side taken, the other vehicles' rows already push it to the free one. A side
+  // chosen stays while it is free; when it is not, no side.
+  if (passing_id_ >= 0) {
+    if (centred && free_side(pass_d_)) {
+      effective_.pass_d = pass_d_;
+    } else {
+      passing_id_ = -1;
+    }
+    return;
+  }
+  if (!centred || !free_side(left) || !free_side(right)) return;
+  // Where a side lane is blocked anyway further on: the nearest road user standing in it beyond
+  // the obstacle (a lane that ends at another obstacle is the worse way round).
+  const auto blocked_at = [&](double d) {
+    double at = std::numeric_limits<double>::infinity();
+    for (const AgentObservation& a : obs.agents) {
+      if (a.kind == AgentKind::kPedestrian || a.s <= obstacle->s || std::hypot(a.vs, a.vd) >= s.standing_speed ||
+          std::abs(a.d - d) >= settings_.lane_change.lane_half_width) {
+        continue;
+      }
+      at = std::min(at, a.s);
+    }
+    return at;
+  };
+  // The side blocked furthest on; alike, the one the ego leans to (the left one on the line).
+  const double at_left = blocked_at(left), at_right = blocked_at(right);
+  const double d = at_left != at_right ? (at_left > at_right ? left : right) : (lean < 0.0 ? right : left);
+  passing_id_ = obstacle->id;
+  pass_d_ = d;
+  effective_.pass_d = d;
 }
 
 // --- Following ---------------------------------------------------------------------------------

@@ -92,6 +92,21 @@ struct LaneChangeGapSettings {
   double urgent_acceleration = 3.0;  ///< [m/s²] (the plant's limit) instead of merge_acceleration
 };
 
+/// The side an Avoid task passes its obstacle on, where the task gives none. Only on the saddle
+/// of Avoid's cost: the ego still within lane_change.started_offset of the obstacle's lane
+/// centre, and both side lanes (lane_width either side, on the road) such that a lane change
+/// into them would be accepted now. Then the side whose lane is blocked further on (a road user
+/// standing in it beyond the obstacle), else the side the ego leans to, on the line the left.
+/// The side stays once the ego has left its lane towards it; before, it goes when no longer
+/// free. No side: Table I's Avoid (no lateral reference).
+struct AvoidPassSettings {
+  bool enabled = true;
+  double lane_width = 3.5;  ///< [m] between the obstacle's lane centre and a passing lane's
+  /// [m/s] a road user slower than this standing in a side lane beyond the obstacle blocks it
+  /// there: of two free sides the one blocked further on is taken.
+  double standing_speed = 0.5;
+};
+
 struct FollowSettings {
   bool enabled = true;
   double gap = 20.0;              ///< [m] ACC's target bumper gap (d_acc)
@@ -104,6 +119,7 @@ struct GapAcceptanceSettings {
   bool enabled = true;
   ZoneGapSettings zones;
   LaneChangeGapSettings lane_change;
+  AvoidPassSettings avoid;
   FollowSettings follow;
   /// While waiting, a gap must pass with its times and distances × (1 + release_extra) before
   /// the ego goes: a gap at the margin does not toggle the task every cycle.
@@ -144,6 +160,7 @@ class GapAcceptance {
   double clear_of_standing(double s_wait, double s, double v) const;
   void lane_change(const Observation& obs, const TaskCommand& task);
   void follow(const Observation& obs);
+  void avoid_side(const Observation& obs, const TaskCommand& task);
   /// While waiting: cruise at `blocker`'s speed less drop_speed, to fall in behind it.
   void drop_back(const TaskCommand& task, const AgentObservation& blocker, const AgentObservation* lead);
   /// A vehicle within follow.gap behind the ego in the lane at `d_ref`, faster than `v`.
@@ -175,6 +192,8 @@ class GapAcceptance {
   bool committed_ = false;              // the lane change has left its lane
   bool have_lane_ = false;              // lane_d_ref_ is known
   double lane_d_ref_ = 0.0;             // the lane the last lane keep held
+  int passing_id_ = -1;                 // the obstacle a passing side was chosen for (-1: none)
+  double pass_d_ = 0.0;                 // that side's lane centre
   bool changing_ = false;               // a lane change to change_d_ref_ is commanded
   double change_d_ref_ = 0.0;
   TaskCommand effective_;

@@ -17,11 +17,14 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+/// Equal, or both NaN (no passing side).
+bool same_offset(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
 /// The references and kinds of two task commands differ (what the continuation cannot follow).
 bool task_changed(const TaskCommand& a, const TaskCommand& b) {
   return a.lateral != b.lateral || a.longitudinal != b.longitudinal || a.d_ref != b.d_ref ||
          a.v_ref != b.v_ref || a.gap != b.gap || a.s_stop != b.s_stop || a.avoid_id != b.avoid_id ||
-         a.lead_id != b.lead_id;
+         a.lead_id != b.lead_id || !same_offset(a.pass_d, b.pass_d);
 }
 
 }  // namespace
@@ -87,6 +90,9 @@ void MpcBuilder::write_cycle_inputs(ocp::Problem& p, const Bindings& bindings,
 
 ocp::Problem& MpcBuilder::prepare(const Observation& obs, const TaskCommand& commanded) {
   validate(obs);
+  if (std::isinf(commanded.pass_d)) {
+    throw std::invalid_argument("[mpcb::builder] the task's pass_d must be a lateral offset or NaN (no side)");
+  }
   const TaskCommand& task = gap_acceptance_.apply(obs, commanded);
   result_.yielding = gap_acceptance_.yielding();
   result_.waiting_for_gap = gap_acceptance_.waiting_for_gap();

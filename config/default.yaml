@@ -79,6 +79,7 @@ primitives:
     q_theta_dot: 0.5
     q_delta: 1.0
     q_delta_dot: 1.0
+    q_y_pass: 0.3       # q_y towards the passing lane's centre once a side is chosen (0 until then)
     obstacle_size: 1.5  # side of the square obstacle [m]; its circle has radius size/√2
     margin: 0.5         # d_safe^av = r_ego + r_obstacle + margin [m]
   lc:                   # lane change: Q_lc on (y − y_ref, ẏ, θ, θ̇, δ − δ_κ, δ̇)
@@ -214,6 +215,11 @@ gap_acceptance:
     urgent_time: 10.0       # the ego's own lane is closing when a faster follower and a slower lead leave
                             #   it less room than this [s] (≥ 0; 0: never); the merge is then judged at
     urgent_acceleration: 3.0 #  this instead of merge_acceleration [m/s²] (≥ 0)
+  avoid:                # an Avoid task without a passing side passes on a side lane a lane change would take now
+    enabled: true
+    lane_width: 3.5         # a passing lane's centre is this far beside the obstacle's lane [m] (> 0)
+    standing_speed: 0.5     # of two free sides, the one whose lane is blocked further on by a road user
+                            #   standing (slower than this) beyond the obstacle [m/s] (> 0)
   follow:               # constant speed becomes ACC on a slower vehicle ahead in the task's lane
     enabled: true
     gap: 20.0               # ACC's target bumper gap [m] (> 0)

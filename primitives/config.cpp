@@ -51,6 +51,7 @@ void primitive_sections(Fields& p, Config& c) {
   });
   p.section("avoid", [&](Fields& s) {
     lateral_weights(s, c.avoid);
+    s.real("q_y_pass", c.avoid.q_y_pass, Rule::kNonNegative);
     s.real("obstacle_size", c.avoid.obstacle_size, Rule::kPositive);
     s.real("margin", c.avoid.margin, Rule::kNonNegative);
   });

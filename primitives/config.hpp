@@ -82,6 +82,9 @@ struct LaneKeepConfig {
 
 struct AvoidConfig {
   double q_y_dot = 0.7, q_theta = 2.0, q_theta_dot = 0.5, q_delta = 1.0, q_delta_dot = 1.0;
+  /// q_y towards the passing lane's centre once a side is chosen (the builder writes it then;
+  /// the primitive's own default is 0: Table I's Avoid has no lateral reference).
+  double q_y_pass = 0.3;
   double obstacle_size = 1.5;  ///< side of the square obstacle [m]
   double margin = 0.5;         ///< d_safe^av = r_ego + r_obstacle + margin [m]
   bool operator==(const AvoidConfig&) const = default;

@@ -154,8 +154,8 @@ ocp::Primitive make_lk(const Config& config, double y_ref) {
 ocp::Primitive make_avoid(const Config& config, double x_o, double y_o) {
   ocp::Primitive p(kAvoid, kLateralGroup);
   const AvoidConfig& w = config.avoid;
-  add_lateral_common(p, config, {0.0, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot},
-                     std::nullopt);
+  // y_ref with q_y = 0: Table I's Avoid; the builder sets q_y once it has chosen a passing side.
+  add_lateral_common(p, config, {0.0, w.q_y_dot, w.q_theta, w.q_theta_dot, w.q_delta, w.q_delta_dot}, 0.0);
   const int ixo = p.add_parameter("x_o", x_o);
   const int iyo = p.add_parameter("y_o", y_o);
   const int isize = p.add_parameter("obstacle_size", w.obstacle_size);

@@ -14,12 +14,14 @@ namespace {
 
 class LateralBinding final : public PrimitiveBinding {
  public:
-  LateralBinding(const ocp::Problem& p, int member, double road_margin)
+  LateralBinding(const ocp::Problem& p, int member, double road_margin, double q_y_pass)
       : curvature_(p, member),
         road_margin_(road_margin),
+        q_y_pass_(q_y_pass),
         y_min_(parameter_index(p, member, "y_min")),
         y_max_(parameter_index(p, member, "y_max")),
         y_ref_(find_parameter_index(p, member, "y_ref")),
+        q_y_(find_parameter_index(p, member, "q_y")),
         x_o_(find_parameter_index(p, member, "x_o")),
         y_o_(find_parameter_index(p, member, "y_o")) {}
 
@@ -35,21 +37,27 @@ class LateralBinding final : public PrimitiveBinding {
       q[static_cast<std::size_t>(x_o_)] = a->s;
       if (y_o_ >= 0) q[static_cast<std::size_t>(y_o_)] = a->d;
     }
+    if (x_o_ >= 0 && y_ref_ >= 0 && q_y_ >= 0) {
+      // Avoid: towards the passing side's lane centre once one is chosen, else no reference.
+      const bool side = std::isfinite(in.task.pass_d);
+      q[static_cast<std::size_t>(q_y_)] = side ? q_y_pass_ : 0.0;
+      if (side) q[static_cast<std::size_t>(y_ref_)] = in.task.pass_d;
+    }
   }
 
  private:
   CurvatureWriter curvature_;
-  double road_margin_;
-  int y_min_, y_max_, y_ref_, x_o_, y_o_;
+  double road_margin_, q_y_pass_;
+  int y_min_, y_max_, y_ref_, q_y_, x_o_, y_o_;
 };
 
 }  // namespace
 
 void register_lateral_types(PrimitivePool& pool, const primitives::Config& config) {
   namespace p = primitives;
-  const double margin = config.limits.road_margin;
-  const auto bind = [margin](const ocp::Problem& q, int member) {
-    return std::make_unique<LateralBinding>(q, member, margin);
+  const double margin = config.limits.road_margin, q_y_pass = config.avoid.q_y_pass;
+  const auto bind = [margin, q_y_pass](const ocp::Problem& q, int member) {
+    return std::make_unique<LateralBinding>(q, member, margin, q_y_pass);
   };
   pool.add(std::make_shared<LibraryType>(
       p::kLk, Role::kLateral, [config](const PrimitiveRequest&) { return p::make_lk(config, 0.0); }, bind));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -498,6 +499,76 @@ TEST_F(LaneChange, CruisingBehindASlowerCarFollowsIt) {
   EXPECT_EQ(plain.apply(obs, keep).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+// The ego at s = 50 on the centre line of the middle of three 3.5 m lanes at 15 m/s, an Avoid
+// task for an obstacle 40 m ahead in its lane.
+struct AvoidObstacle : ::testing::Test {
+  Observation obs;
+  TaskCommand avoid;
+  GapAcceptance gap{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
+  static AgentObservation obstacle(int id, double s, double d) {
+    AgentObservation o = car(id, s, d, 0.0);
+    o.kind = AgentKind::kObstacle;
+    return o;
+  }
+  AvoidObstacle() {
+    obs.ego.s = 50.0;
+    obs.ego.v = 15.0;
+    obs.d_min = -5.25;
+    obs.d_max = 5.25;
+    obs.agents = {obstacle(1, 90.0, 0.0)};
+    avoid.lateral = LateralTask::kAvoid;
+    avoid.avoid_id = 1;
+    avoid.v_ref = 15.0;
+  }
+};
+
+TEST_F(AvoidObstacle, CentredWithBothSidesFreeItPassesOnTheLeftOrWhereItLeans) {
+  const TaskCommand& t = gap.apply(obs, avoid);
+  EXPECT_EQ(t.lateral, LateralTask::kAvoid);
+  EXPECT_DOUBLE_EQ(t.pass_d, 3.5);
+  GapAcceptance leaning{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
+  obs.ego.d = -0.1;
+  EXPECT_DOUBLE_EQ(leaning.apply(obs, avoid).pass_d, -3.5);
+}
+
+TEST_F(AvoidObstacle, WithOneSideTakenOrOffTheRoadItGivesNoSide) {
+  obs.agents.push_back(car(2, 52.0, 3.5, 15.0));  // alongside on the left
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));
+  obs.agents.pop_back();
+  obs.d_max = 1.75;  // no lane on the left
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));
+}
+
+TEST_F(AvoidObstacle, ASideLaneBlockedFurtherOnIsTheWorseWayRound) {
+  obs.agents.push_back(obstacle(3, 150.0, 3.5));  // far enough not to block the passage itself
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, -3.5);
+}
+
+TEST_F(AvoidObstacle, ASideStaysOnceTheEgoIsOnItsWayAndGoesWhileCentredWhenTaken) {
+  ASSERT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
+  obs.agents.push_back(car(2, 52.0, 3.5, 15.0));
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));  // still centred: no side
+  obs.agents.pop_back();
+  ASSERT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
+  obs.ego.d = 1.0;  // on its way left
+  obs.agents.push_back(car(2, 52.0, 3.5, 15.0));
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);  // the side stays
+  avoid.lateral = LateralTask::kLaneKeep;
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));
+}
+
+TEST_F(AvoidObstacle, ASideTheTaskGivesAndASwitchedOffRuleArePassedThrough) {
+  avoid.pass_d = -3.5;
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, -3.5);
+  avoid.pass_d = std::numeric_limits<double>::quiet_NaN();
+  GapAcceptance off(switched_off(), kFront, 4.5, 1.8);
+  EXPECT_TRUE(std::isnan(off.apply(obs, avoid).pass_d));
+  GapAcceptanceSettings no_side;
+  no_side.avoid.enabled = false;
+  GapAcceptance without(no_side, kFront, 4.5, 1.8);
+  EXPECT_TRUE(std::isnan(without.apply(obs, avoid).pass_d));
+}
+
 TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
   GapAcceptanceSettings s;
   s.zones.go_acceleration = 0.0;
@@ -516,6 +587,9 @@ TEST(GapAcceptanceSettings, OutOfRangeValuesAreNamed) {
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = {};
   s.lane_change.merge_time = 0.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.avoid.lane_width = 0.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
 
 #include "builder/mpc_builder.hpp"
 #include "builder/test/test_agents.hpp"
@@ -163,7 +166,43 @@ TEST(MpcBuilder, BadObservationsAndTasksAreErrors) {
   EXPECT_THROW(b.step(o, t), std::invalid_argument);
   t = TaskCommand{};
   t.v_ref = 5.0;
+  t.pass_d = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(b.step(o, t), std::invalid_argument);
+  t.pass_d = std::nan("");  // no side given
   EXPECT_EQ(b.step(o, t).status, solver::Status::kOk);
+}
+
+/// An Avoid task on the centre line of three free lanes: the builder passes on the left and
+/// gives Avoid that lane's centre as its lateral reference (q_y_pass); with the left lane taken
+/// beside the ego, no side (q_y 0, Table I's Avoid), and the ego still keeps clear of both.
+TEST(MpcBuilder, AvoidOnTheSaddleGetsTheFreeSidesLaneCentreAsItsReference) {
+  const MpcBuilderSettings settings;
+  const auto run = [&](bool left_taken) {
+    MpcBuilder b{settings};
+    Observation o;
+    o.ego.s = 50.0;
+    o.ego.v = 10.0;
+    o.d_min = -5.25;
+    o.d_max = 5.25;
+    AgentObservation obstacle = car(1, 90.0, 0.0, 0.0);
+    obstacle.kind = AgentKind::kObstacle;
+    o.agents = {obstacle};
+    if (left_taken) o.agents.push_back(car(2, 51.0, 3.5, 10.0));
+    TaskCommand t;
+    t.lateral = LateralTask::kAvoid;
+    t.avoid_id = 1;
+    t.v_ref = 10.0;
+    EXPECT_EQ(b.step(o, t).status, solver::Status::kOk);
+    const ocp::Problem& p = *b.problem();
+    const auto param = [&](const std::string& name) {
+      return p.parameters()[static_cast<std::size_t>(p.parameter_index(std::string(primitives::kAvoid) + "." + name))];
+    };
+    return std::pair{param("q_y"), param("y_ref")};
+  };
+  const auto [q_free, y_free] = run(false);
+  EXPECT_DOUBLE_EQ(q_free, settings.primitives.avoid.q_y_pass);
+  EXPECT_DOUBLE_EQ(y_free, 3.5);
+  EXPECT_DOUBLE_EQ(run(true).first, 0.0);
 }
 
 /// engage() is the first cycle's cold start done before the clock: a builder that engaged on

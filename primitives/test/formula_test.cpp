@@ -208,11 +208,13 @@ TEST(TableI, LaneKeepDefaultsComeFromTheConfiguration) {
   EXPECT_EQ(s.param("KBM.lag_time"), cfg.kbm.lag_time);
 }
 
+/// Table I's Avoid has no lateral reference: its y_ref term has weight q_y = 0 unless the builder
+/// chooses a passing side (builder/gap_acceptance.hpp, AvoidPassSettings), which the last check
+/// sets.
 TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
   const Config cfg;
   Stage s(make_kbm(cfg) + make_avoid(cfg, 35.0, 0.5));
-  EXPECT_THROW(s.problem.parameter_index("Avoid.y_ref"), std::invalid_argument);
-  EXPECT_THROW(s.problem.parameter_index("Avoid.q_y"), std::invalid_argument);
+  EXPECT_EQ(s.param("Avoid.q_y"), 0.0);
   Samples r(2);
   const double kappa = -0.02;
   set_constant_curvature(s, kappa);
@@ -245,6 +247,11 @@ TEST(TableI, AvoidHasNoLateralReferenceAndKeepsEveryEgoCircleClear) {
           << "circle " << i;
     }
   }
+  // A passing side: its lane centre with weight q_y, on top of the rest.
+  const double without = s.cost("Avoid");
+  s.set_param("Avoid.q_y", 0.3);
+  s.set_param("Avoid.y_ref", 3.5);
+  EXPECT_NEAR(s.cost("Avoid") - without, 0.3 * sq(s.ego(ego::kY) - 3.5), kTol);
 }
 
 TEST(TableI, LaneChangeTracksYRefAndKeepsDistanceToTheTargetVehicle) {

@@ -251,6 +251,7 @@ class TaskCommand:
     lateral: LateralTask
     d_ref: float
     avoid_id: int
+    pass_d: float
     longitudinal: LongitudinalTask
     v_ref: float
     lead_id: int

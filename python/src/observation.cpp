@@ -97,12 +97,14 @@ line, road bounds d_min/d_max, conflict zones and road zones. MpcBuilder.step va
 
   py::class_<TaskCommand> task(m, "TaskCommand", R"doc(
 The behaviour layer's command (builder/task_command.hpp): a lateral task (LANE_KEEP / LANE_CHANGE
-to d_ref, AVOID obstacle avoid_id) and a longitudinal one (CONSTANT_SPEED v_ref,
+to d_ref, AVOID obstacle avoid_id, passing in the lane at pass_d, NaN: the builder's choice) and a
+longitudinal one (CONSTANT_SPEED v_ref,
 ADAPTIVE_CRUISE behind lead_id at gap, STOP at s_stop).)doc");
   keyword_init(task)
       .def_readwrite("lateral", &TaskCommand::lateral)
       .def_readwrite("d_ref", &TaskCommand::d_ref)
       .def_readwrite("avoid_id", &TaskCommand::avoid_id)
+      .def_readwrite("pass_d", &TaskCommand::pass_d)
       .def_readwrite("longitudinal", &TaskCommand::longitudinal)
       .def_readwrite("v_ref", &TaskCommand::v_ref)
       .def_readwrite("lead_id", &TaskCommand::lead_id)
