@@ -51,10 +51,9 @@ class ForwardAdFunction : public ocp::Function {
     return true;
   }
 
-  const ocp::Function& ad() const { return *ad_; }
-
  public:
-  /// The same term under forward AD: the reference of the hand-written calls.
+  /// The same term under forward AD: what the calls not written out go to, and the reference of
+  /// those that are.
   const ocp::Function& forward_ad() const { return *ad_; }
 
  private:

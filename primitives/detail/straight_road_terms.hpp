@@ -68,13 +68,13 @@ class StraightRateCost final : public ForwardAdFunction {
 
   void hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
                      double* jac, double* hess) const override {
-    if (!every_argument(num_seeds, seeds)) return ad().hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
+    if (!every_argument(num_seeds, seeds)) return forward_ad().hessian_batch(n, a, p, num_seeds, seeds, y, jac, hess);
     constexpr int K = 6, T = 21, L = ocp::kLanes;
     const double qy = p[p_.q_y_dot], qr = p[p_.q_theta_dot];
     for (int k0 = 0; k0 < n; k0 += L) {
       StraightBlock<K> b;
       if (!b.load(n, k0, a, p + p_.curvature)) {
-        ad().hessian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds, y + k0, jac + k0 * K, hess + k0 * T);
+        forward_ad().hessian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds, y + k0, jac + k0 * K, hess + k0 * T);
         continue;
       }
       alignas(64) double st[L], ct[L];
@@ -119,13 +119,13 @@ class StraightFrenetRows final : public ForwardAdFunction {
 
   void jacobian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds, double* y,
                       double* jac) const override {
-    if (!every_argument(num_seeds, seeds)) return ad().jacobian_batch(n, a, p, num_seeds, seeds, y, jac);
+    if (!every_argument(num_seeds, seeds)) return forward_ad().jacobian_batch(n, a, p, num_seeds, seeds, y, jac);
     constexpr int K = 6, M = 3, L = ocp::kLanes;
     const double inv_metric = 1.0 / frenet_metric(0.0, 0.0);
     for (int k0 = 0; k0 < n; k0 += L) {
       StraightBlock<K> b;
       if (!b.load(n, k0, a, p + curvature_)) {
-        ad().jacobian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds, y + k0 * M, jac + k0 * M * K);
+        forward_ad().jacobian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds, y + k0 * M, jac + k0 * M * K);
         continue;
       }
       alignas(64) double st[L], ct[L];
@@ -153,14 +153,14 @@ class StraightFrenetRows final : public ForwardAdFunction {
   void weighted_hessian_batch(int n, const double* a, const double* p, int num_seeds, const int* seeds,
                               const double* w, int w_stride, double* hess) const override {
     if (!every_argument(num_seeds, seeds)) {
-      return ad().weighted_hessian_batch(n, a, p, num_seeds, seeds, w, w_stride, hess);
+      return forward_ad().weighted_hessian_batch(n, a, p, num_seeds, seeds, w, w_stride, hess);
     }
     constexpr int K = 6, T = 21, L = ocp::kLanes;
     const double inv_metric = 1.0 / frenet_metric(0.0, 0.0);
     for (int k0 = 0; k0 < n; k0 += L) {
       StraightBlock<K> b;
       if (!b.load(n, k0, a, p + curvature_)) {
-        ad().weighted_hessian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds,
+        forward_ad().weighted_hessian_batch(std::min(L, n - k0), a + k0 * K, p, num_seeds, seeds,
                                     w + static_cast<std::ptrdiff_t>(k0) * w_stride, w_stride, hess + k0 * T);
         continue;
       }
@@ -201,7 +201,7 @@ class StraightFootprintBounds final : public ForwardAdFunction {
                        const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
                        double* hess, const GradientTangent* tangent) const override {
     if (tangent != nullptr || !every_argument(num_seeds, seeds)) {
-      return ad().penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
+      return forward_ad().penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
     }
     switch (what) {
       case PenaltyDerivatives::kGradient: return rows<0>(n, a, p, row0, penalty, psi, grad, hess);
@@ -227,7 +227,7 @@ class StraightFootprintBounds final : public ForwardAdFunction {
       if (!b.load(n, k0, a, p + g_.curvature)) {
         const int m = std::min(L, n - k0);
         const int seeds[K] = {0, 1, 2, 3};
-        ad().penalized_batch(kAs[kWhat], m, a + k0 * K, p, K, seeds, row0, penalty, psi + k0 * M, grad + k0 * K,
+        forward_ad().penalized_batch(kAs[kWhat], m, a + k0 * K, p, K, seeds, row0, penalty, psi + k0 * M, grad + k0 * K,
                              kWhat == 0 ? hess : hess + k0 * T, nullptr);
         continue;
       }

@@ -44,7 +44,7 @@ class VehicleCircleRows final : public ForwardAdFunction {
                        const int* seeds, int row0, const RowPenalty& penalty, double* psi, double* grad,
                        double* hess, const GradientTangent* tangent) const override {
     if (num_seeds != 3 || seeds[0] != 0 || seeds[1] != 1 || seeds[2] != 2) {
-      ad().penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
+      forward_ad().penalized_batch(what, n, a, p, num_seeds, seeds, row0, penalty, psi, grad, hess, tangent);
       return;
     }
     // The exact tangent needs ψ'', which a gradient pass does not get: there, the difference.

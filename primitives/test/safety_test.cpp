@@ -157,17 +157,7 @@ TEST(SafetyDistance, HandWrittenPoseDerivativesEqualForwardAD) {
       ak[4] = u(rng);
       if (K == 6) ak[5] = 1.2 * u(rng);
     }
-    // A smooth penalty with row-dependent slope and curvature.
-    const ocp::Function::RowPenalty penalty{
-        [](const void*, int row, const double* g, int count, double* psi, double* slope, double* curvature) {
-          for (int l = 0; l < count; ++l) {
-            const double w = 1.0 + 0.1 * row;
-            psi[l] = w * (g[l] * g[l] * g[l] / 3.0 + g[l]);
-            slope[l] = w * (g[l] * g[l] + 1.0);
-            curvature[l] = w * 2.0 * g[l];
-          }
-        },
-        nullptr};
+    const ocp::Function::RowPenalty penalty = testing::smooth_row_penalty();
     const int seeds[3] = {0, 1, 2};
     using What = ocp::Function::PenaltyDerivatives;
     for (const What what : {What::kGradient, What::kHessian, What::kGaussNewton}) {

@@ -12,11 +12,12 @@
 #include "primitives/curvature_profile.hpp"
 #include "primitives/detail/straight_road_terms.hpp"
 #include "primitives/primitives.hpp"
+#include "primitives/test/test_util.hpp"
 
 namespace mpcb::primitives {
 namespace {
 
-using Vec = std::vector<double>;
+using testing::Vec;
 
 /// A primitive's parameters with a reference line straight up to s = 40 m and κ = 0.02 1/m after.
 Vec curved_parameters(const ocp::PrimitiveDefinition& def) {
@@ -118,17 +119,7 @@ TEST(StraightRoadTerms, TheFootprintBoundsPenaltySumsEqualForwardAD) {
   const int K = 4, M = 6, T = 10;
   Vec a = points(kPoints, K, rng);
   for (int k = 0; k < kPoints; ++k) a[static_cast<std::size_t>(k * K + 1)] *= 2.5;  // y across the lane
-  // A smooth penalty with row-dependent slope and curvature.
-  const ocp::Function::RowPenalty penalty{
-      [](const void*, int row, const double* g, int count, double* psi, double* slope, double* curvature) {
-        for (int l = 0; l < count; ++l) {
-          const double w = 1.0 + 0.1 * row;
-          psi[l] = w * (g[l] * g[l] * g[l] / 3.0 + g[l]);
-          slope[l] = w * (g[l] * g[l] + 1.0);
-          curvature[l] = w * 2.0 * g[l];
-        }
-      },
-      nullptr};
+  const ocp::Function::RowPenalty penalty = testing::smooth_row_penalty();
   const int seeds[K] = {0, 1, 2, 3};
   using What = ocp::Function::PenaltyDerivatives;
   for (const What what : {What::kGradient, What::kHessian, What::kGaussNewton}) {

@@ -82,4 +82,18 @@ struct DefaultEgoCircles {
   double radius = std::sqrt(sq(0.75) + sq(0.9));
 };
 
+/// A smooth penalty with row-dependent slope and curvature, ψ = w (g³/3 + g) with w = 1 + row/10:
+/// for holding hand-written penalty sums (penalized_batch) equal to the chain rule over AD.
+inline ocp::Function::RowPenalty smooth_row_penalty() {
+  return {[](const void*, int row, const double* g, int count, double* psi, double* slope, double* curvature) {
+            for (int l = 0; l < count; ++l) {
+              const double w = 1.0 + 0.1 * row;
+              psi[l] = w * (g[l] * g[l] * g[l] / 3.0 + g[l]);
+              slope[l] = w * (g[l] * g[l] + 1.0);
+              curvature[l] = w * 2.0 * g[l];
+            }
+          },
+          nullptr};
+}
+
 }  // namespace mpcb::primitives::testing
