@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "sim/road/reference_path.hpp"
 
@@ -79,7 +80,8 @@ std::string collision(const DriveResult& r) {
 
 /// For a drive that timed out while changing lanes: how far the change had come, from the ego's
 /// offset from its reference path against the lane it started in and the target lane's (the
-/// task's d_ref) — waiting in its own lane (since when), part-way across, or in the target lane.
+/// task's d_ref) — waiting in its own lane (since when), part-way across, merged and then out of
+/// the target lane again, or in the target lane.
 /// "" when the last task was not a lane change or the log has no reference path.
 std::string lane_change_progress(const DriveLog& log) {
   const builder::TaskCommand& task = log.cycles.back().task;
@@ -90,14 +92,29 @@ std::string lane_change_progress(const DriveLog& log) {
   constexpr double kInLane = 0.5;  // [m] this close to a lane's centre the ego is in that lane
   if (std::abs(end - task.d_ref) < kInLane) return format(", in the target lane (%.1f m from its centre)", std::abs(end - task.d_ref));
   const auto in_own_lane = [&](const CycleRecord& c) { return std::abs(offset(c) - start) < kInLane; };
-  auto it = log.cycles.rbegin();
-  if (!in_own_lane(*it)) {
-    // Back to the last cycle still in its own lane: when this attempt left it.
-    while (it != log.cycles.rend() && !in_own_lane(*it)) ++it;
-    const double left = it == log.cycles.rend() ? log.cycles.front().time : it->time;
+  const auto in_target_lane = [&](const CycleRecord& c) { return std::abs(offset(c) - task.d_ref) < kInLane; };
+  if (!in_own_lane(log.cycles.back())) {
+    // The stretch out of its own lane the drive ended in: when it began (the last cycle still in
+    // its own lane), and whether the ego reached the target lane in it and when it last was there.
+    double left = log.cycles.front().time;
+    double merged = std::numeric_limits<double>::quiet_NaN(), last_merged = merged;
+    for (const CycleRecord& c : log.cycles) {
+      if (in_own_lane(c)) {
+        left = c.time;
+        merged = last_merged = std::numeric_limits<double>::quiet_NaN();
+      } else if (in_target_lane(c)) {
+        if (std::isnan(merged)) merged = c.time;
+        last_merged = c.time;
+      }
+    }
+    if (!std::isnan(merged)) {
+      return format(", merged into the target lane at %.1f s and left it again at %.1f s", merged, last_merged) +
+             format(" (%.1f m from its centre at the end)", std::abs(end - task.d_ref));
+    }
     return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start)) +
            format(", out of its lane since %.1f s", left);
   }
+  auto it = log.cycles.rbegin();
   // Back to the last cycle that was out of the starting lane (or the start of the drive).
   while (it != log.cycles.rend() && in_own_lane(*it)) ++it;
   const double since = it == log.cycles.rend() ? log.cycles.front().time : it->time;

@@ -78,6 +78,11 @@ TEST(FailureExplanation, ATimeoutSaysHowFarTheLaneChangeHadCome) {
   for (CycleRecord& c : r.log.cycles) c.ego.y = c.time >= 25.0 ? 2.0 : 0.1;
   EXPECT_TRUE(has(explain_failure(r), "the lane change part-way: 1.9 m of 3.4 m across, out of its lane since 25.0 s"))
       << explain_failure(r);
+  // Across from 10 s, in the target lane from 12 s to 25 s, then pushed back part-way: a merge
+  // that did not hold, not a change that never came across.
+  for (CycleRecord& c : r.log.cycles) c.ego.y = c.time < 10.0 ? 0.1 : c.time < 12.0 ? 1.5 : c.time < 25.0 ? 3.4 : 2.0;
+  EXPECT_TRUE(has(explain_failure(r), "merged into the target lane at 12.0 s and left it again at 25.0 s (1.5 m from its centre at the end)"))
+      << explain_failure(r);
   r.log.cycles.back().ego.y = 3.3;
   EXPECT_TRUE(has(explain_failure(r), "in the target lane (0.2 m from its centre)")) << explain_failure(r);
   // Not a lane change in the last cycle: nothing about how far one had come.
