@@ -86,6 +86,7 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("crossing_horizon", z.crossing_horizon, Rule::kPositive);
       c.boolean("keep_clear", z.keep_clear);
       c.real("keep_clear_reach", z.keep_clear_reach, Rule::kNonNegative);
+      c.boolean("paused_crossers", z.paused_crossers);
     });
     g.section("lane_change", [&](Fields& c) {
       LaneChangeGapSettings& l = s.lane_change;

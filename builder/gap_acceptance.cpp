@@ -79,6 +79,7 @@ GapAcceptance::GapAcceptance(GapAcceptanceSettings settings, double cg_to_front,
 void GapAcceptance::reset() {
   yielding_ = waiting_ = urgent_ = dropping_back_ = committed_ = have_lane_ = changing_ = false;
   following_ = passing_id_ = -1;
+  crossers_.clear();
 }
 
 const TaskCommand& GapAcceptance::apply(const Observation& obs, const TaskCommand& task) {
@@ -354,7 +355,11 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
   const ZoneGapSettings& set = settings_.zones;
   crossing_count_ = 0;
   keep_clear_.clear();
-  if (!set.crossing_pedestrians) return;
+  crossers_next_.clear();
+  if (!set.crossing_pedestrians) {
+    crossers_.clear();
+    return;
+  }
   // The corridor the ego sweeps: its width grown by the margin, around where it is and where the
   // lateral task takes it.
   const double half = 0.5 * ego_width_ + set.crossing_margin;
@@ -363,8 +368,22 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
     if (a.kind != AgentKind::kPedestrian) continue;
     const double r = 0.5 * std::max(a.length, a.width);
     if (std::abs(a.vd) < set.crossing_speed) {
-      // Standing beside the corridor (not in it: the PED rows keep the ego off those).
       const double beside = std::max(lo - r - a.d, a.d - r - hi);
+      const bool was_crossing = std::find(crossers_.begin(), crossers_.end(), a.id) != crossers_.end();
+      if (set.paused_crossers && was_crossing && beside <= 0.0 &&
+          std::hypot(a.vs, a.vd) < set.crossing_speed) {
+        // Paused inside the corridor: its place is taken for the horizon, whichever way it goes.
+        const double s_exit = a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_);
+        if (s_exit <= obs.ego.s) continue;
+        crossers_next_.push_back(a.id);
+        if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
+        ConflictZone& z = crossing_zones_[crossing_count_++];
+        z.s_enter = a.s - r - set.crossing_margin - cg_to_front_;
+        z.s_exit = s_exit;
+        z.occupancy.assign(1, {a.id, 0.0, set.crossing_horizon});
+        continue;
+      }
+      // Standing beside the corridor (not in it: the PED rows keep the ego off those).
       if (set.keep_clear && std::hypot(a.vs, a.vd) < set.crossing_speed && beside > 0.0 &&
           beside <= set.keep_clear_reach) {
         keep_clear_.push_back({a.s - r - set.crossing_margin - cg_to_front_,
@@ -380,12 +399,14 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
     const double s_a = a.s + a.vs * t_from, s_b = a.s + a.vs * t_to;
     const double s_exit = std::max(s_a, s_b) + r + set.crossing_margin + (ego_length_ - cg_to_front_);
     if (s_exit <= obs.ego.s) continue;  // behind the ego
+    crossers_next_.push_back(a.id);
     if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
     ConflictZone& z = crossing_zones_[crossing_count_++];
     z.s_enter = std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_;
     z.s_exit = s_exit;
     z.occupancy.assign(1, {a.id, t_from, t_to});
   }
+  crossers_.swap(crossers_next_);
 }
 
 void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {

@@ -72,6 +72,10 @@ struct ZoneGapSettings {
   /// it. The ego waits further back when it can still stop there, else where it would have.
   bool keep_clear = true;
   double keep_clear_reach = 2.5;   ///< [m]
+  /// A pedestrian that was crossing and stands still inside the corridor has paused there and
+  /// may walk on, or back, at any moment: its place is a zone occupied for crossing_horizon, so
+  /// the ego waits before it instead of driving up to it (and into its way when it goes on).
+  bool paused_crossers = true;
 };
 
 struct LaneChangeGapSettings {
@@ -183,6 +187,7 @@ class GapAcceptance {
     double enter, exit;  // ego-centre positions between which the footprint is in a way across
   };
   std::vector<Interval> keep_clear_;          // this cycle's standing pedestrians' ways across
+  std::vector<int> crossers_, crossers_next_;  // pedestrians crossing or paused in the corridor
   bool yielding_ = false;
   bool waiting_ = false;
   bool urgent_ = false;

@@ -133,6 +133,35 @@ TEST_F(CrossingPedestrian, WalkingAcrossTheEgosPathMakesItYieldBeforeThePedestri
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+TEST_F(CrossingPedestrian, OnePausedInTheCorridorHoldsItsPlace) {
+  // Seen crossing, then standing 0.5 m right of the ego's line: it may walk on or back at any
+  // moment, so the ego waits before its place (ego centres in [62 − 0.8 − 2.25, ...]) and goes
+  // only once it has walked out of the corridor.
+  walker(2.0, -1.0);
+  ASSERT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+  walker(-0.5, 0.0);
+  const TaskCommand& t = gap.apply(obs, task);
+  ASSERT_EQ(t.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(t.s_stop, 58.95 - 0.5 + kFront, 1e-9);
+  EXPECT_TRUE(gap.yielding());
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop) << "still standing there";
+  walker(-2.5, -1.0);  // walked on, out of the corridor
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  walker(-0.5, 0.0);   // and standing in it again: not one that paused while crossing any more
+  EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  // Never seen crossing (standing there from the start), or with the rule off: the PED rows'
+  // business, no zone.
+  GapAcceptance fresh(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  EXPECT_EQ(fresh.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  GapAcceptanceSettings off;
+  off.zones.paused_crossers = false;
+  GapAcceptance without(off, kFront, 4.5, 1.8);
+  walker(2.0, -1.0);
+  ASSERT_EQ(without.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+  walker(-0.5, 0.0);
+  EXPECT_EQ(without.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
 TEST_F(CrossingPedestrian, OnlyAPedestrianOnItsWayAcrossInTimeCounts) {
   walker(4.0, 1.0);  // walking away from the road
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
