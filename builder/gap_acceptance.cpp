@@ -375,12 +375,7 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
         // Paused inside the corridor: its place is taken for the horizon, whichever way it goes.
         const double s_exit = a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_);
         if (s_exit <= obs.ego.s) continue;
-        crossers_next_.push_back(a.id);
-        if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
-        ConflictZone& z = crossing_zones_[crossing_count_++];
-        z.s_enter = a.s - r - set.crossing_margin - cg_to_front_;
-        z.s_exit = s_exit;
-        z.occupancy.assign(1, {a.id, 0.0, set.crossing_horizon});
+        add_crossing_zone(a.id, a.s - r - set.crossing_margin - cg_to_front_, s_exit, 0.0, set.crossing_horizon);
         continue;
       }
       // Standing beside the corridor (not in it: the PED rows keep the ego off those).
@@ -399,14 +394,18 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
     const double s_a = a.s + a.vs * t_from, s_b = a.s + a.vs * t_to;
     const double s_exit = std::max(s_a, s_b) + r + set.crossing_margin + (ego_length_ - cg_to_front_);
     if (s_exit <= obs.ego.s) continue;  // behind the ego
-    crossers_next_.push_back(a.id);
-    if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
-    ConflictZone& z = crossing_zones_[crossing_count_++];
-    z.s_enter = std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_;
-    z.s_exit = s_exit;
-    z.occupancy.assign(1, {a.id, t_from, t_to});
+    add_crossing_zone(a.id, std::min(s_a, s_b) - r - set.crossing_margin - cg_to_front_, s_exit, t_from, t_to);
   }
   crossers_.swap(crossers_next_);
+}
+
+void GapAcceptance::add_crossing_zone(int id, double s_enter, double s_exit, double t_from, double t_to) {
+  crossers_next_.push_back(id);
+  if (crossing_count_ == crossing_zones_.size()) crossing_zones_.emplace_back();
+  ConflictZone& z = crossing_zones_[crossing_count_++];
+  z.s_enter = s_enter;
+  z.s_exit = s_exit;
+  z.occupancy.assign(1, {id, t_from, t_to});
 }
 
 void GapAcceptance::zones(const Observation& obs, const TaskCommand& task) {

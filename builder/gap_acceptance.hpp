@@ -158,6 +158,8 @@ class GapAcceptance {
   /// The zones of the pedestrians crossing the ego's corridor (around its lateral offset and the
   /// task's d_ref) ahead of it: the first crossing_count_ of crossing_zones_.
   void collect_crossing_zones(const Observation& obs, const TaskCommand& task);
+  /// One more crossing zone, of pedestrian `id`, occupied from t_from to t_to.
+  void add_crossing_zone(int id, double s_enter, double s_exit, double t_from, double t_to);
   /// `s_wait` (an ego-centre position ahead of `s`) moved back until the footprint keeps clear
   /// of every standing pedestrian's way across (keep_clear_); `s_wait` itself when the ego at
   /// speed v cannot stop before the place that would need.
