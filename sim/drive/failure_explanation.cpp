@@ -61,7 +61,10 @@ std::string collision(const DriveResult& r) {
   std::string what;
   if (log.agents[k].kind == AgentKind::kPedestrian) {
     if (standing) {
-      what = who + " walked into the standing ego";
+      // Which way it came: along the ego's line (from ahead or behind) or across it (from a side).
+      const char* how = std::abs(vx) >= std::abs(vy) ? (vx < 0.0 ? "'s front, walking along its line" : "'s rear, walking along its line")
+                                                     : (vy < 0.0 ? ", crossing from its left" : ", crossing from its right");
+      what = who + " walked into the standing ego" + how;
     } else {
       const char* from = std::abs(vy) < 0.2 ? "" : (vy < 0.0) == (left > 0.0) ? " crossing towards the ego's path" : " walking away from its path";
       what = "hit " + who + from + " " + speed;

@@ -45,7 +45,11 @@ TEST(FailureExplanation, RunningIntoTheLeadAndAPedestrianCrossing) {
   r.agent_id = 3;
   EXPECT_TRUE(has(explain_failure(r), "hit pedestrian/3 crossing towards the ego's path at 5.0 m/s")) << explain_failure(r);
   r.log.cycles.back().ego.v = 0.1;
-  EXPECT_TRUE(has(explain_failure(r), "pedestrian/3 walked into the standing ego")) << explain_failure(r);
+  EXPECT_TRUE(has(explain_failure(r), "pedestrian/3 walked into the standing ego, crossing from its right")) << explain_failure(r);
+  // One walking along the road into the standing ego's front.
+  r.log.cycles.back().agents[0] = AgentState{Vec2(2.6, 0.5), 0.0, Vec2(-1.2, 0.1)};
+  EXPECT_TRUE(has(explain_failure(r), "pedestrian/3 walked into the standing ego's front, walking along its line"))
+      << explain_failure(r);
 }
 
 TEST(FailureExplanation, TimeoutOffRoadAndSuccess) {
