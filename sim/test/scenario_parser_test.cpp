@@ -47,6 +47,17 @@ TEST(ScenarioParser, TheStressSetIsHarderThanTheDefaults) {
   }
 }
 
+TEST(ScenarioParser, TheDenseALVariantDiffersOnlyInItsTargetLaneTraffic) {
+  Scenario s = load_scenario(std::string(MPCB_SCENARIO_DIR) + "/variants/AL_dense.yaml");
+  EXPECT_EQ(s.name, "AL_dense");
+  EXPECT_EQ(s.al().target_count.min, 4);
+  EXPECT_EQ(s.al().target_count.max, 7);
+  // Otherwise AL as shipped.
+  s.name = "AL";
+  std::get<AlSettings>(s.settings).target_count = AlSettings{}.target_count;
+  expect_same(s, default_scenario(ScenarioKind::kAL));
+}
+
 TEST(ScenarioParser, ErraticValuesAreRead) {
   const Scenario s = parse_scenario(
       "scenario: SD\nerratic:\n  turn_back_probability: 0.25\n  braking_hold: [2.0, 3.0]\n", "t.yaml");
