@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "sim/road/reference_path.hpp"
 
@@ -81,6 +82,30 @@ std::string collision(const DriveResult& r) {
   return what;
 }
 
+/// Where the ego in cycle `c` had a slower vehicle ahead of it and a faster one behind it in the
+/// lane at `d_ref` (the nearest of each, within half a lane width of its centre): ", boxed in
+/// there between vehicle/a ahead (… m/s) and vehicle/b behind (… m/s)"; "" otherwise.
+std::string boxed_in(const DriveLog& log, const CycleRecord& c, const ReferencePath& path, double d_ref) {
+  constexpr double kHalfLane = 1.75;  // [m]
+  const double s_ego = path.project(Vec2(c.ego.x, c.ego.y)).s;
+  int ahead = -1, behind = -1;
+  double ds_ahead = std::numeric_limits<double>::infinity(), ds_behind = ds_ahead;
+  for (std::size_t k = 0; k < log.agents.size() && k < c.agents.size(); ++k) {
+    if (log.agents[k].kind != AgentKind::kVehicle) continue;
+    const PathProjection p = path.project(c.agents[k].position);
+    if (std::abs(p.d - d_ref) > kHalfLane) continue;
+    const double ds = p.s - s_ego;
+    if (ds >= 0.0 && ds < ds_ahead) ds_ahead = ds, ahead = static_cast<int>(k);
+    if (ds < 0.0 && -ds < ds_behind) ds_behind = -ds, behind = static_cast<int>(k);
+  }
+  if (ahead < 0 || behind < 0) return "";
+  const double v_ahead = c.agents[ahead].speed(), v_behind = c.agents[behind].speed();
+  if (v_behind <= v_ahead) return "";
+  return ", boxed in there between vehicle/" + std::to_string(log.agents[ahead].id) +
+         format(" ahead (%.1f m/s) and vehicle/", v_ahead) + std::to_string(log.agents[behind].id) +
+         format(" behind (%.1f m/s)", v_behind);
+}
+
 /// For a drive that timed out while changing lanes: how far the change had come, from the ego's
 /// offset from its reference path against the lane it started in and the target lane's (the
 /// task's d_ref) — waiting in its own lane (since when), part-way across, merged and then out of
@@ -111,8 +136,10 @@ std::string lane_change_progress(const DriveLog& log) {
       }
     }
     if (!std::isnan(merged)) {
+      const auto last = std::find_if(log.cycles.rbegin(), log.cycles.rend(), in_target_lane);
       return format(", merged into the target lane at %.1f s and left it again at %.1f s", merged, last_merged) +
-             format(" (%.1f m from its centre at the end)", std::abs(end - task.d_ref));
+             format(" (%.1f m from its centre at the end)", std::abs(end - task.d_ref)) +
+             boxed_in(log, *last, path, task.d_ref);
     }
     return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start)) +
            format(", out of its lane since %.1f s", left);

@@ -87,6 +87,17 @@ TEST(FailureExplanation, ATimeoutSaysHowFarTheLaneChangeHadCome) {
   for (CycleRecord& c : r.log.cycles) c.ego.y = c.time < 10.0 ? 0.1 : c.time < 12.0 ? 1.5 : c.time < 25.0 ? 3.4 : 2.0;
   EXPECT_TRUE(has(explain_failure(r), "merged into the target lane at 12.0 s and left it again at 25.0 s (1.5 m from its centre at the end)"))
       << explain_failure(r);
+  EXPECT_FALSE(has(explain_failure(r), "boxed in")) << "one vehicle, level with nobody";
+  // Boxed in there when it left: a slower car ahead and a faster one behind in the target lane.
+  r.log.agents.push_back({7, AgentKind::kVehicle, 4.5, 1.8});
+  for (CycleRecord& c : r.log.cycles) {
+    c.agents = {AgentState{Vec2(c.ego.x + 10.0, 3.5), 0.0, Vec2(6.0, 0.0)},
+                AgentState{Vec2(c.ego.x - 12.0, 3.6), 0.0, Vec2(9.5, 0.0)}};
+  }
+  EXPECT_TRUE(has(explain_failure(r), "boxed in there between vehicle/3 ahead (6.0 m/s) and vehicle/7 behind (9.5 m/s)"))
+      << explain_failure(r);
+  r.log.cycles[2499].agents[1].velocity = Vec2(5.0, 0.0);  // the one behind no faster: not boxed in
+  EXPECT_FALSE(has(explain_failure(r), "boxed in")) << explain_failure(r);
   r.log.cycles.back().ego.y = 3.3;
   EXPECT_TRUE(has(explain_failure(r), "in the target lane (0.2 m from its centre)")) << explain_failure(r);
   // Not a lane change in the last cycle: nothing about how far one had come.
