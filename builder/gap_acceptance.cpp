@@ -368,22 +368,19 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
     if (a.kind != AgentKind::kPedestrian) continue;
     const double r = 0.5 * std::max(a.length, a.width);
     if (std::abs(a.vd) < set.crossing_speed) {
+      if (std::hypot(a.vs, a.vd) >= set.crossing_speed) continue;  // walking along the corridor
       const double beside = std::max(lo - r - a.d, a.d - r - hi);
-      const bool was_crossing = std::find(crossers_.begin(), crossers_.end(), a.id) != crossers_.end();
-      if (set.paused_crossers && was_crossing && beside <= 0.0 &&
-          std::hypot(a.vs, a.vd) < set.crossing_speed) {
+      // Where the ego's footprint meets its place (ego centres), grown by the margin.
+      const Interval place{a.s - r - set.crossing_margin - cg_to_front_,
+                           a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_)};
+      if (set.paused_crossers && beside <= 0.0 &&
+          std::find(crossers_.begin(), crossers_.end(), a.id) != crossers_.end()) {
         // Paused inside the corridor: its place is taken for the horizon, whichever way it goes.
-        const double s_exit = a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_);
-        if (s_exit <= obs.ego.s) continue;
-        add_crossing_zone(a.id, a.s - r - set.crossing_margin - cg_to_front_, s_exit, 0.0, set.crossing_horizon);
+        if (place.exit > obs.ego.s) add_crossing_zone(a.id, place.enter, place.exit, 0.0, set.crossing_horizon);
         continue;
       }
       // Standing beside the corridor (not in it: the PED rows keep the ego off those).
-      if (set.keep_clear && std::hypot(a.vs, a.vd) < set.crossing_speed && beside > 0.0 &&
-          beside <= set.keep_clear_reach) {
-        keep_clear_.push_back({a.s - r - set.crossing_margin - cg_to_front_,
-                               a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_)});
-      }
+      if (set.keep_clear && beside > 0.0 && beside <= set.keep_clear_reach) keep_clear_.push_back(place);
       continue;
     }
     // When its centre is within r of the corridor, walking straight on.

@@ -125,21 +125,20 @@ std::string lane_change_progress(const DriveLog& log) {
     // The stretch out of its own lane the drive ended in: when it began (the last cycle still in
     // its own lane), and whether the ego reached the target lane in it and when it last was there.
     double left = log.cycles.front().time;
-    double merged = std::numeric_limits<double>::quiet_NaN(), last_merged = merged;
+    const CycleRecord *merged = nullptr, *last_merged = nullptr;
     for (const CycleRecord& c : log.cycles) {
       if (in_own_lane(c)) {
         left = c.time;
-        merged = last_merged = std::numeric_limits<double>::quiet_NaN();
+        merged = last_merged = nullptr;
       } else if (in_target_lane(c)) {
-        if (std::isnan(merged)) merged = c.time;
-        last_merged = c.time;
+        if (!merged) merged = &c;
+        last_merged = &c;
       }
     }
-    if (!std::isnan(merged)) {
-      const auto last = std::find_if(log.cycles.rbegin(), log.cycles.rend(), in_target_lane);
-      return format(", merged into the target lane at %.1f s and left it again at %.1f s", merged, last_merged) +
+    if (merged) {
+      return format(", merged into the target lane at %.1f s and left it again at %.1f s", merged->time, last_merged->time) +
              format(" (%.1f m from its centre at the end)", std::abs(end - task.d_ref)) +
-             boxed_in(log, *last, path, task.d_ref);
+             boxed_in(log, *last_merged, path, task.d_ref);
     }
     return format(", the lane change part-way: %.1f m of %.1f m across", std::abs(end - start), std::abs(task.d_ref - start)) +
            format(", out of its lane since %.1f s", left);
