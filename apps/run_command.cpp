@@ -163,7 +163,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--save-all", o->save_all, "write the replay of every drive (default: failures and one success)");
   cmd->add_flag("--no-safe-plan-check", o->no_safe_plan_check,
                 "skip the offline search, for each drive that failed on safety, for a safe plan from 3 s "
-                "before the failure (sim/hindsight/safe_plan_check.hpp; a few seconds per failure)");
+                "before the failure, and for each timeout, for a plan that completes the task from 8 s "
+                "before the limit (sim/hindsight/safe_plan_check.hpp; a few seconds per failure)");
   cmd->add_flag("--resume", o->resume,
                 "continue the run in --out (drive only what is not recorded there); refused unless --out holds "
                 "this very run. Running the same command again does the same");

@@ -308,7 +308,8 @@ def run(scenario: Union[str, Sequence[str]] = "all", drives: int = 10, seed: int
     removed. ``save_all``: keep every drive's log (else the failures and one success per
     scenario). ``extensions``: C++ primitive types and rules installed in every drive's builder.
     ``safe_plan_check``: for each drive that failed on safety, search offline whether a safe plan
-    existed (the failure's ``safe_plan`` entry; ``mpcb run --no-safe-plan-check`` to skip).
+    existed, and for each timeout whether the task could have been completed (the failure's
+    ``safe_plan`` entry; ``mpcb run --no-safe-plan-check`` to skip).
     Returns load(out).
     """
     names = [] if scenario_file is not None else ([scenario] if isinstance(scenario, str) else list(scenario))

@@ -88,6 +88,10 @@ nlohmann::json ScenarioSummary::to_json(bool with_histograms) const {
       entry["safe_plan"] = {{"exists", v.exists},     {"from_time", v.from_time},
                             {"horizon", v.horizon},   {"separation", v.separation},
                             {"starts", v.starts},     {"status", v.status}};
+      if (!v.goal.empty()) {  // a timeout's search: the task completed in time
+        entry["safe_plan"]["goal"] = v.goal;
+        entry["safe_plan"]["beyond"] = v.beyond;
+      }
       ++checked;
       existed += v.exists ? 1 : 0;
     }
@@ -158,6 +162,8 @@ ScenarioSummary ScenarioSummary::from_json(const nlohmann::json& j) {
         d.safe_plan.separation = v.at("separation").get<double>();
         d.safe_plan.starts = v.at("starts").get<int>();
         d.safe_plan.status = v.at("status").get<std::string>();
+        d.safe_plan.goal = v.value("goal", std::string());
+        d.safe_plan.beyond = v.value("beyond", 0.0);
       }
       s.failures_.push_back(std::move(d));
     }

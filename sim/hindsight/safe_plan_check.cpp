@@ -12,6 +12,7 @@
 
 #include "sim/agents/collision.hpp"
 #include "sim/scenario/spawner.hpp"
+#include "sim/scenario/success.hpp"
 
 namespace mpcb::sim {
 
@@ -101,8 +102,11 @@ Input pursuit(const State& x, const World& w, double d_target, double a_target) 
 /// The NLP: z = (x_0, u_0, x_1, u_1, …, x_{N−1}, u_{N−1}, x_N), x_0 fixed.
 class SafePlanNlp final : public Ipopt::TNLP {
  public:
-  SafePlanNlp(const World& w, const State& x0, double t0, const SafePlanSettings& s)
-      : w_(w), p_(w.ego_params), s_(s), t0_(t0), N_(static_cast<int>(std::lround(s.horizon / s.step))) {
+  /// `goal`: the task's end condition, from node `goal_node` on (nullptr: none, only safety).
+  SafePlanNlp(const World& w, const State& x0, double t0, const SafePlanSettings& s, const TaskGoal* goal,
+              int goal_node)
+      : w_(w), p_(w.ego_params), s_(s), t0_(t0), N_(static_cast<int>(std::lround(s.horizon / s.step))),
+        goal_(goal), goal_node_(std::min(goal_node, N_)) {
     const double mu_g = p_.mu * kGravity;
     a_lo_ = std::max(p_.a_min, -mu_g);
     a_hi_ = std::min(p_.a_max, mu_g);
@@ -153,7 +157,8 @@ class SafePlanNlp final : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = num_vars();
     m = rows();
-    nnz_jac = N_ * (kNx + kNx * kStage) + N_ * 3 + N_ * 4 * 3 + static_cast<Index>(pairs_.size()) * 3;
+    nnz_jac = N_ * (kNx + kNx * kStage) + N_ * 3 + N_ * 4 * 3 + static_cast<Index>(pairs_.size()) * 3 +
+              goal_nodes() * static_cast<Index>(kGoalRows) * 3;
     nnz_h = 36 * N_ + 21;  // lower triangles of the stage blocks (8 × 8; the last node 6 × 6)
     style = TNLP::C_STYLE;
     return true;
@@ -180,6 +185,14 @@ class SafePlanNlp final : public Ipopt::TNLP {
       }
     }
     for (int i = 0; i < kNx; ++i) xl[i] = xu[i] = x0_[i];
+    if (goal_ && goal_->still_time > 0.0) {
+      // Standing over the last still_time: below half the standstill speed, not accelerating.
+      const int still_nodes = static_cast<int>(std::ceil(goal_->still_time / s_.step));
+      for (int k = std::max(1, goal_node_ - still_nodes); k <= N_; ++k) {
+        xu[kStage * k + 3] = 0.5 * goal_->still_speed;
+        xu[kStage * k + 5] = 0.0;
+      }
+    }
     Index r = 0;
     for (int k = 0; k < N_ * kNx; ++k, ++r) gl[r] = gu[r] = 0.0;
     const double mu_g = p_.mu * kGravity;
@@ -195,6 +208,19 @@ class SafePlanNlp final : public Ipopt::TNLP {
       gl[r] = q.distance * q.distance;
       gu[r] = kInf;
       ++r;
+    }
+    // The goal's bounds drawn in a little (the exact check afterwards is the task's own rule),
+    // from the limit to the plan's end.
+    const auto inside = [&](double lo, double hi, double in) {
+      const double c = std::min(in, 0.25 * (hi - lo));
+      gl[r] = lo <= -1e8 ? -kInf : lo + c;
+      gu[r] = hi >= 1e8 ? kInf : hi - c;
+      ++r;
+    };
+    for (Index k = 0; k < goal_nodes(); ++k) {
+      inside(goal_->s_min, goal_->s_max, 0.05);
+      inside(goal_->d_min, goal_->d_max, 0.1);
+      inside(-goal_->heading_max, goal_->heading_max, 0.2 * goal_->heading_max);
     }
     return r == m;
   }
@@ -241,6 +267,9 @@ class SafePlanNlp final : public Ipopt::TNLP {
       const Number* x = z + kStage * q.node;
       const Vec2 e = Vec2(x[0], x[1]) + q.offset * heading_vector(x[2]) - q.agent;
       g[r++] = e.squaredNorm();
+    }
+    for (int k = goal_node_; k < goal_node_ + goal_nodes(); ++k) {
+      for (double v : goal_rows(z + kStage * k)) g[r++] = v;
     }
     return r == m;
   }
@@ -316,6 +345,25 @@ class SafePlanNlp final : public Ipopt::TNLP {
       put(r, kStage * q.node + 1, gy);
       put(r, kStage * q.node + 2, gpsi);
       ++r;
+    }
+    // Goal rows in X, Y, ψ, differenced centrally (the projection on the path).
+    for (int k = goal_node_; k < goal_node_ + goal_nodes(); ++k) {
+      std::array<std::array<double, 3>, kGoalRows> J{};
+      if (values) {
+        std::array<double, kNx> x;
+        std::copy(z + kStage * k, z + kStage * k + kNx, x.begin());
+        for (std::size_t j = 0; j < 3; ++j) {
+          const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+          std::array<double, kNx> xp = x, xm = x;
+          xp[j] += h;
+          xm[j] -= h;
+          const auto gp = goal_rows(xp.data()), gm = goal_rows(xm.data());
+          for (std::size_t i = 0; i < kGoalRows; ++i) J[i][j] = (gp[i] - gm[i]) / (2 * h);
+        }
+      }
+      for (std::size_t i = 0; i < kGoalRows; ++i, ++r) {
+        for (std::size_t j = 0; j < 3; ++j) put(r, kStage * k + static_cast<Index>(j), J[i][j]);
+      }
     }
     return e == nele;
   }
@@ -449,7 +497,20 @@ class SafePlanNlp final : public Ipopt::TNLP {
   /// OrientedBox::corners() order: front left, rear left, rear right, front right.
   static double side(std::size_t corner) { return corner < 2 ? -1.0 : 1.0; }
 
-  Index rows() const { return N_ * kNx + N_ + N_ * 4 + static_cast<Index>(pairs_.size()); }
+  static constexpr std::size_t kGoalRows = 3;  // s, d, heading error of a node
+  /// The nodes held to the goal: the limit's and every one after it.
+  Index goal_nodes() const { return goal_ ? N_ - goal_node_ + 1 : 0; }
+  Index rows() const {
+    return N_ * kNx + N_ + N_ * 4 + static_cast<Index>(pairs_.size()) + goal_nodes() * static_cast<Index>(kGoalRows);
+  }
+
+  /// The goal's quantities at a state: the centre's s and d on the ego path, the heading error.
+  /// (Their curvature terms are left out of the Hessian: near-linear on the scale of a step.)
+  std::array<double, kGoalRows> goal_rows(const Number* x) const {
+    const ReferencePath& path = *w_.road->ego_path;
+    const PathProjection pr = path.project(Vec2(x[0], x[1]));
+    return {pr.s, pr.d, wrap_angle(x[2] - path.yaw(pr.s))};
+  }
 
   State step_of(const Number* zk) const {
     State x;
@@ -487,16 +548,20 @@ class SafePlanNlp final : public Ipopt::TNLP {
   double a_lo_ = 0, a_hi_ = 0;
   State x0_{};
   std::vector<Pair> pairs_;
+  const TaskGoal* goal_;
+  int goal_node_;
 };
 
 /// The exact check of a plan: RK4 every 0.01 s from each node with its inputs; the footprint
 /// against every present agent and the drivable area. Returns "" when it passes; sets the
-/// smallest separation to agents.
+/// smallest separation to agents, the state at node `goal_node` and how long the ego had been
+/// below `still_speed` by then.
 std::string verify(const World& w, const std::vector<double>& z, int N, double t0, double step,
-                   double& separation) {
+                   double& separation, int goal_node, State& at_goal, double still_speed, double& still) {
   const VehicleParams& p = w.ego_params;
   const int sub = std::max(1, static_cast<int>(std::lround(step / 0.01)));
   separation = 1e9;
+  still = 0.0;
   for (int k = 0; k < N; ++k) {
     State x;
     Input u;
@@ -504,6 +569,7 @@ std::string verify(const World& w, const std::vector<double>& z, int N, double t
     std::copy(z.begin() + kStage * k + kNx, z.begin() + kStage * (k + 1), u.begin());
     for (int j = 1; j <= sub; ++j) {
       x = rk4(x, u, step / sub, p);
+      if (k < goal_node) still = std::abs(x[3]) < still_speed ? still + step / sub : 0.0;
       const double t = t0 + step * k + step * j / sub;
       const OrientedBox box{Vec2(x[0], x[1]), x[2], p.length, p.width};
       const auto at_t = [t] {
@@ -520,6 +586,7 @@ std::string verify(const World& w, const std::vector<double>& z, int N, double t
         separation = std::min(separation, -pen);
       }
     }
+    if (k + 1 == goal_node) at_goal = x;
   }
   return "";
 }
@@ -546,7 +613,24 @@ std::mutex& ipopt_mutex() {
 
 std::string SafePlanVerdict::sentence() const {
   if (!checked) return "";
-  char buf[256];
+  char buf[320];
+  if (!goal.empty()) {  // a timeout: could the task have been completed in time?
+    if (exists) {
+      std::snprintf(buf, sizeof buf,
+                    "The task could have been completed: from t = %.2f s a collision-free, on-road "
+                    "plan within the plant's limits is %s at t = %.1f s and stays so, clear, to %.1f s (%.2f m "
+                    "from every agent; %s).",
+                    from_time, goal.c_str(), from_time + horizon, from_time + horizon + beyond, separation,
+                    status.c_str());
+    } else {
+      std::snprintf(buf, sizeof buf,
+                    "No plan found from t = %.2f s that is %s at t = %.1f s and stays so, clear, to %.1f s (%d "
+                    "starts; %s): a local search, not a proof.",
+                    from_time, goal.c_str(), from_time + horizon, from_time + horizon + beyond, starts,
+                    status.c_str());
+    }
+    return buf;
+  }
   if (exists) {
     std::snprintf(buf, sizeof buf,
                   "A safe plan existed: from t = %.2f s a collision-free, on-road plan within the "
@@ -561,8 +645,12 @@ std::string SafePlanVerdict::sentence() const {
   return buf;
 }
 
-SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double t0,
-                               const SafePlanSettings& s) {
+namespace {
+
+/// The search of find_safe_plan; with `task`, a plan must also complete that scenario's task at
+/// node `goal_node` (the goal's bounds in the NLP, the task's own rule on the verified plan).
+SafePlanVerdict search(const World& world, const PlantState& ego, double t0, const SafePlanSettings& s,
+                       const Scenario* task, int goal_node = 0) {
   if (!ego.finite() || !std::isfinite(t0)) {
     throw std::invalid_argument("[mpcb::sim::find_safe_plan] the start state or time is not finite");
   }
@@ -580,7 +668,12 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
   v.horizon = s.horizon;
   // The kinematic model's speed along its velocity; the plant's slip is small where it matters.
   const State x0{ego.x, ego.y, ego.yaw, std::hypot(ego.v, ego.vy), ego.delta, ego.a};
-  Ipopt::SmartPtr<SafePlanNlp> nlp = new SafePlanNlp(world, x0, t0, s);
+  TaskGoal goal;
+  if (task) {
+    goal = task_goal(*task, world);
+    v.goal = goal.what;
+  }
+  Ipopt::SmartPtr<SafePlanNlp> nlp = new SafePlanNlp(world, x0, t0, s, task ? &goal : nullptr, goal_node);
   const int N = nlp->nodes();
   const double lane = kSwerveOffset;
   const double d0 = world.road->ego_path->project(Vec2(ego.x, ego.y)).d;
@@ -618,8 +711,22 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
       tried += std::string(tried.empty() ? "" : ", ") + g.name + ": " + outcome_name(status);
       continue;
     }
-    double separation = 0.0;
-    const std::string failed = verify(world, nlp->solution, N, t0, s.step, separation);
+    double separation = 0.0, still = 0.0;
+    State end{};
+    std::string failed =
+        verify(world, nlp->solution, N, t0, s.step, separation, goal_node, end, goal.still_speed, still);
+    if (failed.empty() && task) {
+      World at_end = world;
+      at_end.time = t0 + goal_node * s.step;
+      at_end.ego = PlantState{};
+      at_end.ego.x = end[0];
+      at_end.ego.y = end[1];
+      at_end.ego.yaw = end[2];
+      at_end.ego.v = end[3];
+      at_end.ego.delta = end[4];
+      at_end.ego.a = end[5];
+      if (!task_completed(*task, at_end, still)) failed = "is not " + goal.what + " at the limit";
+    }
     if (!failed.empty()) {
       tried += std::string(tried.empty() ? "" : ", ") + g.name + ": converged, but the plan " + failed;
       continue;
@@ -637,13 +744,41 @@ SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double
   return v;
 }
 
+}  // namespace
+
+SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double t0,
+                               const SafePlanSettings& s) {
+  return search(world, ego, t0, s, nullptr);
+}
+
+SafePlanVerdict find_completing_plan(const Scenario& scenario, const World& world, const PlantState& ego,
+                                     double t0, const SafePlanSettings& settings) {
+  const double left = scenario.time_limit() - t0;
+  if (!std::isfinite(t0) || !(left > 0.0) || !(settings.step > 0.0)) {
+    throw std::invalid_argument("[mpcb::sim::find_completing_plan] the start time is not before the time limit");
+  }
+  // Nodes as close to `step` apart as divides the time left: one falls on the limit.
+  SafePlanSettings s = settings;
+  const int n = std::max(1, static_cast<int>(std::ceil(left / settings.step - 1e-9)));
+  s.step = left / n;
+  const int beyond = static_cast<int>(std::ceil(std::max(settings.beyond_limit, 0.0) / s.step - 1e-9));
+  s.horizon = (n + beyond) * s.step;
+  SafePlanVerdict v = search(world, ego, t0, s, &scenario, n);
+  v.horizon = left;
+  v.beyond = beyond * s.step;
+  return v;
+}
+
 SafePlanVerdict check_failed_drive(const Scenario& sc, const DriveResult& r,
                                    const SafePlanSettings& s) {
   SafePlanVerdict v;
   const bool safety = r.reason.rfind("collision", 0) == 0 || r.reason == "off_road" ||
                       r.reason == "solver_failure";
-  if (r.success || !safety || r.log.cycles.empty()) return v;
-  const double t0 = std::max(0.0, r.end_time - s.lead_time);
+  const bool timeout = r.reason == "timeout";
+  if (r.success || !(safety || timeout) || r.log.cycles.empty()) return v;
+  // A timeout is asked whether the task could have been completed within the horizon's time
+  // before the limit; a safety failure whether it could have been avoided from lead_time before.
+  const double t0 = std::max(0.0, r.end_time - (timeout ? s.horizon : s.lead_time));
   const CycleRecord* start = &r.log.cycles.front();
   for (const CycleRecord& c : r.log.cycles) {
     if (c.time > t0 + 1e-9) break;
@@ -653,6 +788,7 @@ SafePlanVerdict check_failed_drive(const Scenario& sc, const DriveResult& r,
     v.status = "the logged state is not finite";
     return v;
   }
+  if (timeout) return find_completing_plan(sc, spawn(sc, r.seed), start->ego, start->time, s);
   return find_safe_plan(spawn(sc, r.seed), start->ego, start->time, s);
 }
 

@@ -38,6 +38,11 @@ struct SafePlanSettings {
   double horizon = 8.0;    ///< [s] the plan's length
   double step = 0.1;       ///< [s] between the NLP's nodes
   double margin = 0.1;     ///< [m] demanded of the covering circles and the road edges
+  /// [s] a plan that completes a task (find_completing_plan) stays collision-free, on the road
+  /// and within the task's goal this long past the time limit: neither a task completed into a
+  /// collision nothing can avoid any more (boxed in a closing gap, say) nor a lane only passed
+  /// through at the limit counts.
+  double beyond_limit = 3.0;
   int max_iterations = 150;  ///< per start
   double tolerance = 1e-6;
   int print_level = 0;  ///< IPOPT's (0 silent … 12), to watch a search
@@ -60,6 +65,10 @@ struct SafePlanVerdict {
   int starts = 0;           ///< initial guesses tried
   std::string status;       ///< which guess succeeded, or why none did, in words
   std::vector<PlanNode> plan;  ///< the verified plan (empty unless `exists`)
+  /// A timeout's search (find_completing_plan): where the plan had to end, in words ("in lane
+  /// 1"); empty for a safety failure's.
+  std::string goal;
+  double beyond = 0.0;  ///< [s] how long past the limit that plan had to stay clear
 
   /// One sentence for the failure explanation.
   std::string sentence() const;
@@ -71,9 +80,19 @@ struct SafePlanVerdict {
 SafePlanVerdict find_safe_plan(const World& world, const PlantState& ego, double t0,
                                const SafePlanSettings& settings = {});
 
-/// For a finished drive of `scenario`: not checked for successes, timeouts, or a drive without a
-/// logged cycle; otherwise find_safe_plan from the last logged cycle at or before
-/// end_time − lead_time, in the world spawned again from the drive's seed.
+/// As find_safe_plan, and the plan must complete `scenario`'s task at the scenario's time limit:
+/// its state at the limit within the task's goal (sim/scenario/success.hpp, TaskGoal), and the
+/// verified plan's state there must pass the task's own rule (task_completed). The plan runs on
+/// `beyond_limit` past the limit, still collision-free and within the goal (nodes about
+/// `settings.step` apart, one on the limit); the verdict's horizon is the time to the limit.
+/// Throws std::invalid_argument when t0 is not before the limit.
+SafePlanVerdict find_completing_plan(const Scenario& scenario, const World& world, const PlantState& ego,
+                                     double t0, const SafePlanSettings& settings = {});
+
+/// For a finished drive of `scenario`: not checked for successes or a drive without a logged
+/// cycle. A failure on safety: find_safe_plan from the last logged cycle at or before
+/// end_time − lead_time; a timeout: find_completing_plan from the last one at or before
+/// end_time − horizon. Both in the world spawned again from the drive's seed.
 SafePlanVerdict check_failed_drive(const Scenario& scenario, const DriveResult& result,
                                    const SafePlanSettings& settings = {});
 

@@ -1,7 +1,9 @@
 #include "sim/scenario/success.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
 namespace mpcb::sim {
 
@@ -53,6 +55,47 @@ bool task_completed(const Scenario& sc, const World& w, double standstill) {
     }
   }
   return false;
+}
+
+TaskGoal task_goal(const Scenario& sc, const World& w) {
+  TaskGoal g;
+  const double half_l = 0.5 * w.ego_params.length;
+  switch (sc.kind) {
+    case ScenarioKind::kAL: {
+      const AlSettings& x = sc.al();
+      const double lane = w.road->lane_offsets[x.target_lane];
+      g.d_min = lane - x.lateral_tolerance;
+      g.d_max = lane + x.lateral_tolerance;
+      g.heading_max = x.heading_tolerance;
+      g.what = "in lane " + std::to_string(x.target_lane);
+      break;
+    }
+    case ScenarioKind::kOA: {
+      double last = -std::numeric_limits<double>::infinity();
+      for (const Agent& a : w.agents) {
+        if (a.kind == AgentKind::kObstacle) {
+          last = std::max(last, w.road->ego_path->project(a.state_at(w.time).position).s);
+        }
+      }
+      if (std::isfinite(last)) g.s_min = last + sc.oa().end_beyond_last - half_l;
+      g.what = "past the last obstacle";
+      break;
+    }
+    case ScenarioKind::kTI:
+      g.s_min = w.road->junction_exit_s + sc.ti().exit_distance + half_l;
+      g.what = "out on the exit arm";
+      break;
+    case ScenarioKind::kSD: {
+      const SdSettings& x = sc.sd();
+      g.s_max = w.road->stop_line_s - half_l;
+      g.s_min = g.s_max - x.stop_window;
+      g.still_time = x.standstill_time;
+      g.still_speed = x.standstill_speed;
+      g.what = "standing at the stop line";
+      break;
+    }
+  }
+  return g;
 }
 
 Outcome EndMonitor::check(const World& w, double dt) {

@@ -29,6 +29,21 @@ bool off_road(const World& world);
 /// the standstill speed (SD only).
 bool task_completed(const Scenario& scenario, const World& world, double standstill = 0.0);
 
+/// What completing the task asks of the ego at the time limit, as bounds a plan's last state can
+/// be held to (sim/hindsight: could a timed-out drive have completed its task in time?): the
+/// centre's arc length `s` and lateral offset `d` on the ego path, the heading error, and a
+/// standstill below `still_speed` over the last `still_time`. `what` says it in words.
+struct TaskGoal {
+  double s_min = -1e9, s_max = 1e9;
+  double d_min = -1e9, d_max = 1e9;
+  double heading_max = 1e9;  ///< [rad] |heading − path heading|
+  double still_time = 0.0;   ///< [s]
+  double still_speed = 0.0;  ///< [m/s]
+  std::string what;
+};
+/// The goal of `scenario`'s task in `world` (its road and agents; OA's obstacles stand still).
+TaskGoal task_goal(const Scenario& scenario, const World& world);
+
 struct Outcome {
   bool ended = false;
   bool success = false;

@@ -35,8 +35,11 @@ ScenarioSummary shard(int first_seed, int drives) {
   for (int i = first_seed; i < first_seed + drives; ++i) {
     for (int c = 0; c < 10; ++c) s.add_cycle(8 + 4 * (c % 3), 0.01 * (i + 1), 0.1 * (c + 1), 0.2 * (c + 1), 2 + (c + i) % 5);
     const bool ok = i % 4 != 1;
-    SafePlanVerdict verdict;  // seed 5 failed on safety, and a safe plan existed
+    // Seed 5 failed on safety, and a safe plan existed; seed 1 timed out, and no plan that
+    // completes the task was found.
+    SafePlanVerdict verdict;
     if (i == 5) verdict = {true, true, 3.5, 8.0, 0.4, 2, "found from keeping the speed", {PlanNode{}}};
+    if (i == 1) verdict = {true, false, 22.0, 8.0, 0.0, 4, "iteration limit", {}, "in lane 1", 3.0};
     s.add_drive(static_cast<std::uint64_t>(i), ok, ok ? "" : (i == 5 ? "collision:vehicle/2" : "timeout"),
                 {"KBM", "LK"}, {"{KBM, LK, CS}", i % 2 ? "{KBM, LK, CS, PV}" : "{KBM, LK, CS}"}, "", verdict);
     s.add_fallback(static_cast<std::uint64_t>(i), i % 3 == 0 ? 0 : 10 * i, 3 * i);  // none when 0
@@ -55,8 +58,10 @@ TEST(ScenarioSummary, ShardsMergeIntoTheWholeRun) {
     EXPECT_EQ(a[key], b[key]) << key;
   }
   // The hindsight verdict goes with its failure (without the plan) and is counted.
-  EXPECT_EQ(b["safe_plan"], (nlohmann::json{{"checked", 1}, {"existed", 1}}));
-  EXPECT_EQ(b["failures"][0].count("safe_plan"), 0u);  // seed 1: a timeout, not checked
+  EXPECT_EQ(b["safe_plan"], (nlohmann::json{{"checked", 2}, {"existed", 1}}));
+  EXPECT_EQ(b["failures"][0]["safe_plan"]["goal"], "in lane 1");  // a timeout's search
+  EXPECT_EQ(b["failures"][0]["safe_plan"]["beyond"], 3.0);
+  EXPECT_EQ(b["failures"][1]["safe_plan"].count("goal"), 0u);  // a safety failure's
   EXPECT_EQ(b["failures"][1]["safe_plan"]["from_time"], 3.5);
   EXPECT_EQ(b["failures"][1]["safe_plan"]["status"], "found from keeping the speed");
   EXPECT_TRUE(whole.failures()[1].safe_plan.plan.empty());
