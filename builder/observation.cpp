@@ -79,6 +79,7 @@ void validate(const Observation& o) {
     require_finite(a.d, n + "d");
     require_finite(a.vs, n + "vs");
     require_finite(a.vd, n + "vd");
+    require_finite(a.acceleration, n + "acceleration");
     require_finite(a.heading, n + "heading");
     require_finite(a.length, n + "length");
     require_finite(a.width, n + "width");

@@ -31,6 +31,9 @@ struct AgentObservation {
   AgentKind kind = AgentKind::kVehicle;
   double s = 0.0, d = 0.0;    ///< Frenet position of the centre
   double vs = 0.0, vd = 0.0;  ///< Frenet velocity
+  /// [m/s²] the rate of change of its speed (0: steady, or not known). A vehicle's braking is
+  /// predicted on to a standstill (PV, docs/primitives.md).
+  double acceleration = 0.0;
   double heading = 0.0;       ///< relative to the reference line
   double length = 4.5, width = 1.8;  ///< footprint; a pedestrian has length = width = 2 r
 };

@@ -124,6 +124,8 @@ primitives:
     length: 4.5         # default footprint of the other vehicle [m]
     width: 1.8
     margin: 0.5         # d_safe^pv = r_ego + r_pv + margin per circle pair [m]
+    predict_braking: true  # an observed deceleration goes on to a standstill over the horizon
+                        #   (false: constant velocity, as Table I)
   cv:                   # crossing vehicle: circle pairs and the speed cost
     length: 4.5
     width: 1.8

@@ -88,7 +88,10 @@ void primitive_sections(Fields& p, Config& c) {
     s.real("margin", c.ped.margin, Rule::kNonNegative);
     speed_cost(s, c.ped.speed);
   });
-  p.section("pv", [&](Fields& s) { vehicle_agent(s, c.pv); });
+  p.section("pv", [&](Fields& s) {
+    vehicle_agent(s, c.pv);
+    s.boolean("predict_braking", c.pv.predict_braking);
+  });
   p.section("cv", [&](Fields& s) {
     vehicle_agent(s, c.cv);
     speed_cost(s, c.cv.speed);

@@ -140,6 +140,13 @@ struct VehicleAgentConfig {
   bool operator==(const VehicleAgentConfig&) const = default;
 };
 
+struct PvConfig : VehicleAgentConfig {
+  /// The vehicle's observed braking (AgentObservation::acceleration below −0.5 m/s²) goes on
+  /// to a standstill over the horizon; false: constant velocity (Table I).
+  bool predict_braking = true;
+  bool operator==(const PvConfig&) const = default;
+};
+
 struct CvConfig : VehicleAgentConfig {
   SpeedCostConfig speed{0.5, 20.0, 4.0};
   bool operator==(const CvConfig&) const = default;
@@ -169,7 +176,7 @@ struct Config {
   AccConfig acc{};
   StopConfig stop{};
   PedConfig ped{};
-  VehicleAgentConfig pv{};
+  PvConfig pv{};
   CvConfig cv{};
 
   /// Same values (the source is not compared).

@@ -28,7 +28,8 @@ class AgentBinding final : public PrimitiveBinding {
         heading_(find_parameter_index(p, member, "heading")),
         length_(find_parameter_index(p, member, "length")),
         width_(find_parameter_index(p, member, "width")),
-        radius_(find_parameter_index(p, member, "radius")) {}
+        radius_(find_parameter_index(p, member, "radius")),
+        braking_(find_parameter_index(p, member, "braking")) {}
 
   void write_parameters(const CycleInputs& in, std::span<double> q) const override {
     const AgentObservation& a = agent(in);
@@ -37,6 +38,9 @@ class AgentBinding final : public PrimitiveBinding {
     if (length_ >= 0) q[static_cast<std::size_t>(length_)] = a.length;
     if (width_ >= 0) q[static_cast<std::size_t>(width_)] = a.width;
     if (radius_ >= 0) q[static_cast<std::size_t>(radius_)] = 0.5 * a.width;
+    // PV: braking harder than a steady drive's wobble goes on to a standstill; speeding up is
+    // not predicted on (it does not last, and a faster lead only opens the gap).
+    if (braking_ >= 0) q[static_cast<std::size_t>(braking_)] = a.acceleration < kBrakingFrom ? a.acceleration : 0.0;
   }
 
   void write_initial_state(const CycleInputs& in, std::span<double> x0) const override {
@@ -65,7 +69,8 @@ class AgentBinding final : public PrimitiveBinding {
   }
   std::optional<CurvatureWriter> curvature_;
   AgentModel model_;
-  int block_, heading_, length_, width_, radius_;
+  static constexpr double kBrakingFrom = -0.5;  // [m/s²]
+  int block_, heading_, length_, width_, radius_, braking_;
 };
 
 /// One agent type: primitive `make(config, slot)` (its block is the slot's), bound as `model`.

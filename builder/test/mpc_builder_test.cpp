@@ -236,6 +236,34 @@ TEST(MpcBuilder, EngagedBuilderDrivesLikeOneInitialisedInItsFirstStepAndKeepsThe
   }
 }
 
+/// A vehicle observed braking is predicted braking (PV's parameter `braking`), one keeping its
+/// speed or barely slowing at constant velocity; so is a braking one whose config says so.
+TEST(MpcBuilder, AVehicleObservedBrakingIsPredictedBraking) {
+  const auto braking_of = [](double acceleration, bool predict) {
+    MpcBuilderSettings settings;
+    settings.primitives.pv.predict_braking = predict;
+    MpcBuilder b{settings};
+    Observation o;
+    o.ego.v = 10.0;
+    AgentObservation lead = car(3, 30.0, 0.0, 9.0);
+    lead.acceleration = acceleration;
+    o.agents = {lead};
+    TaskCommand t;
+    t.v_ref = 10.0;
+    b.step(o, t);
+    const ocp::Problem& p = *b.problem();
+    if (!predict) {
+      EXPECT_THROW(p.parameter_index("PV(0).braking"), std::exception) << "Table I's PV has none";
+      return 0.0;
+    }
+    return p.parameters()[static_cast<std::size_t>(p.parameter_index("PV(0).braking"))];
+  };
+  EXPECT_EQ(braking_of(-4.0, true), -4.0);
+  EXPECT_EQ(braking_of(-0.3, true), 0.0) << "a steady drive's wobble";
+  EXPECT_EQ(braking_of(1.5, true), 0.0) << "speeding up is not predicted on";
+  braking_of(-4.0, false);
+}
+
 /// A cached problem is reused while the agents' distance order changes; every instance's
 /// parameters and block follow its own agent (a pedestrian's radius is half its width, a
 /// crossing vehicle's length its own), whichever kind is nearer this cycle.

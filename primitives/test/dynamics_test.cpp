@@ -97,5 +97,40 @@ TEST(EgoModels, FiniteAtStandstillAndReversing) {
   }
 }
 
+/// The PV block pv/1 rolled out with the ego for `duration`: (x, vx) at its end.
+std::pair<double, double> pv_rollout(Stage& s, double duration) {
+  rollout(s, duration, [](double, double& ddelta, double& da) { ddelta = da = 0.0; });
+  return {s.at("pv/1.x"), s.at("pv/1.vx")};
+}
+
+TEST(AgentBlocks, AVehicleObservedBrakingIsPredictedToAStandstill) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_pv(cfg, 1), cfg);
+  s.at("pv/1.vx") = 10.0;
+  s.set_param("PV(1).braking", -5.0);
+  const auto [x, vx] = pv_rollout(s, 3.0);
+  // 10 m/s at 5 m/s² stops after 2 s and 10 m; the fade near a standstill costs a little of both.
+  EXPECT_NEAR(x, 10.0, 1.0);
+  EXPECT_GE(vx, 0.0) << "not reversed";
+  EXPECT_LT(vx, 0.3);
+}
+
+TEST(AgentBlocks, WithoutBrakingThePvBlockKeepsItsVelocity) {
+  const Config cfg;
+  Stage s(make_kbm(cfg) + make_pv(cfg, 1), cfg);
+  s.at("pv/1.vx") = 10.0;
+  s.at("pv/1.vy") = 0.5;
+  EXPECT_EQ(s.param("PV(1).braking"), 0.0);
+  const Vec f = s.f();
+  EXPECT_EQ(f[static_cast<std::size_t>(s.problem.index_of("pv/1.vx"))], 0.0) << "exactly Table I's";
+  const auto [x, vx] = pv_rollout(s, 3.0);
+  EXPECT_NEAR(x, 30.0, 1e-9);
+  EXPECT_EQ(vx, 10.0);
+  Config table_i;
+  table_i.pv.predict_braking = false;
+  const Stage plain(make_kbm(table_i) + make_pv(table_i, 1), table_i);
+  EXPECT_THROW(plain.param("PV(1).braking"), std::exception) << "no braking parameter";
+}
+
 }  // namespace
 }  // namespace mpcb::primitives

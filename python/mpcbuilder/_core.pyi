@@ -202,6 +202,7 @@ class AgentObservation:
     d: float
     vs: float
     vd: float
+    acceleration: float
     heading: float
     length: float
     width: float

@@ -47,6 +47,7 @@ void bind_observation(py::module_& m) {
       .def_readwrite("d", &AgentObservation::d)
       .def_readwrite("vs", &AgentObservation::vs)
       .def_readwrite("vd", &AgentObservation::vd)
+      .def_readwrite("acceleration", &AgentObservation::acceleration)
       .def_readwrite("heading", &AgentObservation::heading)
       .def_readwrite("length", &AgentObservation::length)
       .def_readwrite("width", &AgentObservation::width);

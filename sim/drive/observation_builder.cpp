@@ -37,6 +37,12 @@ builder::Observation observe(const Scenario& sc, const World& w) {
     o.d = f.d;
     o.vs = f.vs;
     o.vd = f.vd;
+    // The rate of change of its speed over the last control period, differenced from its true
+    // states as a tracker would (0 where it has only just appeared).
+    constexpr double kDifference = 0.01;
+    if (w.time >= kDifference && a.present_at(w.time - kDifference)) {
+      o.acceleration = (st.speed() - a.state_at(w.time - kDifference).speed()) / kDifference;
+    }
     o.heading = f.heading;
     o.length = a.length;
     o.width = a.width;
