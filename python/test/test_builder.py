@@ -70,3 +70,21 @@ def test_configuration_reaches_the_builder():
     assert config.effective_solver_settings().steps == 40
     r = mb.MpcBuilder(config).step(mb.Observation(ego=mb.EgoObservation(v=3.0)), mb.TaskCommand(v_ref=3.0))
     assert r.trajectory.shape == (41, 10)
+
+
+def test_a_lead_observed_braking_is_predicted_braking_to_a_standstill():
+    task = mb.TaskCommand(longitudinal=mb.LongitudinalTask.CONSTANT_SPEED, v_ref=10.0)
+    ego = mb.EgoObservation(s=0.0, v=10.0)
+
+    def lead_plan(acceleration: float) -> np.ndarray:
+        lead = mb.AgentObservation(id=4, kind=mb.AgentKind.VEHICLE, s=40.0, vs=8.0, acceleration=acceleration)
+        r = mb.MpcBuilder().step(mb.Observation(ego=ego, agents=[lead], d_min=-1.75, d_max=5.25), task)
+        return r.predicted("pv/0")  # [x, y, vx, vy] over the 3 s horizon
+
+    braking, steady = lead_plan(-4.0), lead_plan(0.0)
+    assert steady[-1, 2] == 8.0 and steady[-1, 0] == pytest.approx(40.0 + 3.0 * 8.0)
+    # 8 m/s at 4 m/s² stops after 2 s and 8 m (a little less and later: the fade near a standstill)
+    assert 0.0 <= braking[-1, 2] < 0.3
+    assert braking[-1, 0] == pytest.approx(48.0, abs=1.0)
+    with pytest.raises(ValueError, match="acceleration"):
+        lead_plan(float("nan"))
