@@ -19,33 +19,20 @@ namespace {
 
 using namespace detail;  // NOLINT: the smooth math of the terms
 
-/// Brings the agent block with f = [vx, vy, 0, 0].
-std::string add_agent_block(ocp::Primitive& p, const char* kind, int id) {
+/// Brings the agent block with f = [vx, vy, 0, 0]. With `braking`, a vehicle's block whose
+/// braking goes on to a standstill: f = [vx, vy, b vx / √(vx² + w²), 0], b ≤ 0 the parameter
+/// "braking" (0: constant velocity), w = 0.5 m/s: the deceleration fades out as it stops, and
+/// does not reverse it.
+std::string add_agent_block(ocp::Primitive& p, const char* kind, int id, bool braking = false) {
   const std::string block = agent::block(kind, id);
-  p.add_block(block, {agent::kNames.begin(), agent::kNames.end()},
-              ocp::make_function<2, 4>([](const auto* a, const double*, auto* y) {
-                y[0] = a[0];
-                y[1] = a[1];
-                y[2] = 0.0 * a[0];
-                y[3] = 0.0 * a[1];
-              }),
-              {block + ".vx", block + ".vy"});
-  return block;
-}
-
-/// Brings the agent block of a vehicle whose braking goes on to a standstill:
-/// f = [vx, vy, b vx / √(vx² + w²), 0], b ≤ 0 the parameter "braking" (0: constant velocity),
-/// w = 0.5 m/s: the deceleration fades out as it stops, and does not reverse it.
-std::string add_braking_vehicle_block(ocp::Primitive& p, int id) {
-  const std::string block = agent::block(kPvBlock, id);
-  const int ib = p.add_parameter("braking", 0.0);
+  const int ib = braking ? p.add_parameter("braking", 0.0) : -1;
   constexpr double kStopWidth = 0.5;
   p.add_block(block, {agent::kNames.begin(), agent::kNames.end()},
               ocp::make_function<2, 4>([=](const auto* a, const double* q, auto* y) {
                 y[0] = a[0];
                 y[1] = a[1];
                 // Most vehicles are not braking: their prediction costs what Table I's does.
-                if (q[ib] == 0.0) {
+                if (ib < 0 || q[ib] == 0.0) {
                   y[2] = 0.0 * a[0];
                 } else {
                   y[2] = q[ib] * a[0] / sqrt(a[0] * a[0] + kStopWidth * kStopWidth);
@@ -146,8 +133,7 @@ ocp::Primitive make_ped(const Config& config, int id) {
 
 ocp::Primitive make_pv(const Config& config, int id) {
   ocp::Primitive p(safety_name(kPv, id));
-  const std::string block =
-      config.pv.predict_braking ? add_braking_vehicle_block(p, id) : add_agent_block(p, kPvBlock, id);
+  const std::string block = add_agent_block(p, kPvBlock, id, config.pv.predict_braking);
   add_vehicle_circles<false>(p, config, config.pv, block);
   return p;
 }

@@ -9,7 +9,16 @@ namespace mpcb::sim {
 
 namespace {
 constexpr double kTimeEps = 1e-9;
+
+/// Arc length on the ego path of the farthest obstacle now (−∞: there is none).
+double last_obstacle_s(const World& w) {
+  double last = -std::numeric_limits<double>::infinity();
+  for (const Agent& a : w.agents) {
+    if (a.kind == AgentKind::kObstacle) last = std::max(last, w.road->ego_path->project(a.state_at(w.time).position).s);
+  }
+  return last;
 }
+}  // namespace
 
 std::optional<std::size_t> first_collision(const World& w) {
   const OrientedBox ego = w.ego_footprint();
@@ -34,15 +43,8 @@ bool task_completed(const Scenario& sc, const World& w, double standstill) {
       return std::abs(pr.d - lane) < x.lateral_tolerance && std::abs(heading) < x.heading_tolerance;
     }
     case ScenarioKind::kOA: {
-      double last = -std::numeric_limits<double>::infinity();
-      bool any = false;
-      for (const Agent& a : w.agents) {
-        if (a.kind != AgentKind::kObstacle) continue;
-        last = std::max(last, path.project(a.state_at(w.time).position).s);
-        any = true;
-      }
-      if (!any) return false;
-      return pr.s + half_l > last + sc.oa().end_beyond_last;
+      const double last = last_obstacle_s(w);
+      return std::isfinite(last) && pr.s + half_l > last + sc.oa().end_beyond_last;
     }
     case ScenarioKind::kTI:
       return pr.s - half_l >= w.road->junction_exit_s + sc.ti().exit_distance;
@@ -71,12 +73,7 @@ TaskGoal task_goal(const Scenario& sc, const World& w) {
       break;
     }
     case ScenarioKind::kOA: {
-      double last = -std::numeric_limits<double>::infinity();
-      for (const Agent& a : w.agents) {
-        if (a.kind == AgentKind::kObstacle) {
-          last = std::max(last, w.road->ego_path->project(a.state_at(w.time).position).s);
-        }
-      }
+      const double last = last_obstacle_s(w);
       if (std::isfinite(last)) g.s_min = last + sc.oa().end_beyond_last - half_l;
       g.what = "past the last obstacle";
       break;
