@@ -486,8 +486,14 @@ double GapAcceptance::clear_of_standing(double s_wait, double s, double v) const
     }
     if (!moved) break;
   }
-  if (wait <= s || v * v > 2.0 * set.max_deceleration * (wait - s)) return s_wait;
-  return wait;
+  const double soonest = s + v * v / (2.0 * set.max_deceleration);
+  if (wait >= soonest) return wait;
+  // Too late to wait clear with the margin: the soonest comfortable stop, as long as the footprint
+  // stays out of the ways themselves there (stopping later would put it inside one).
+  for (const Interval& w : keep_clear_) {
+    if (w.enter + set.crossing_margin < soonest && soonest < w.exit - set.crossing_margin) return s_wait;
+  }
+  return std::min(soonest, s_wait);
 }
 
 }  // namespace mpcb::builder

@@ -69,7 +69,9 @@ struct ZoneGapSettings {
   /// keep_clear_reach of it, may set off across it at any moment: where the ego waits before a
   /// zone, its footprint stays out of that pedestrian's straight way across (the corridor's
   /// margin around it), so that one who sets off walks in front of the standing ego, not into
-  /// it. The ego waits further back when it can still stop there, else where it would have.
+  /// it. The ego waits further back when it can still stop there; past that place, as soon as it
+  /// can when its footprint then stays out of the ways themselves (their margin given up); else
+  /// where it would have.
   bool keep_clear = true;
   double keep_clear_reach = 2.5;   ///< [m]
   /// A pedestrian that was crossing and stands still inside the corridor has paused there and

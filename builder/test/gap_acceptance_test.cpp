@@ -205,9 +205,17 @@ TEST_F(CrossingPedestrian, WaitingItKeepsClearOfTheWayAcrossOfAPedestrianStandin
     GapAcceptance other(settings, kFront, 4.5, 1.8);
     EXPECT_NEAR(other.apply(obs, task).s_stop, 58.95 - 0.5 + kFront, 1e-9) << d << " " << vs << " " << on;
   }
-  // Too fast to stop before the way across at 3 m/s²: it waits where it would have.
+  // Past the place 0.5 m before the way (55.45) but able to stop at 3 m/s² before the way itself
+  // (its centre's margin given up, from 56.45): it waits as soon as it can, at 55.6 + 1/6.
   obs.agents[1].d = -3.3;
   obs.agents[1].vs = 0.0;
+  obs.ego.s = 55.6;
+  obs.ego.v = 1.0;
+  GapAcceptance soon(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  const TaskCommand& n = soon.apply(obs, task);
+  ASSERT_EQ(n.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(n.s_stop, 55.6 + 1.0 / 6.0 + kFront, 1e-9);
+  // Too fast to stop before the way across at 3 m/s²: it waits where it would have.
   obs.ego.s = 54.0;
   obs.ego.v = 4.5;
   GapAcceptance late(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
