@@ -39,6 +39,10 @@ TEST(FailureExplanation, RunningIntoTheLeadAndAPedestrianCrossing) {
   r.log.cycles.back().task.lateral = builder::LateralTask::kLaneChange;
   EXPECT_TRUE(has(explain_failure(r), "ran into vehicle/3 ahead at 12.0 m/s (it at 3.0 m/s), during a lane change"))
       << explain_failure(r);
+  // Standing, the ego runs into nothing: a car coming at it from ahead drove into it.
+  r.log.cycles.back().ego.v = 0.2;
+  r.log.cycles.back().agents[0] = AgentState{Vec2(4.6, 1.0), 0.0, Vec2(-4.0, -5.0)};
+  EXPECT_TRUE(has(explain_failure(r), "vehicle/3 drove into the standing ego's front (it at 6.4 m/s)")) << explain_failure(r);
   // A pedestrian on the right walking left, into the ego's path.
   r = drive(AgentKind::kPedestrian, 5.0, Vec2(2.5, -1.0), Vec2(0.0, 1.4));
   r.reason = "collision:pedestrian/3";
