@@ -109,6 +109,7 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.boolean("enabled", a.enabled);
       c.real("lane_width", a.lane_width, Rule::kPositive);
       c.real("standing_speed", a.standing_speed, Rule::kPositive);
+      c.real("trap_time", a.trap_time, Rule::kNonNegative);
     });
     g.section("follow", [&](Fields& c) {
       FollowSettings& l = s.follow;

@@ -65,6 +65,7 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(lane_change.urgent_acceleration), "lane_change.urgent_acceleration");
   check(positive(avoid.lane_width), "avoid.lane_width");
   check(positive(avoid.standing_speed), "avoid.standing_speed");
+  check(non_negative(avoid.trap_time), "avoid.trap_time");
   check(positive(follow.gap), "follow.gap");
   check(non_negative(follow.look_ahead_time), "follow.look_ahead_time");
   check(non_negative(release_extra), "release_extra");
@@ -200,7 +201,7 @@ double GapAcceptance::lane_closing_time(const Observation& obs, double d_ref) co
 }
 
 const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                                          double scale, double merge_acceleration) const {
+                                                          double scale, double merge_acceleration, bool squeeze) const {
   const LaneChangeGapSettings& s = settings_.lane_change;
   const double v = std::max(obs.ego.v, 0.0);
   const double dv_max = 0.5 * merge_acceleration * s.merge_time;
@@ -240,7 +241,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
       squeezer = &a;
     }
   }
-  if (squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
+  if (squeeze && squeezer && room_ahead - room_behind < ego_length_ + 2.0 * s.min_gap) return squeezer;
   return nullptr;
 }
 
@@ -263,26 +264,14 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     return;
   }
   const double half = 0.5 * ego_width_;
-  const auto free_side = [&](double d) {
+  // `squeeze`: a lane the ego passes through, not one it stays in, need not stay open for long.
+  const auto free_side = [&](double d, bool squeeze = true) {
     if (d - half < obs.d_min || d + half > obs.d_max) return false;  // off the road
     TaskCommand into = task;
     into.d_ref = d;
-    return target_lane_blocker(obs, into, 1.0, settings_.lane_change.merge_acceleration) == nullptr;
+    return target_lane_blocker(obs, into, 1.0, settings_.lane_change.merge_acceleration, squeeze) == nullptr;
   };
   const double left = lane + s.lane_width, right = lane - s.lane_width;
-  // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
-  // ways round (where the plan brakes until the obstacle rows are steep enough to tip it one
-  // way); with one side taken, the other vehicles' rows already push it to the free one. A side
-  // chosen stays while it is free; when it is not, no side.
-  if (passing_id_ >= 0) {
-    if (centred && free_side(pass_d_)) {
-      effective_.pass_d = pass_d_;
-    } else {
-      passing_id_ = -1;
-    }
-    return;
-  }
-  if (!centred || !free_side(left) || !free_side(right)) return;
   // Where a side lane is blocked anyway further on: the nearest road user standing in it beyond
   // the obstacle (a lane that ends at another obstacle is the worse way round).
   const auto blocked_at = [&](double d) {
@@ -296,9 +285,36 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     }
     return at;
   };
-  // The side blocked furthest on; alike, the one the ego leans to (the left one on the line).
-  const double at_left = blocked_at(left), at_right = blocked_at(right);
-  const double d = at_left != at_right ? (at_left > at_right ? left : right) : (lean < 0.0 ? right : left);
+  // A side blocked again so soon beyond the obstacle that the ego could not get back into its
+  // own lane in between is a trap: whoever frees it first, the other side is the way round.
+  const double v = std::max(obs.ego.v, 0.0);
+  const auto trap = [&](double d) { return blocked_at(d) - obstacle->s < s.trap_time * v; };
+  // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
+  // ways round (where the plan brakes until the obstacle rows are steep enough to tip it one
+  // way); with one side taken, the other vehicles' rows already push it to the free one — unless
+  // the taken one is a trap, which the plan takes as soon as it frees. A side chosen stays while
+  // it is free (a side chosen against a trap, while the trap lasts); otherwise no side.
+  if (passing_id_ >= 0) {
+    const double other = pass_d_ == left ? right : left;
+    if (centred && (free_side(pass_d_) || (trap(other) && !trap(pass_d_) && free_side(pass_d_, false)))) {
+      effective_.pass_d = pass_d_;
+    } else {
+      passing_id_ = -1;
+    }
+    return;
+  }
+  if (!centred) return;
+  const bool free_left = free_side(left), free_right = free_side(right);
+  double d = 0.0;
+  if (free_left && free_right) {
+    // The side blocked furthest on; alike, the one the ego leans to (the left one on the line).
+    const double at_left = blocked_at(left), at_right = blocked_at(right);
+    d = at_left != at_right ? (at_left > at_right ? left : right) : (lean < 0.0 ? right : left);
+  } else if (trap(left) != trap(right) && free_side(trap(left) ? right : left, false)) {
+    d = trap(left) ? right : left;  // the way round that is no trap, free to pass through
+  } else {
+    return;
+  }
   passing_id_ = obstacle->id;
   pass_d_ = d;
   effective_.pass_d = d;

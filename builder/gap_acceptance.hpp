@@ -104,13 +104,21 @@ struct LaneChangeGapSettings {
 /// into them would be accepted now. Then the side whose lane is blocked further on (a road user
 /// standing in it beyond the obstacle), else the side the ego leans to, on the line the left.
 /// The side stays once the ego has left its lane towards it; before, it goes when no longer
-/// free. No side: Table I's Avoid (no lateral reference).
+/// free. And off the saddle, a trap: a side lane blocked so soon beyond the obstacle that the ego
+/// could not get back into its lane in between (trap_time) is taken by the plan the moment it
+/// frees, so the other side is given once a lane change into it would be accepted as a passage
+/// (the squeeze, which asks a lane to stay open for long, not counted), and kept while the trap
+/// lasts and that holds. No side: Table I's Avoid (no lateral reference).
 struct AvoidPassSettings {
   bool enabled = true;
   double lane_width = 3.5;  ///< [m] between the obstacle's lane centre and a passing lane's
   /// [m/s] a road user slower than this standing in a side lane beyond the obstacle blocks it
   /// there: of two free sides the one blocked further on is taken.
   double standing_speed = 0.5;
+  /// [s] × the ego's speed: a side lane blocked again (as above) less far than this beyond the
+  /// obstacle is a trap — no way back into the ego's lane in between — and the other side is
+  /// taken as soon as it is free, and kept while the trap lasts (0: no side is ever a trap).
+  double trap_time = 3.0;
 };
 
 struct FollowSettings {
@@ -174,9 +182,9 @@ class GapAcceptance {
   /// A vehicle within follow.gap behind the ego in the lane at `d_ref`, faster than `v`.
   bool faster_close_behind(const Observation& obs, double d_ref, double v) const;
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
-  /// `merge_acceleration` towards v_ref.
+  /// `merge_acceleration` towards v_ref; `squeeze`: also a gap that closes within squeeze_time.
   const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                              double scale, double merge_acceleration) const;
+                                              double scale, double merge_acceleration, bool squeeze = true) const;
   /// Seconds until a faster follower and a slower lead of the lane at `d_ref` close the room the
   /// ego holds between them (infinity: they do not).
   double lane_closing_time(const Observation& obs, double d_ref) const;

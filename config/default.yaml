@@ -223,6 +223,8 @@ gap_acceptance:
     lane_width: 3.5         # a passing lane's centre is this far beside the obstacle's lane [m] (> 0)
     standing_speed: 0.5     # of two free sides, the one whose lane is blocked further on by a road user
                             #   standing (slower than this) beyond the obstacle [m/s] (> 0)
+    trap_time: 3.0          # a side lane blocked so again less than this × the ego's speed beyond the
+                            #   obstacle is a trap: the other side, once free to pass through [s] (≥ 0; 0: off)
   follow:               # constant speed becomes ACC on a slower vehicle ahead in the task's lane
     enabled: true
     gap: 20.0               # ACC's target bumper gap [m] (> 0)

@@ -581,6 +581,29 @@ TEST_F(AvoidObstacle, ASideLaneBlockedFurtherOnIsTheWorseWayRound) {
   EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, -3.5);
 }
 
+TEST_F(AvoidObstacle, ASideLaneBlockedAgainRightBeyondTheObstacleIsATrap) {
+  // The right lane is free but blocked again 10 m beyond the obstacle (< 3 s × 15 m/s): no way
+  // back in between. The left is shut only by a squeeze — a car 150 m ahead at 10 m/s and one
+  // 25.5 m behind at 18 m/s close it within 23 s — which a lane passed through need not outlast.
+  obs.agents.push_back(obstacle(3, 100.0, -3.5));
+  obs.agents.push_back(car(4, 200.0, 3.5, 10.0));
+  obs.agents.push_back(car(5, 20.0, 3.5, 18.0));
+  GapAcceptanceSettings no_trap;
+  no_trap.avoid.trap_time = 0.0;
+  GapAcceptance before(no_trap, kFront, 4.5, 1.8);
+  EXPECT_TRUE(std::isnan(before.apply(obs, avoid).pass_d));  // one side free: no side given
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
+  // It stays while the trap lasts, and goes when the left is taken for a pass too.
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
+  obs.agents.push_back(car(2, 52.0, 3.5, 15.0));  // alongside on the left
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));
+  // Far enough beyond (60 m > 45 m) the right lane is no trap: one side free, no side given.
+  obs.agents.pop_back();
+  obs.agents[1].s = 150.0;
+  GapAcceptance far(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  EXPECT_TRUE(std::isnan(far.apply(obs, avoid).pass_d));
+}
+
 TEST_F(AvoidObstacle, ASideStaysOnceTheEgoIsOnItsWayAndGoesWhileCentredWhenTaken) {
   ASSERT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
   obs.agents.push_back(car(2, 52.0, 3.5, 15.0));
