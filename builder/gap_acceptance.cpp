@@ -285,18 +285,19 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     }
     return at;
   };
+  const double at_left = blocked_at(left), at_right = blocked_at(right);
   // A side blocked again so soon beyond the obstacle that the ego could not get back into its
   // own lane in between is a trap: whoever frees it first, the other side is the way round.
-  const double v = std::max(obs.ego.v, 0.0);
-  const auto trap = [&](double d) { return blocked_at(d) - obstacle->s < s.trap_time * v; };
+  const double reach = s.trap_time * std::max(obs.ego.v, 0.0);
+  const bool trap_left = at_left - obstacle->s < reach, trap_right = at_right - obstacle->s < reach;
   // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
   // ways round (where the plan brakes until the obstacle rows are steep enough to tip it one
   // way); with one side taken, the other vehicles' rows already push it to the free one — unless
   // the taken one is a trap, which the plan takes as soon as it frees. A side chosen stays while
   // it is free (a side chosen against a trap, while the trap lasts); otherwise no side.
   if (passing_id_ >= 0) {
-    const double other = pass_d_ == left ? right : left;
-    if (centred && (free_side(pass_d_) || (trap(other) && !trap(pass_d_) && free_side(pass_d_, false)))) {
+    const bool against_trap = pass_d_ == left ? trap_right && !trap_left : trap_left && !trap_right;
+    if (centred && (free_side(pass_d_) || (against_trap && free_side(pass_d_, false)))) {
       effective_.pass_d = pass_d_;
     } else {
       passing_id_ = -1;
@@ -304,14 +305,12 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     return;
   }
   if (!centred) return;
-  const bool free_left = free_side(left), free_right = free_side(right);
   double d = 0.0;
-  if (free_left && free_right) {
+  if (free_side(left) && free_side(right)) {
     // The side blocked furthest on; alike, the one the ego leans to (the left one on the line).
-    const double at_left = blocked_at(left), at_right = blocked_at(right);
     d = at_left != at_right ? (at_left > at_right ? left : right) : (lean < 0.0 ? right : left);
-  } else if (trap(left) != trap(right) && free_side(trap(left) ? right : left, false)) {
-    d = trap(left) ? right : left;  // the way round that is no trap, free to pass through
+  } else if (trap_left != trap_right && free_side(trap_left ? right : left, false)) {
+    d = trap_left ? right : left;  // the way round that is no trap, free to pass through
   } else {
     return;
   }

@@ -77,8 +77,8 @@ std::string collision(const DriveResult& r) {
   } else if (ahead > 0.5 * log.agents[k].length && vx < e.v) {
     // A standing ego runs into nothing: the other came at it (a crossing or braking car's rear
     // does not, and the other case keeps its words).
-    what = standing && vx < 0.0 ? who + " drove into the standing ego's front" + format(" (it at %.1f m/s)", a.speed())
-                                : "ran into " + who + " ahead " + speed + format(" (it at %.1f m/s)", a.speed());
+    what = (standing && vx < 0.0 ? who + " drove into the standing ego's front" : "ran into " + who + " ahead " + speed) +
+           format(" (it at %.1f m/s)", a.speed());
   } else {
     what = std::string("side collision with ") + who + (left > 0.0 ? " on the left " : " on the right ") + speed;
   }
