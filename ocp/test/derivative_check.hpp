@@ -70,7 +70,7 @@ struct SoftPlusPenalty {
   }
   void operator()(double g, int row, double& psi, double& slope, double& curvature) const {
     (*this)(g, row, psi, slope);
-    const double e = std::exp(-g);
+    const double e = std::exp(-std::abs(g));  // the logistic's slope is even in g; e^−|g| stays finite
     curvature = (1.0 + 0.1 * row) * e / ((1.0 + e) * (1.0 + e));
   }
 };
