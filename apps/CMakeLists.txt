@@ -3,7 +3,7 @@
 add_library(mpcb_driving_bench driving_bench_problem.cpp)
 target_link_libraries(mpcb_driving_bench PUBLIC mpcb_primitives mpcb_solver_reference)
 
-add_executable(mpcb mpcb.cpp run_command.cpp stop_signal.cpp merge_command.cpp summary_file.cpp compose_command.cpp
+add_executable(mpcb mpcb.cpp run_command.cpp stop_signal.cpp merge_command.cpp compare_command.cpp summary_file.cpp compose_command.cpp
                     verify_command.cpp bench_command.cpp report_command.cpp commonroad_command.cpp)
 target_link_libraries(mpcb PRIVATE mpcb_commonroad mpcb_sim_mpc mpcb_builder mpcb_solver_reference mpcb_driving_bench mpcb_report
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
@@ -71,7 +71,8 @@ foreach(bad "bench_dims_zero;bench;--dims;0;--dims: state dimension 0 is not 8 \
             "verify_unknown_problem;verify;--problem;nope;--problem: nope not in \\{lq,lq_equality,bicycle,obstacle\\}"
             "run_jobs_zero;run;--jobs;0;--jobs: Value 0 not in range 1 to 256"
             "run_scenario_and_file;run;--scenario;TI;--scenario-file;x.yaml;--scenario excludes --scenario-file"
-            "run_drives_unbounded;run;--drives;2000000;--drives: Value 2000000 not in range 0 to 1000000")
+            "run_drives_unbounded;run;--drives;2000000;--drives: Value 2000000 not in range 0 to 1000000"
+            "compare_missing_dir;compare;no/such/a;no/such/b;mpcb compare: error: no/such/a: not a directory")
   list(GET bad 0 name)
   list(POP_FRONT bad)
   list(POP_BACK bad expected)

@@ -15,6 +15,8 @@ void add_bench_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
+/// `mpcb compare A B [--json]` (docs/report.md, "Comparing two runs").
+void add_compare_command(CLI::App& app);
 /// `mpcb commonroad FILE.xml... [--out DIR] [--replace-obstacles]` (docs/commonroad.md).
 void add_commonroad_command(CLI::App& app);
 

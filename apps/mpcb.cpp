@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mpcb::apps::add_run_command(app);
   mpcb::apps::add_merge_command(app);
+  mpcb::apps::add_compare_command(app);
   mpcb::apps::add_compose_command(app);
   mpcb::apps::add_verify_command(app);
   mpcb::apps::add_bench_command(app);

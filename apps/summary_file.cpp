@@ -1,6 +1,7 @@
 #include "apps/summary_file.hpp"
 
 #include "config_io/text_file.hpp"
+#include "report/comparison.hpp"
 #include "sim/batch/atomic_file.hpp"
 #include "sim/scenario/scenario.hpp"
 
@@ -114,10 +115,13 @@ std::string table(const RunSummary& s) {
   std::ostringstream o;
   o << std::fixed;
   o << "configuration " << (s.configuration_hash.empty() ? std::string("not recorded") : s.configuration_hash) << "\n";
-  o << "scenario  drives  success  rate     primitives  MPC sets  build ms mean / max   solve ms mean / p99 / max\n";
+  o << "scenario  drives  success  rate [95 % CI]           primitives  MPC sets  build ms mean / max   solve ms mean / p99 / max\n";
   for (const auto& [name, r] : s.scenarios) {
+    // Wilson's interval: 98 of 100 is anything from 93 % to 99.4 %.
+    const report::RateInterval ci = report::wilson_interval(static_cast<long long>(r.successes()), static_cast<long long>(r.drives()));
     o << std::left << std::setw(10) << name << std::right << std::setw(6) << r.drives() << std::setw(9)
-      << r.successes() << std::setw(8) << std::setprecision(1) << 100.0 * r.success_rate() << " %"
+      << r.successes() << std::setw(8) << std::setprecision(1) << 100.0 * r.success_rate() << " % [" << std::setw(5)
+      << 100.0 * ci.low << ", " << std::setw(5) << 100.0 * ci.high << "]"
       << std::setw(12) << r.primitives_used().size() << std::setw(10) << r.mpc_sets().size()
       << std::setprecision(3) << std::setw(12) << r.build_ms().mean() << " / " << std::setw(6)
       << r.build_ms().max() << std::setw(12) << r.solve_ms().mean() << " / " << std::setw(6)

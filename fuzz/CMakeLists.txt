@@ -5,7 +5,7 @@
 set(fuzz_names configuration scenario results replay commonroad)
 set(fuzz_libs_configuration mpcb_sim_mpc)
 set(fuzz_libs_scenario mpcb_sim)
-set(fuzz_libs_results mpcb_sim)
+set(fuzz_libs_results mpcb_sim mpcb_report)
 set(fuzz_libs_replay mpcb_report)
 set(fuzz_libs_commonroad mpcb_commonroad)
 set(fuzz_sources_results ${PROJECT_SOURCE_DIR}/apps/summary_file.cpp)

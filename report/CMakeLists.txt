@@ -1,5 +1,5 @@
 # The report: results DIR → one self-contained HTML file (docs/report.md).
-add_library(mpcb_report report.cpp results.cpp)
+add_library(mpcb_report report.cpp results.cpp comparison.cpp)
 target_include_directories(mpcb_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpcb_report PUBLIC nlohmann_json::nlohmann_json)
 # The front end (template, viewer, node_modules after `npm ci`) is read at run time from here,
@@ -13,7 +13,7 @@ target_link_libraries(mpcb_report_fixture PUBLIC nlohmann_json::nlohmann_json)
 add_executable(report_fixture test/fixture_main.cpp)
 target_link_libraries(report_fixture PRIVATE mpcb_report_fixture)
 
-add_executable(report_tests test/report_test.cpp)
+add_executable(report_tests test/report_test.cpp test/comparison_test.cpp)
 target_link_libraries(report_tests PRIVATE mpcb_report mpcb_report_fixture GTest::gtest_main)
 gtest_discover_tests(report_tests)
 

@@ -875,6 +875,7 @@ void write_fixture_results(const fs::path& dir, const FixtureOptions& options) {
   write_json(dir / "summary.json", {{"machine", "fixture (report/test/fixture.cpp): made-up drives, not a simulation"},
                                     {"build", "fixture"},
                                     {"base_seed", options.base_seed},
+                                    {"drives_per_scenario", options.drives_per_scenario},
                                     {"scenarios", scenarios}});
 }
 

@@ -1,0 +1,197 @@
+#include "report/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace mpcb::report {
+
+namespace {
+
+using json = nlohmann::json;
+
+/// A non-negative integer field of the summary's top level, or ResultsError naming it.
+long long top_level_count(const Summary& s, const char* key) {
+  const json& j = s.json.contains(key) ? s.json.at(key) : json();
+  if (!j.is_number_integer() && !j.is_number_unsigned()) {
+    throw ResultsError(std::string("summary.json: ") + key + ": expected an integer (a summary of mpcb run)");
+  }
+  const long long v = j.get<long long>();
+  if (v < 0) throw ResultsError(std::string("summary.json: ") + key + ": must not be negative");
+  return v;
+}
+
+/// Fallback cycles per seed from scenarios.<name>.fallback.per_drive; false when not recorded.
+bool fallback_cycles(const Summary& s, const std::string& name, std::map<long long, long long>& cycles) {
+  const json& sc = s.json.at("scenarios").at(name);
+  if (!sc.contains("fallback") || !sc.at("fallback").is_object() || !sc.at("fallback").contains("per_drive")) return false;
+  const json& per_drive = sc.at("fallback").at("per_drive");
+  if (!per_drive.is_array()) return false;
+  for (const json& d : per_drive) {
+    if (!d.is_object() || !d.contains("seed") || !d.contains("cycles") || !d.at("seed").is_number_integer() ||
+        !d.at("cycles").is_number_integer()) {
+      throw ResultsError("summary.json: scenarios." + name + ".fallback.per_drive: expected {seed, cycles} integers");
+    }
+    cycles[d.at("seed").get<long long>()] += d.at("cycles").get<long long>();
+  }
+  return true;
+}
+
+std::string percent(double fraction) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << 100.0 * fraction;
+  return o.str();
+}
+
+std::string seed_list(const std::vector<long long>& seeds) {
+  std::string out;
+  for (long long s : seeds) out += (out.empty() ? "" : ", ") + std::to_string(s);
+  return out;
+}
+
+}  // namespace
+
+RateInterval wilson_interval(long long successes, long long drives, double z) {
+  if (drives <= 0) return {};
+  const double n = static_cast<double>(drives), p = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+double mcnemar_p_value(long long fixed, long long broken) {
+  const long long n = fixed + broken, k = std::min(fixed, broken);
+  if (n <= 0) return 1.0;
+  // 2 P(X ≤ k), X ~ Binomial(n, 1/2), summed in logarithms (n may be in the thousands).
+  double tail = 0.0;
+  for (long long i = 0; i <= k; ++i) {
+    const double log_term = std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(i) + 1.0) -
+                            std::lgamma(static_cast<double>(n - i) + 1.0) - static_cast<double>(n) * std::log(2.0);
+    tail += std::exp(log_term);
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
+Comparison compare_runs(const Summary& a, const Summary& b) {
+  Comparison out;
+  out.configuration_differences =
+      configuration_differences(a.json.value("configuration", json()), b.json.value("configuration", json()));
+  const long long seed_a = top_level_count(a, "base_seed"), seed_b = top_level_count(b, "base_seed");
+  const long long per_a = top_level_count(a, "drives_per_scenario"), per_b = top_level_count(b, "drives_per_scenario");
+  std::set<std::string> names_b;
+  for (const ScenarioSummary& s : b.scenarios) names_b.insert(s.name);
+  for (const ScenarioSummary& s : a.scenarios) {
+    if (!names_b.count(s.name)) out.only_in_a.push_back(s.name);
+  }
+  for (const ScenarioSummary& sb : b.scenarios) {
+    const auto in_a = std::find_if(a.scenarios.begin(), a.scenarios.end(),
+                                   [&](const ScenarioSummary& s) { return s.name == sb.name; });
+    if (in_a == a.scenarios.end()) out.only_in_b.push_back(sb.name);
+  }
+  for (const ScenarioSummary& sa : a.scenarios) {
+    const auto it = std::find_if(b.scenarios.begin(), b.scenarios.end(),
+                                 [&](const ScenarioSummary& s) { return s.name == sa.name; });
+    if (it == b.scenarios.end()) continue;
+    const ScenarioSummary& sb = *it;
+    for (const auto& [s, per, which] : {std::tuple{&sa, per_a, "A"}, std::tuple{&sb, per_b, "B"}}) {
+      if (s->drives != per) {
+        throw ResultsError("scenario " + s->name + ": run " + which + " drove " + std::to_string(s->drives) + " of " +
+                           std::to_string(per) + " drives; which seeds is unknown until the run is complete");
+      }
+    }
+    ScenarioComparison c;
+    c.name = sa.name;
+    c.first_seed = std::max(seed_a, seed_b);
+    const long long end = std::min(seed_a + per_a, seed_b + per_b);
+    if (end <= c.first_seed) {
+      throw ResultsError("scenario " + sa.name + ": seeds " + std::to_string(seed_a) + "…" + std::to_string(seed_a + per_a - 1) +
+                         " and " + std::to_string(seed_b) + "…" + std::to_string(seed_b + per_b - 1) +
+                         " have no drive in common");
+    }
+    c.drives = end - c.first_seed;
+    const auto in_range = [&](long long seed) { return seed >= c.first_seed && seed < end; };
+    std::set<long long> failed_a, failed_b;
+    for (const Failure& f : sa.failures) {
+      if (in_range(f.seed)) failed_a.insert(f.seed);
+    }
+    for (const Failure& f : sb.failures) {
+      if (in_range(f.seed)) failed_b.insert(f.seed);
+    }
+    c.successes_a = c.drives - static_cast<long long>(failed_a.size());
+    c.successes_b = c.drives - static_cast<long long>(failed_b.size());
+    std::set_difference(failed_a.begin(), failed_a.end(), failed_b.begin(), failed_b.end(), std::back_inserter(c.fixed));
+    std::set_difference(failed_b.begin(), failed_b.end(), failed_a.begin(), failed_a.end(), std::back_inserter(c.broken));
+    c.p_value = mcnemar_p_value(static_cast<long long>(c.fixed.size()), static_cast<long long>(c.broken.size()));
+    std::map<long long, long long> cycles_a, cycles_b;
+    const auto total = [&](const std::map<long long, long long>& cycles) {
+      long long sum = 0;
+      for (const auto& [seed, n] : cycles) sum += in_range(seed) ? n : 0;
+      return sum;
+    };
+    if (fallback_cycles(a, sa.name, cycles_a)) c.fallback_a = total(cycles_a);
+    if (fallback_cycles(b, sb.name, cycles_b)) c.fallback_b = total(cycles_b);
+    out.scenarios.push_back(std::move(c));
+  }
+  if (out.scenarios.empty()) throw ResultsError("the two runs have no scenario in common");
+  return out;
+}
+
+std::string comparison_table(const Comparison& comparison, const std::string& label_a, const std::string& label_b) {
+  std::ostringstream o;
+  o << "A: " << label_a << "\nB: " << label_b << "\n";
+  if (comparison.configuration_differences.empty()) {
+    o << "configurations: the same\n";
+  } else {
+    std::string keys;
+    for (const std::string& k : comparison.configuration_differences) keys += (keys.empty() ? "" : ", ") + k;
+    o << "configurations differ in: " << keys << "\n";
+  }
+  o << "scenario      drives  A rate [95 % CI]       B rate [95 % CI]       fixed  broken  p (McNemar)  fallback cycles A -> B\n";
+  const auto rate = [](long long successes, long long drives) {
+    const RateInterval ci = wilson_interval(successes, drives);
+    std::ostringstream r;
+    r << std::setw(5) << percent(static_cast<double>(successes) / static_cast<double>(drives)) << " % [" << std::setw(5)
+      << percent(ci.low) << ", " << std::setw(5) << percent(ci.high) << "]";
+    return r.str();
+  };
+  const auto cycles = [](long long n) { return n < 0 ? std::string("-") : std::to_string(n); };
+  for (const ScenarioComparison& c : comparison.scenarios) {
+    std::ostringstream p;
+    p << std::fixed << std::setprecision(3) << c.p_value;
+    o << std::left << std::setw(12) << c.name << std::right << std::setw(8) << c.drives << "  " << rate(c.successes_a, c.drives)
+      << "  " << rate(c.successes_b, c.drives) << std::setw(7) << c.fixed.size() << std::setw(8) << c.broken.size()
+      << std::setw(13) << p.str() << "  " << cycles(c.fallback_a) << " -> " << cycles(c.fallback_b) << "\n";
+  }
+  for (const ScenarioComparison& c : comparison.scenarios) {
+    if (!c.fixed.empty()) o << "  " << c.name << " fixed (fail in A only): " << seed_list(c.fixed) << "\n";
+    if (!c.broken.empty()) o << "  " << c.name << " broken (fail in B only): " << seed_list(c.broken) << "\n";
+  }
+  for (const std::string& n : comparison.only_in_a) o << "  " << n << ": in A only, not compared\n";
+  for (const std::string& n : comparison.only_in_b) o << "  " << n << ": in B only, not compared\n";
+  return o.str();
+}
+
+nlohmann::json comparison_json(const Comparison& comparison) {
+  json scenarios = json::object();
+  for (const ScenarioComparison& c : comparison.scenarios) {
+    const RateInterval ia = wilson_interval(c.successes_a, c.drives), ib = wilson_interval(c.successes_b, c.drives);
+    const auto cycles = [](long long n) { return n < 0 ? json() : json(n); };
+    scenarios[c.name] = {{"first_seed", c.first_seed},
+                         {"drives", c.drives},
+                         {"successes", {c.successes_a, c.successes_b}},
+                         {"rate_ci95", {{ia.low, ia.high}, {ib.low, ib.high}}},
+                         {"fixed", c.fixed},
+                         {"broken", c.broken},
+                         {"p_value", c.p_value},
+                         {"fallback_cycles", {cycles(c.fallback_a), cycles(c.fallback_b)}}};
+  }
+  return {{"scenarios", scenarios},
+          {"only_in_a", comparison.only_in_a},
+          {"only_in_b", comparison.only_in_b},
+          {"configuration_differences", comparison.configuration_differences}};
+}
+
+}  // namespace mpcb::report
