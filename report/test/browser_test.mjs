@@ -64,6 +64,9 @@ try {
     check((await cell(sc, "drives")) === String(s.drives), `${sc}: drives ${s.drives}`);
     check((await cell(sc, "successes")) === String(s.successes), `${sc}: successes ${s.successes}`);
     check(near(parseFloat(await cell(sc, "success_rate")), 100 * s.success_rate, 0.0006), `${sc}: success rate ${100 * s.success_rate} %`);
+    const [lo, hi] = (await cell(sc, "success_interval")).split(" – ").map(parseFloat);
+    check(lo <= 100 * s.success_rate && 100 * s.success_rate <= hi && hi <= 100 && (s.drives < 2 || hi - lo > 1),
+      `${sc}: 95 % interval ${lo} – ${hi} around ${100 * s.success_rate} %`);
     check((await cell(sc, "primitives_used")) === String(s.primitives_used.length), `${sc}: ${s.primitives_used.length} primitives used`);
     check((await cell(sc, "mpc_sets")) === String(s.mpc_sets.length), `${sc}: ${s.mpc_sets.length} MPC sets`);
     check((await cell(sc, "failures")) === String(s.failures.length), `${sc}: ${s.failures.length} failures`);
