@@ -59,7 +59,8 @@ RateInterval wilson_interval(long long successes, long long drives, double z) {
   const double n = static_cast<double>(drives), p = static_cast<double>(successes) / n, z2 = z * z;
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At 0 or all successes one end is exact (the formula lands an ulp inside it).
+  return {successes <= 0 ? 0.0 : std::max(0.0, centre - half), successes >= drives ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double mcnemar_p_value(long long fixed, long long broken) {

@@ -19,9 +19,9 @@ TEST(Comparison, WilsonIntervalOfKnownRates) {
   EXPECT_NEAR(r.high, 0.99450, 1e-5);
   const RateInterval all = wilson_interval(100, 100);  // all successes: not [1, 1]
   EXPECT_NEAR(all.low, 0.96301, 1e-5);
-  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  EXPECT_EQ(all.high, 1.0);
   const RateInterval none = wilson_interval(0, 10);
-  EXPECT_DOUBLE_EQ(none.low, 0.0);
+  EXPECT_EQ(none.low, 0.0);
   EXPECT_NEAR(none.high, 0.27754, 1e-5);
   const RateInterval empty = wilson_interval(0, 0);
   EXPECT_EQ(empty.low, 0.0);
