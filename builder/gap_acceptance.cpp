@@ -263,6 +263,11 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     effective_.pass_d = pass_d_;
     return;
   }
+  // Otherwise a side is given (or kept) only to a centred ego: see the saddle below.
+  if (!centred) {
+    passing_id_ = -1;
+    return;
+  }
   const double half = 0.5 * ego_width_;
   // `squeeze`: a lane the ego passes through, not one it stays in, need not stay open for long.
   const auto free_side = [&](double d, bool squeeze = true) {
@@ -297,14 +302,13 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
   // it is free (a side chosen against a trap, while the trap lasts); otherwise no side.
   if (passing_id_ >= 0) {
     const bool against_trap = pass_d_ == left ? trap_right && !trap_left : trap_left && !trap_right;
-    if (centred && (free_side(pass_d_) || (against_trap && free_side(pass_d_, false)))) {
+    if (free_side(pass_d_) || (against_trap && free_side(pass_d_, false))) {
       effective_.pass_d = pass_d_;
     } else {
       passing_id_ = -1;
     }
     return;
   }
-  if (!centred) return;
   double d = 0.0;
   if (free_side(left) && free_side(right)) {
     // The side blocked furthest on; alike, the one the ego leans to (the left one on the line).
