@@ -82,21 +82,16 @@ Comparison compare_runs(const Summary& a, const Summary& b) {
       configuration_differences(a.json.value("configuration", json()), b.json.value("configuration", json()));
   const long long seed_a = top_level_count(a, "base_seed"), seed_b = top_level_count(b, "base_seed");
   const long long per_a = top_level_count(a, "drives_per_scenario"), per_b = top_level_count(b, "drives_per_scenario");
-  std::set<std::string> names_b;
-  for (const ScenarioSummary& s : b.scenarios) names_b.insert(s.name);
-  for (const ScenarioSummary& s : a.scenarios) {
-    if (!names_b.count(s.name)) out.only_in_a.push_back(s.name);
-  }
-  for (const ScenarioSummary& sb : b.scenarios) {
-    const auto in_a = std::find_if(a.scenarios.begin(), a.scenarios.end(),
-                                   [&](const ScenarioSummary& s) { return s.name == sb.name; });
-    if (in_a == a.scenarios.end()) out.only_in_b.push_back(sb.name);
-  }
+  std::map<std::string, const ScenarioSummary*> in_b;
+  for (const ScenarioSummary& s : b.scenarios) in_b[s.name] = &s;
   for (const ScenarioSummary& sa : a.scenarios) {
-    const auto it = std::find_if(b.scenarios.begin(), b.scenarios.end(),
-                                 [&](const ScenarioSummary& s) { return s.name == sa.name; });
-    if (it == b.scenarios.end()) continue;
-    const ScenarioSummary& sb = *it;
+    const auto it = in_b.find(sa.name);
+    if (it == in_b.end()) {
+      out.only_in_a.push_back(sa.name);
+      continue;
+    }
+    const ScenarioSummary& sb = *it->second;
+    in_b.erase(it);  // what stays is in B only
     for (const auto& [s, per, which] : {std::tuple{&sa, per_a, "A"}, std::tuple{&sb, per_b, "B"}}) {
       if (s->drives != per) {
         throw ResultsError("scenario " + s->name + ": run " + which + " drove " + std::to_string(s->drives) + " of " +
@@ -135,6 +130,9 @@ Comparison compare_runs(const Summary& a, const Summary& b) {
     if (fallback_cycles(a, sa.name, cycles_a)) c.fallback_a = total(cycles_a);
     if (fallback_cycles(b, sb.name, cycles_b)) c.fallback_b = total(cycles_b);
     out.scenarios.push_back(std::move(c));
+  }
+  for (const ScenarioSummary& sb : b.scenarios) {
+    if (in_b.count(sb.name)) out.only_in_b.push_back(sb.name);  // in B's order
   }
   if (out.scenarios.empty()) throw ResultsError("the two runs have no scenario in common");
   return out;
