@@ -10,6 +10,8 @@
 #include <map>
 #include <sstream>
 
+#include "report/comparison.hpp"
+
 #ifndef MPCB_REPORT_WEB_DIR
 #define MPCB_REPORT_WEB_DIR ""
 #endif
@@ -173,11 +175,17 @@ ReportInfo write_report(const fs::path& results_dir, const fs::path& out_html, c
     info.drive_ids.push_back(r.id);
   }
 
+  json intervals = json::object();  // Table II's row under the success rates
+  for (const ScenarioSummary& sc : summary.scenarios) {
+    const RateInterval ci = wilson_interval(sc.successes, sc.drives);
+    intervals[sc.name] = {ci.low, ci.high};
+  }
   json data = {{"title", options.title},
                {"generated", utc_now()},
                {"results_dir", fs::absolute(results_dir).lexically_normal().string()},
                {"label", options.label},
                {"summary", summary.json},
+               {"success_intervals", std::move(intervals)},
                {"drives", std::move(drives)}};
   info.configuration_hash = summary.configuration_hash;
   if (!options.baseline.empty()) {

@@ -29,14 +29,6 @@
   }
   const fmt = (x, d) => (x === null || x === undefined || !Number.isFinite(x) ? "NaN" : x.toFixed(d));
   const pct = (r) => String(+(100 * r).toFixed(1));
-  // Wilson's 95 % score interval of a success rate (as mpcb run and mpcb compare print it).
-  const wilson = (successes, drives) => {
-    if (!drives) return [0, 1];
-    const z2 = 1.96 * 1.96, p = successes / drives;
-    const centre = (p + z2 / (2 * drives)) / (1 + z2 / drives);
-    const half = (1.96 * Math.sqrt(p * (1 - p) / drives + z2 / (4 * drives * drives))) / (1 + z2 / drives);
-    return [Math.max(0, centre - half), Math.min(1, centre + half)];
-  };
   const ms = (x) => (x >= 1 ? x.toFixed(2) : x >= 0.1 ? x.toFixed(3) : x.toPrecision(2));
 
   // ------------------------------------------------------------------ header and Table II
@@ -52,7 +44,8 @@
       ["Drives", "drives", (s) => String(s.drives)],
       ["Successes", "successes", (s) => String(s.successes)],
       ["Success rate [%]", "success_rate", (s) => pct(s.success_rate), (s) => (s.success_rate >= 0.9 ? "ok" : s.success_rate < 0.8 ? "bad" : "")],
-      ["&nbsp;&nbsp;95 % interval (Wilson) [%]", "success_interval", (s) => wilson(s.successes, s.drives).map(pct).join(" – ")],
+      // Computed by `mpcb report` (report::wilson_interval, as mpcb run and mpcb compare print it).
+      ["&nbsp;&nbsp;95 % interval (Wilson) [%]", "success_interval", (s, name) => data.success_intervals[name].map(pct).join(" – ")],
       ["No. of used MPC primitives", "primitives_used", (s) => String(s.primitives_used.length)],
       ["&nbsp;&nbsp;which", "primitives_list", (s) => s.primitives_used.join(", "), () => "list"],
       ["No. of sets of generated MPCs", "mpc_sets", (s) => String(s.mpc_sets.length)],
@@ -88,7 +81,7 @@
           const det = el("details", {}, [el("summary", { text: `${s.mpc_sets.length} sets` })]);
           for (const set of s.mpc_sets) det.appendChild(el("div", { class: "mono", text: set }));
           td.appendChild(det);
-        } else td.textContent = value(s);
+        } else td.textContent = value(s, name);
         tr.appendChild(td);
       }
       table.appendChild(tr);
