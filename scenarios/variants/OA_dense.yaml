@@ -60,7 +60,7 @@ erratic:                      # beyond the paper: road users that do not keep th
 road:
   lanes: 3
   lane_width: 3.5             # [m]
-  length: 600.0               # [m]
+  length: 700.0               # [m] the farthest obstacle the ranges allow is at X = 650 m
 
 ego:
   lane: 1                     # the middle lane
@@ -89,4 +89,4 @@ task:
 end:
   beyond_last_obstacle: 20.0  # [m] success: the front bumper passes this far beyond the last
                               #     obstacle's centre
-  time_limit: 45.0            # [s]
+  time_limit: 60.0            # [s] (OA: 45 s) up to 620 m to drive

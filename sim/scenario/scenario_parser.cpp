@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -419,6 +420,16 @@ void read_oa(Section& top, OaSettings& x) {
     Section s = top.section("end");
     s.non_negative("beyond_last_obstacle", x.end_beyond_last);
     s.number("time_limit", x.time_limit, 0.0, kMaxDriveTime, true);
+    // Success asks the front bumper to pass the farthest obstacle; where that can lie beyond the
+    // road's end, a drive could only succeed off the road.
+    double farthest = x.ego_s + x.first_obstacle.max + (x.obstacle_count.max - 1) * x.obstacle_spacing.max;
+    if (x.extra_probability > 0.0) farthest = std::max(farthest, x.ego_s + x.extra_distance.max);
+    if (farthest + x.end_beyond_last >= x.road_length) {
+      std::ostringstream m;
+      m << "the farthest obstacle the ranges allow (X = " << farthest << " m) plus this must lie before road.length ("
+        << x.road_length << " m)";
+      s.fail("beyond_last_obstacle", m.str());
+    }
     s.finish();
   }
 }

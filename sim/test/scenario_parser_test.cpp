@@ -140,6 +140,12 @@ TEST(ScenarioParser, OutOfRangeValuesAreNamed) {
   EXPECT_NE(e.find("simulation.plant_step: must divide control_period"), std::string::npos) << e;
   const std::string f = error_of("scenario: SD\nego:\n  speed: .nan\n");
   EXPECT_NE(f.find("ego.speed: expected a finite number"), std::string::npos) << f;
+  // Obstacles the ranges may place so far that success lies beyond the road's end.
+  const std::string g = error_of("scenario: OA\nroad:\n  length: 420\n");
+  EXPECT_NE(g.find("end.beyond_last_obstacle: the farthest obstacle the ranges allow (X = 410 m) plus this must "
+                   "lie before road.length (420 m)"),
+            std::string::npos) << g;
+  EXPECT_EQ(error_of("scenario: OA\nroad:\n  length: 431\n"), "<no error>");
 }
 
 TEST(ScenarioParser, ScenarioKindIsRequiredAndChecked) {
