@@ -201,7 +201,8 @@ double GapAcceptance::lane_closing_time(const Observation& obs, double d_ref) co
 }
 
 const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                                          double scale, double merge_acceleration, bool squeeze) const {
+                                                          double scale, double merge_acceleration, bool squeeze,
+                                                          bool moving_only) const {
   const LaneChangeGapSettings& s = settings_.lane_change;
   const double v = std::max(obs.ego.v, 0.0);
   const double dv_max = 0.5 * merge_acceleration * s.merge_time;
@@ -222,6 +223,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   const AgentObservation* squeezer = nullptr;  // the vehicle behind that bounds the room at t_squeeze
   for (const AgentObservation& a : obs.agents) {
     if (!in_lane(a, task.d_ref, s.lane_half_width)) continue;
+    if (moving_only && std::hypot(a.vs, a.vd) < settings_.avoid.standing_speed) continue;
     const double ds = a.s - obs.ego.s;
     const double half = 0.5 * (ego_length_ + a.length);
     const bool ahead = ds >= 0.0;
@@ -270,23 +272,26 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
   }
   const double half = 0.5 * ego_width_;
   // `squeeze`: a lane the ego passes through, not one it stays in, need not stay open for long.
-  const auto free_side = [&](double d, bool squeeze = true) {
+  const auto free_side = [&](double d, bool squeeze = true, bool moving_only = false) {
     if (d - half < obs.d_min || d + half > obs.d_max) return false;  // off the road
     TaskCommand into = task;
     into.d_ref = d;
-    return target_lane_blocker(obs, into, 1.0, settings_.lane_change.merge_acceleration, squeeze) == nullptr;
+    return target_lane_blocker(obs, into, 1.0, settings_.lane_change.merge_acceleration, squeeze, moving_only) ==
+           nullptr;
   };
   const double left = lane + s.lane_width, right = lane - s.lane_width;
-  // Where a side lane is blocked anyway further on: the nearest road user standing in it beyond
-  // the obstacle (a lane that ends at another obstacle is the worse way round).
+  // Where a side lane is blocked anyway: the nearest road user standing in it that is not
+  // behind the obstacle (one alongside it shuts that side at once; a lane that ends at another
+  // obstacle further on is the worse way round), as a distance beyond the obstacle.
   const auto blocked_at = [&](double d) {
     double at = std::numeric_limits<double>::infinity();
     for (const AgentObservation& a : obs.agents) {
-      if (a.kind == AgentKind::kPedestrian || a.s <= obstacle->s || std::hypot(a.vs, a.vd) >= s.standing_speed ||
-          std::abs(a.d - d) >= settings_.lane_change.lane_half_width) {
+      if (a.kind == AgentKind::kPedestrian || a.id == obstacle->id ||
+          a.s + 0.5 * a.length < obstacle->s - 0.5 * obstacle->length ||
+          std::hypot(a.vs, a.vd) >= s.standing_speed || std::abs(a.d - d) >= settings_.lane_change.lane_half_width) {
         continue;
       }
-      at = std::min(at, a.s);
+      at = std::min(at, a.s - obstacle->s);
     }
     return at;
   };
@@ -294,15 +299,32 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
   // A side blocked again so soon beyond the obstacle that the ego could not get back into its
   // own lane in between is a trap: whoever frees it first, the other side is the way round.
   const double reach = s.trap_time * std::max(obs.ego.v, 0.0);
-  const bool trap_left = at_left - obstacle->s < reach, trap_right = at_right - obstacle->s < reach;
+  const bool trap_left = at_left < reach, trap_right = at_right < reach;
+  // Through a trapped side lane into the lane beyond it, on the road and itself no trap: the way
+  // round when the side lanes offer none (both shut beside and beyond the obstacle, or one off the
+  // road). The side lane is crossed before what stands in it (that is the trap), so only traffic
+  // moving in it counts, and it need not stay open for long; the lane beyond is a lane entered.
+  const auto two_over = [&](double near, bool trapped, bool keep) {
+    const double far = near + (near - lane);
+    if (!trapped || !(blocked_at(far) >= reach)) return false;
+    return free_side(near, false, true) && free_side(far, !keep);
+  };
   // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
   // ways round (where the plan brakes until the obstacle rows are steep enough to tip it one
   // way); with one side taken, the other vehicles' rows already push it to the free one — unless
   // the taken one is a trap, which the plan takes as soon as it frees. A side chosen stays while
   // it is free (a side chosen against a trap, while the trap lasts); otherwise no side.
   if (passing_id_ >= 0) {
-    const bool against_trap = pass_d_ == left ? trap_right && !trap_left : trap_left && !trap_right;
-    if (free_side(pass_d_) || (against_trap && free_side(pass_d_, false))) {
+    const bool beyond = std::abs(pass_d_ - lane) > 1.5 * s.lane_width;
+    const bool to_left = pass_d_ > lane;
+    bool keep = false;
+    if (beyond) {
+      keep = two_over(to_left ? left : right, to_left ? trap_left : trap_right, true);
+    } else {
+      const bool against_trap = to_left ? trap_right && !trap_left : trap_left && !trap_right;
+      keep = free_side(pass_d_) || (against_trap && free_side(pass_d_, false));
+    }
+    if (keep) {
       effective_.pass_d = pass_d_;
     } else {
       passing_id_ = -1;
@@ -315,6 +337,17 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     d = at_left != at_right ? (at_left > at_right ? left : right) : (lean < 0.0 ? right : left);
   } else if (trap_left != trap_right && free_side(trap_left ? right : left, false)) {
     d = trap_left ? right : left;  // the way round that is no trap, free to pass through
+  } else if (trap_left || trap_right) {
+    // No side lane is a way round (a trap, and the other side one too or not free): two lanes
+    // over, the side the ego leans to first.
+    const bool lean_left = lean >= 0.0;
+    if (two_over(lean_left ? left : right, lean_left ? trap_left : trap_right, false)) {
+      d = lean_left ? left + s.lane_width : right - s.lane_width;
+    } else if (two_over(lean_left ? right : left, lean_left ? trap_right : trap_left, false)) {
+      d = lean_left ? right - s.lane_width : left + s.lane_width;
+    } else {
+      return;
+    }
   } else {
     return;
   }

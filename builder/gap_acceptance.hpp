@@ -102,13 +102,16 @@ struct LaneChangeGapSettings {
 /// of Avoid's cost: the ego still within lane_change.started_offset of the obstacle's lane
 /// centre, and both side lanes (lane_width either side, on the road) such that a lane change
 /// into them would be accepted now. Then the side whose lane is blocked further on (a road user
-/// standing in it beyond the obstacle), else the side the ego leans to, on the line the left.
+/// standing in it beside or beyond the obstacle), else the side the ego leans to, on the line the left.
 /// The side stays once the ego has left its lane towards it; before, it goes when no longer
 /// free. And off the saddle, a trap: a side lane blocked so soon beyond the obstacle that the ego
 /// could not get back into its lane in between (trap_time) is taken by the plan the moment it
 /// frees, so the other side is given once a lane change into it would be accepted as a passage
 /// (the squeeze, which asks a lane to stay open for long, not counted), and kept while the trap
-/// lasts and that holds. No side: Table I's Avoid (no lateral reference).
+/// lasts and that holds. When neither side lane is a way round (trapped, taken or off the road,
+/// one of them trapped), the lane beyond a trapped side lane is: given when it is on the road, no
+/// trap itself and a lane change into it would be accepted, and no traffic moves in the lane
+/// crossed; kept while that holds. No side: Table I's Avoid (no lateral reference).
 struct AvoidPassSettings {
   bool enabled = true;
   double lane_width = 3.5;  ///< [m] between the obstacle's lane centre and a passing lane's
@@ -182,9 +185,11 @@ class GapAcceptance {
   /// A vehicle within follow.gap behind the ego in the lane at `d_ref`, faster than `v`.
   bool faster_close_behind(const Observation& obs, double d_ref, double v) const;
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
-  /// `merge_acceleration` towards v_ref; `squeeze`: also a gap that closes within squeeze_time.
-  const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task,
-                                              double scale, double merge_acceleration, bool squeeze = true) const;
+  /// `merge_acceleration` towards v_ref; `squeeze`: also a gap that closes within squeeze_time;
+  /// `moving_only`: road users standing in the lane (slower than avoid.standing_speed) ignored.
+  const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task, double scale,
+                                              double merge_acceleration, bool squeeze = true,
+                                              bool moving_only = false) const;
   /// Seconds until a faster follower and a slower lead of the lane at `d_ref` close the room the
   /// ego holds between them (infinity: they do not).
   double lane_closing_time(const Observation& obs, double d_ref) const;

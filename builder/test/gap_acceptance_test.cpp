@@ -604,6 +604,27 @@ TEST_F(AvoidObstacle, ASideLaneBlockedAgainRightBeyondTheObstacleIsATrap) {
   EXPECT_TRUE(std::isnan(far.apply(obs, avoid).pass_d));
 }
 
+TEST_F(AvoidObstacle, WithTheSideLaneShutBesideTheObstacleItPassesTwoLanesOver) {
+  // The ego in the right lane; beside its obstacle another stands in the middle lane, and the
+  // right lane's other side is off the road. The way round is the left lane, across the middle one.
+  obs.ego.d = -3.5;
+  avoid.d_ref = -3.5;
+  obs.agents = {obstacle(1, 90.0, -3.5), obstacle(3, 89.6, 0.0)};
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
+  EXPECT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5) << "the side stays";
+  // A car about to pass in the left lane takes it: no side.
+  obs.agents.push_back(car(2, 52.0, 3.5, 15.0));
+  EXPECT_TRUE(std::isnan(gap.apply(obs, avoid).pass_d));
+  // Nor with traffic moving in the middle lane, which the ego would cross.
+  obs.agents.back().d = 0.0;
+  GapAcceptance crossing{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
+  EXPECT_TRUE(std::isnan(crossing.apply(obs, avoid).pass_d));
+  // Nor when the left lane is shut too, right beyond the obstacle.
+  obs.agents.back() = obstacle(4, 100.0, 3.5);
+  GapAcceptance shut{GapAcceptanceSettings{}, kFront, 4.5, 1.8};
+  EXPECT_TRUE(std::isnan(shut.apply(obs, avoid).pass_d));
+}
+
 TEST_F(AvoidObstacle, ASideStaysOnceTheEgoIsOnItsWayAndGoesWhileCentredWhenTaken) {
   ASSERT_DOUBLE_EQ(gap.apply(obs, avoid).pass_d, 3.5);
   obs.agents.push_back(car(2, 52.0, 3.5, 15.0));
