@@ -147,7 +147,6 @@ void describe(Fields& f, MpcBuilderSettings& s) {
       m.real("speed_gain", v.speed_gain, Rule::kPositive);
       m.real("grip_use", v.grip_use, Rule::kPositive);
       m.real("assumed_friction", v.assumed_friction, Rule::kPositive);
-      m.real("lane_width", v.lane_width, Rule::kPositive);
     });
     c.section("stall_watch", [&](Fields& w) {
       StallWatchSettings& v = s.stall_watch;

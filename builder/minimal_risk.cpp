@@ -19,7 +19,6 @@ const char* to_string(FallbackKind kind) {
     case FallbackKind::kShiftedPlan: return "shifted_plan";
     case FallbackKind::kBrakeInLane: return "brake_in_lane";
     case FallbackKind::kCruiseToLane: return "cruise_to_lane";
-    case FallbackKind::kBrakeToLane: return "brake_to_lane";
     case FallbackKind::kBrakeHard: return "brake_hard";
     case FallbackKind::kSolverPlan: return "solver_plan";
   }
@@ -43,7 +42,6 @@ void MinimalRiskSettings::validate() const {
   positive(accel_time, "accel_time");
   positive(speed_gain, "speed_gain");
   positive(assumed_friction, "assumed_friction");
-  positive(lane_width, "lane_width");
   if (!(grip_use > 0.0 && grip_use <= 1.0)) {
     throw std::invalid_argument("[mpcb::builder::MinimalRiskSettings] grip_use must be in (0, 1]");
   }
@@ -51,10 +49,7 @@ void MinimalRiskSettings::validate() const {
 
 MinimalRiskManoeuvre::MinimalRiskManoeuvre(MinimalRiskSettings settings,
                                            const primitives::Config& config)
-    : settings_(settings),
-      limits_(config.limits),
-      wheelbase_(config.vehicle.wheelbase),
-      half_width_(0.5 * config.vehicle.width) {
+    : settings_(settings), limits_(config.limits), wheelbase_(config.vehicle.wheelbase) {
   settings_.validate();
 }
 
@@ -78,30 +73,7 @@ std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservati
                                                               double accel_time) const {
   // Once (nearly) stopped, a small holding deceleration keeps the ego standing without a jerk
   // into reverse (the plant does not reverse).
-  return brake_to(e, obs, deceleration, accel_time, held_d_);
-}
-
-std::pair<double, double> MinimalRiskManoeuvre::brake_to(const EgoObservation& e, const Observation& obs,
-                                                         double deceleration, double accel_time,
-                                                         double d_target) const {
-  return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, d_target, accel_time);
-}
-
-void MinimalRiskManoeuvre::collect_other_lanes(const Observation& obs, const TaskCommand& task) {
-  // The task's lane grid across the road; a lane counts when the ego's footprint, centred on it,
-  // lies within the road bounds. Nearest to the ego first.
-  other_lanes_.clear();
-  const double w = settings_.lane_width;
-  const int below = static_cast<int>(std::floor((obs.d_min + half_width_ - task.d_ref) / w));
-  const int above = static_cast<int>(std::ceil((obs.d_max - half_width_ - task.d_ref) / w));
-  for (int k = std::max(below, -8); k <= std::min(above, 8); ++k) {
-    const double c = task.d_ref + k * w;
-    if (c - half_width_ < obs.d_min || c + half_width_ > obs.d_max) continue;
-    if (std::abs(c - held_d_) <= 0.1) continue;  // braking in lane holds it
-    other_lanes_.push_back(c);
-  }
-  std::sort(other_lanes_.begin(), other_lanes_.end(),
-            [&](double a, double b) { return std::abs(a - obs.ego.d) < std::abs(b - obs.ego.d); });
+  return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, held_d_, accel_time);
 }
 
 std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e, const Observation& obs,
@@ -208,11 +180,9 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     bool keeps_clear;  ///< no further intrusion over the whole horizon
     double worst;   ///< largest safety row over the horizon
     double impact;  ///< the closing speed where it first intrudes further (0: it does not)
-    double lane = 0.0;  ///< brake into another lane: its centre
   };
-  collect_other_lanes(obs, task);
   std::vector<Candidate> candidates;
-  candidates.reserve(5 + lane_centres.size() + other_lanes_.size());
+  candidates.reserve(5 + lane_centres.size());
 
   const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
     const PlanCheck::Scan scanned = check.scan(problem, z, stage_dt, whole);
@@ -248,7 +218,6 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
       u[1] = da;
     };
   };
-
   roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time), brake_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeInLane, brake_z_));
   if (task.longitudinal != LongitudinalTask::kStop) {
@@ -265,25 +234,12 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
       candidates.push_back(candidate(FallbackKind::kCruiseToLane, cruise_z_[c]));
     }
   }
-  brake_lane_z_.resize(std::max(brake_lane_z_.size(), other_lanes_.size()));
-  for (std::size_t c = 0; c < other_lanes_.size(); ++c) {
-    const double d_target = other_lanes_[c];
-    roll_out(problem, x0, stage_dt, [&](int, const double* x, double* u) {
-      const auto [ddelta, da] = brake_to(ego_at(x), obs, settings_.deceleration, settings_.accel_time, d_target);
-      u[0] = ddelta;
-      u[1] = da;
-    }, brake_lane_z_[c]);
-    candidates.push_back(candidate(FallbackKind::kBrakeToLane, brake_lane_z_[c]));
-    candidates.back().lane = d_target;
-  }
   // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
   roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
   const auto chosen = [&](const Candidate& c) {
-    braking_ = c.kind == FallbackKind::kBrakeInLane || c.kind == FallbackKind::kBrakeHard ||
-               c.kind == FallbackKind::kBrakeToLane;
-    if (c.kind == FallbackKind::kBrakeToLane) held_d_ = c.lane;
+    braking_ = c.kind == FallbackKind::kBrakeInLane || c.kind == FallbackKind::kBrakeHard;
     return FallbackInput{c.kind, c.ddelta, c.da, c.worst};
   };
   for (const Candidate& c : candidates) {

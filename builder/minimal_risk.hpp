@@ -17,17 +17,12 @@
 ///     (P gain `speed_gain`, within −`deceleration` and limits.a_max), δ towards the Stanley angle
 ///     of that centre. Braking is not always the least risk: half-way through a lane change, with
 ///     a faster car closing in from behind in the target lane, braking is what makes it hit;
-///  4. brake into another lane: braking as in 2. while δ drives towards the Stanley angle of
-///     another lane centre on the road (`lane_width` apart on the task's lane grid, the ego's
-///     footprint within the road bounds; the nearest first). Braking where the ego is may be what
-///     gets it hit: stopped in a lane blocked ahead, with a car closing from behind that does not
-///     stop, while the lane beside it is empty. Once chosen, braking in lane holds that lane;
-///  5. brake hard in lane: the same as 2. towards the vehicle's a_min (limits.a_min, cut to −μ̂ g
-///     on a road of known friction: builder/friction_limits.hpp), at the jerk limit;
-///  6. the solver's own plan, when it converged and was refused only for a predicted intrusion.
+///  4. brake hard in lane: the same towards the vehicle's a_min (limits.a_min, cut to −μ̂ g on a
+///     road of known friction: builder/friction_limits.hpp), at the jerk limit;
+///  5. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
-/// The first of 1–5 whose rollout does not intrude further (PlanCheck::scan) over
-/// the whole horizon is applied; when none does, the candidate among 2, 4, 5, 6 whose ego is slowest where it first intrudes
+/// The first of 1–4 whose rollout does not intrude further (PlanCheck::scan) over
+/// the whole horizon is applied; when none does, the candidate among 2, 4, 5 whose ego is slowest where it first intrudes
 /// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
 /// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the
 /// least impact speed. (A converged plan under the relaxed barrier may speed up to get *through* an
@@ -57,13 +52,11 @@ struct MinimalRiskSettings {
   /// highway speed asks for more than the tyres give, and a braking vehicle that oversteers spins.
   double grip_use = 0.8;
   double assumed_friction = 1.0;  ///< μ for that cut when the observation carries no μ̂
-  double lane_width = 3.5;  ///< [m] between adjacent lane centres: the lanes braked into (4.)
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
 
-enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kCruiseToLane, kBrakeToLane, kBrakeHard,
-                                kSolverPlan };
+enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kCruiseToLane, kBrakeHard, kSolverPlan };
 const char* to_string(FallbackKind kind);
 
 struct FallbackInput {
@@ -101,11 +94,6 @@ class MinimalRiskManoeuvre {
 
  private:
   /// z_k = [x_k; u_k], k = 0 … N, from x0 with u_k = policy(k, x_k), x_{k+1} = x_k + Δτ f(z_k).
-  /// Braking as brake_in_lane, steering towards the lateral offset `d_target`.
-  std::pair<double, double> brake_to(const EgoObservation& ego, const Observation& observation,
-                                     double deceleration, double accel_time, double d_target) const;
-  /// The other lanes' centres braking may steer into (4.), into other_lanes_.
-  void collect_other_lanes(const Observation& observation, const TaskCommand& task);
   template <class Policy>
   void roll_out(const ocp::Problem& problem, std::span<const double> x0, double stage_dt,
                 Policy&& policy, std::vector<double>& z);
@@ -113,17 +101,14 @@ class MinimalRiskManoeuvre {
   MinimalRiskSettings settings_;
   primitives::LimitsConfig limits_;
   double wheelbase_;
-  double half_width_;
   std::vector<double> plan_;  ///< inputs of the last trusted plan
   int nu_ = 0;
   double trusted_time_ = 0.0;
   bool have_plan_ = false;
-  bool braking_ = false;  ///< the last input was a braking candidate (2., 4. or 5.), no trusted plan since
+  bool braking_ = false;  ///< the last input was a braking candidate (2. or 4.), no trusted plan since
   double held_d_ = 0.0;   ///< the lateral offset braking in lane holds, chosen when braking began
   std::vector<double> shifted_z_, brake_z_, hard_z_, f_;
   std::vector<std::vector<double>> cruise_z_;  ///< one rollout per lane centre
-  std::vector<std::vector<double>> brake_lane_z_;  ///< one rollout per other lane braked into
-  std::vector<double> other_lanes_;
 };
 
 }  // namespace mpcb::builder

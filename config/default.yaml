@@ -245,7 +245,7 @@ builder:
     max_bounds_violation: 0.15  # [m] the same for the road edges (their margin is road_margin): a corner
                                 #   of the footprint may reach the edge, not leave the road (≥ 0)
   # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, braking in lane, cruising
-  # to a lane centre, braking into another lane, braking hard.
+  # to a lane centre, braking hard.
   minimal_risk:
     hold_time: 1.0        # [s] the last trusted plan, shifted, is a candidate this long (≥ 0)
     deceleration: 4.0     # [m/s²] braking target in lane (> 0; bounded by limits.a_min)
@@ -258,8 +258,6 @@ builder:
     grip_use: 0.8         # share of the lateral grip the friction circle leaves beside the acceleration
                           #   target that the steering may ask for: v² tan δ / L within it (0 < · ≤ 1)
     assumed_friction: 1.0 # μ for that limit when the road's friction is not observed (> 0)
-    lane_width: 3.5       # [m] between adjacent lane centres: braking may steer into another lane on the
-                          #   road, this far apart on the task's lane grid (> 0)
   # A plan that keeps the ego standing under a constant-speed task is discarded (builder/stall_watch.hpp):
   # at v = 0 steering moves nothing, and the continuation can settle on a plan that never drives off.
   stall_watch:

@@ -328,36 +328,6 @@ TEST(MinimalRisk, WithAFasterCarBehindAndNoWayClearItTakesTheLeastClosingSpeed) 
   EXPECT_EQ(m.input(*q.problem, check, q.x0, 0.01, road.o, t, q.z, {}).kind, FallbackKind::kBrakeHard);
 }
 
-/// Braking where the ego is can be what gets it hit: its lane blocked ahead, a car that does not
-/// stop closing from behind, and the lane beside it free. It brakes into that lane instead.
-TEST(MinimalRisk, WithItsLaneBlockedAheadAndACarClosingBehindItBrakesIntoTheFreeLaneBeside) {
-  MpcBuilder b{MpcBuilderSettings{}};
-  StraightRoad road;
-  road.o.d_max = 5.25;  // two lanes: centres 0 and 3.5
-  road.o.ego.v = 15.0;
-  AgentObservation block = testing::car(7, 30.0, 0.0, 0.0);
-  block.kind = AgentKind::kObstacle;
-  block.length = block.width = 1.5;
-  road.o.agents = {block, testing::car(8, -18.0, 0.0, 15.0)};
-  TaskCommand t;
-  t.v_ref = 15.0;
-  const FirstCycle c = first_cycle(b, road.o, t);
-  MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
-  PlanCheck check{PlanCheckSettings{}};
-  const double lane[1] = {0.0};
-  const FallbackInput f = m.input(*c.problem, check, c.x0, 0.01, road.o, t, {}, lane);
-  EXPECT_EQ(f.kind, FallbackKind::kBrakeToLane);
-  EXPECT_LT(f.da, 0.0);
-  EXPECT_GT(f.ddelta, 0.0) << "it steers to the left, into the free lane";
-  // With the lane beside taken too (a car alongside there), no way is clear: it does not brake
-  // into that lane, whose car it would meet.
-  road.o.agents.push_back(testing::car(9, 0.0, 3.5, 15.0));
-  b.reset();
-  const FirstCycle q = first_cycle(b, road.o, t);
-  MinimalRiskManoeuvre n(MinimalRiskSettings{}, primitives::Config{});
-  EXPECT_NE(n.input(*q.problem, check, q.x0, 0.01, road.o, t, {}, lane).kind, FallbackKind::kBrakeToLane);
-}
-
 TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhenItIsGone) {
   MpcBuilder b{MpcBuilderSettings{}};
   StraightRoad road;
