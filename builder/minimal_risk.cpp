@@ -19,6 +19,7 @@ const char* to_string(FallbackKind kind) {
     case FallbackKind::kShiftedPlan: return "shifted_plan";
     case FallbackKind::kBrakeInLane: return "brake_in_lane";
     case FallbackKind::kCruiseToLane: return "cruise_to_lane";
+    case FallbackKind::kBrakeToLane: return "brake_to_lane";
     case FallbackKind::kBrakeHard: return "brake_hard";
     case FallbackKind::kSolverPlan: return "solver_plan";
   }
@@ -73,7 +74,13 @@ std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservati
                                                               double accel_time) const {
   // Once (nearly) stopped, a small holding deceleration keeps the ego standing without a jerk
   // into reverse (the plant does not reverse).
-  return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, held_d_, accel_time);
+  return brake_to(e, obs, deceleration, accel_time, held_d_);
+}
+
+std::pair<double, double> MinimalRiskManoeuvre::brake_to(const EgoObservation& e, const Observation& obs,
+                                                         double deceleration, double accel_time,
+                                                         double d_target) const {
+  return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, d_target, accel_time);
 }
 
 std::pair<double, double> MinimalRiskManoeuvre::drive_to(const EgoObservation& e, const Observation& obs,
@@ -182,7 +189,7 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     double impact;  ///< the closing speed where it first intrudes further (0: it does not)
   };
   std::vector<Candidate> candidates;
-  candidates.reserve(5 + lane_centres.size());
+  candidates.reserve(6 + lane_centres.size());
 
   const auto candidate = [&](FallbackKind kind, std::span<const double> z) {
     const PlanCheck::Scan scanned = check.scan(problem, z, stage_dt, whole);
@@ -234,12 +241,23 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
       candidates.push_back(candidate(FallbackKind::kCruiseToLane, cruise_z_[c]));
     }
   }
+  // Braking into the task's lane, when braking in lane holds another.
+  if (std::abs(task.d_ref - held_d_) > 0.1) {
+    roll_out(problem, x0, stage_dt, [&](int, const double* x, double* u) {
+      const auto [ddelta, da] = brake_to(ego_at(x), obs, settings_.deceleration, settings_.accel_time, task.d_ref);
+      u[0] = ddelta;
+      u[1] = da;
+    }, brake_task_z_);
+    candidates.push_back(candidate(FallbackKind::kBrakeToLane, brake_task_z_));
+  }
   // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
   roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
   const auto chosen = [&](const Candidate& c) {
-    braking_ = c.kind == FallbackKind::kBrakeInLane || c.kind == FallbackKind::kBrakeHard;
+    braking_ = c.kind == FallbackKind::kBrakeInLane || c.kind == FallbackKind::kBrakeHard ||
+               c.kind == FallbackKind::kBrakeToLane;
+    if (c.kind == FallbackKind::kBrakeToLane) held_d_ = task.d_ref;
     return FallbackInput{c.kind, c.ddelta, c.da, c.worst};
   };
   for (const Candidate& c : candidates) {

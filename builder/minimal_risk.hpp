@@ -17,12 +17,17 @@
 ///     (P gain `speed_gain`, within −`deceleration` and limits.a_max), δ towards the Stanley angle
 ///     of that centre. Braking is not always the least risk: half-way through a lane change, with
 ///     a faster car closing in from behind in the target lane, braking is what makes it hit;
-///  4. brake hard in lane: the same towards the vehicle's a_min (limits.a_min, cut to −μ̂ g on a
-///     road of known friction: builder/friction_limits.hpp), at the jerk limit;
-///  5. the solver's own plan, when it converged and was refused only for a predicted intrusion.
+///  4. brake into the task's lane, when braking in lane (2.) holds another offset (the ego more
+///     than `lane_capture` off the task's lane centre when braking began): braking as in 2.
+///     while δ drives towards the Stanley angle of the task's lane centre. Half-way out of its
+///     lane, the ego braking where it is straddles the lane beside, where a car closing from
+///     behind does not stop. Once chosen, braking in lane holds the task's lane;
+///  5. brake hard in lane: the same as 2. towards the vehicle's a_min (limits.a_min, cut to −μ̂ g
+///     on a road of known friction: builder/friction_limits.hpp), at the jerk limit;
+///  6. the solver's own plan, when it converged and was refused only for a predicted intrusion.
 ///
-/// The first of 1–4 whose rollout does not intrude further (PlanCheck::scan) over
-/// the whole horizon is applied; when none does, the candidate among 2, 4, 5 whose ego is slowest where it first intrudes
+/// The first of 1–5 whose rollout does not intrude further (PlanCheck::scan) over
+/// the whole horizon is applied; when none does, the candidate among 2, 4, 5, 6 whose ego is slowest where it first intrudes
 /// further (beyond the limit and 5 cm beyond where it already is; 0 when it does not), ties
 /// (within 0.05 m/s) going to the harder braking: where a collision can no longer be ruled out, the
 /// least impact speed. (A converged plan under the relaxed barrier may speed up to get *through* an
@@ -56,7 +61,9 @@ struct MinimalRiskSettings {
   void validate() const;
 };
 
-enum class FallbackKind { kNone, kShiftedPlan, kBrakeInLane, kCruiseToLane, kBrakeHard, kSolverPlan };
+enum class FallbackKind {
+  kNone, kShiftedPlan, kBrakeInLane, kCruiseToLane, kBrakeToLane, kBrakeHard, kSolverPlan
+};
 const char* to_string(FallbackKind kind);
 
 struct FallbackInput {
@@ -93,6 +100,9 @@ class MinimalRiskManoeuvre {
   void reset();
 
  private:
+  /// Braking as brake_in_lane, steering towards the lateral offset `d_target`.
+  std::pair<double, double> brake_to(const EgoObservation& ego, const Observation& observation,
+                                     double deceleration, double accel_time, double d_target) const;
   /// z_k = [x_k; u_k], k = 0 … N, from x0 with u_k = policy(k, x_k), x_{k+1} = x_k + Δτ f(z_k).
   template <class Policy>
   void roll_out(const ocp::Problem& problem, std::span<const double> x0, double stage_dt,
@@ -105,9 +115,9 @@ class MinimalRiskManoeuvre {
   int nu_ = 0;
   double trusted_time_ = 0.0;
   bool have_plan_ = false;
-  bool braking_ = false;  ///< the last input was a braking candidate (2. or 4.), no trusted plan since
+  bool braking_ = false;  ///< the last input was a braking candidate (2., 4. or 5.), no trusted plan since
   double held_d_ = 0.0;   ///< the lateral offset braking in lane holds, chosen when braking began
-  std::vector<double> shifted_z_, brake_z_, hard_z_, f_;
+  std::vector<double> shifted_z_, brake_z_, brake_task_z_, hard_z_, f_;
   std::vector<std::vector<double>> cruise_z_;  ///< one rollout per lane centre
 };
 

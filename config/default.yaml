@@ -245,7 +245,7 @@ builder:
     max_bounds_violation: 0.15  # [m] the same for the road edges (their margin is road_margin): a corner
                                 #   of the footprint may reach the edge, not leave the road (≥ 0)
   # What is applied instead (builder/minimal_risk.hpp): the last trusted plan, braking in lane, cruising
-  # to a lane centre, braking hard.
+  # to a lane centre, braking into the task's lane, braking hard.
   minimal_risk:
     hold_time: 1.0        # [s] the last trusted plan, shifted, is a candidate this long (≥ 0)
     deceleration: 4.0     # [m/s²] braking target in lane (> 0; bounded by limits.a_min)

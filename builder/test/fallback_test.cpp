@@ -328,6 +328,36 @@ TEST(MinimalRisk, WithAFasterCarBehindAndNoWayClearItTakesTheLeastClosingSpeed) 
   EXPECT_EQ(m.input(*q.problem, check, q.x0, 0.01, road.o, t, q.z, {}).kind, FallbackKind::kBrakeHard);
 }
 
+/// Half-way out of its task's lane, braking where the ego is leaves it straddling the lane beside,
+/// where a car closing from behind does not stop. It brakes back into the task's lane instead.
+TEST(MinimalRisk, OffItsLaneWithACarClosingBehindInTheLaneBesideItBrakesBackIntoItsLane) {
+  MpcBuilder b{MpcBuilderSettings{}};
+  StraightRoad road;
+  road.o.d_min = -5.25;  // two lanes: centres 0 (the task's) and −3.5
+  road.o.ego.v = 15.0;
+  road.o.ego.d = -1.8;
+  AgentObservation block = testing::car(7, 40.0, 0.0, 0.0);  // cruising on meets it
+  block.kind = AgentKind::kObstacle;
+  block.length = block.width = 1.5;
+  road.o.agents = {block, testing::car(8, -12.0, -3.5, 17.0)};
+  TaskCommand t;
+  t.v_ref = 15.0;
+  const FirstCycle c = first_cycle(b, road.o, t);
+  MinimalRiskManoeuvre m(MinimalRiskSettings{}, primitives::Config{});
+  PlanCheck check{PlanCheckSettings{}};
+  const double lane[1] = {0.0};
+  const FallbackInput f = m.input(*c.problem, check, c.x0, 0.01, road.o, t, {}, lane);
+  EXPECT_EQ(f.kind, FallbackKind::kBrakeToLane);
+  EXPECT_LT(f.da, 0.0);
+  EXPECT_GT(f.ddelta, 0.0) << "it steers to the left, back into its lane";
+  // Near its lane's centre, braking in lane already holds that lane: no such candidate.
+  road.o.ego.d = -0.5;
+  b.reset();
+  const FirstCycle q = first_cycle(b, road.o, t);
+  MinimalRiskManoeuvre n(MinimalRiskSettings{}, primitives::Config{});
+  EXPECT_NE(n.input(*q.problem, check, q.x0, 0.01, road.o, t, {}, lane).kind, FallbackKind::kBrakeToLane);
+}
+
 TEST(MinimalRisk, TakesOverWhenAPedestrianAppearsInFrontAndTheBuilderRecoversWhenItIsGone) {
   MpcBuilder b{MpcBuilderSettings{}};
   StraightRoad road;

@@ -122,7 +122,7 @@ extension module; pass it to MpcBuilder(extensions=[...]) or run(extensions=[...
       .def_readonly("status", &StepOutput::status)
       .def_property_readonly(
           "fallback", [](const StepOutput& s) { return std::string(builder::to_string(s.fallback)); },
-          "'none' (the plan's input); the plan was not trusted: 'shifted_plan', 'brake_in_lane', 'cruise_to_lane', 'brake_hard', 'solver_plan' (builder/minimal_risk.hpp)")
+          "'none' (the plan's input); the plan was not trusted: 'shifted_plan', 'brake_in_lane', 'cruise_to_lane', 'brake_to_lane', 'brake_hard', 'solver_plan' (builder/minimal_risk.hpp)")
       .def_readonly("fallback_reason", &StepOutput::fallback_reason, "why the plan was not trusted")
       .def_readonly("worst_violation", &StepOutput::worst_violation,
                     "the plan check's largest safety row [m] (<= 0: inside every margin)")
