@@ -13,31 +13,10 @@ namespace {
 
 using json = nlohmann::json;
 
-/// A non-negative integer field of the summary's top level, or ResultsError naming it.
-long long top_level_count(const Summary& s, const char* key) {
-  const json& j = s.json.contains(key) ? s.json.at(key) : json();
-  if (!j.is_number_integer() && !j.is_number_unsigned()) {
-    throw ResultsError(std::string("summary.json: ") + key + ": expected an integer (a summary of mpcb run)");
-  }
-  const long long v = j.get<long long>();
-  if (v < 0) throw ResultsError(std::string("summary.json: ") + key + ": must not be negative");
-  return v;
-}
-
-/// Fallback cycles per seed from scenarios.<name>.fallback.per_drive; false when not recorded.
-bool fallback_cycles(const Summary& s, const std::string& name, std::map<long long, long long>& cycles) {
-  const json& sc = s.json.at("scenarios").at(name);
-  if (!sc.contains("fallback") || !sc.at("fallback").is_object() || !sc.at("fallback").contains("per_drive")) return false;
-  const json& per_drive = sc.at("fallback").at("per_drive");
-  if (!per_drive.is_array()) return false;
-  for (const json& d : per_drive) {
-    if (!d.is_object() || !d.contains("seed") || !d.contains("cycles") || !d.at("seed").is_number_integer() ||
-        !d.at("cycles").is_number_integer()) {
-      throw ResultsError("summary.json: scenarios." + name + ".fallback.per_drive: expected {seed, cycles} integers");
-    }
-    cycles[d.at("seed").get<long long>()] += d.at("cycles").get<long long>();
-  }
-  return true;
+/// A count summary.json must record for a comparison (−1 in Summary: not recorded).
+long long recorded(long long value, const char* key) {
+  if (value < 0) throw ResultsError(std::string("summary.json: ") + key + ": not recorded (expected a summary of mpcb run)");
+  return value;
 }
 
 std::string percent(double fraction) {
@@ -68,10 +47,9 @@ double mcnemar_p_value(long long fixed, long long broken) {
   if (n <= 0) return 1.0;
   // 2 P(X ≤ k), X ~ Binomial(n, 1/2), summed in logarithms (n may be in the thousands).
   double tail = 0.0;
+  const double log_all = std::lgamma(static_cast<double>(n) + 1.0) - static_cast<double>(n) * std::log(2.0);
   for (long long i = 0; i <= k; ++i) {
-    const double log_term = std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(i) + 1.0) -
-                            std::lgamma(static_cast<double>(n - i) + 1.0) - static_cast<double>(n) * std::log(2.0);
-    tail += std::exp(log_term);
+    tail += std::exp(log_all - std::lgamma(static_cast<double>(i) + 1.0) - std::lgamma(static_cast<double>(n - i) + 1.0));
   }
   return std::min(1.0, 2.0 * tail);
 }
@@ -80,8 +58,9 @@ Comparison compare_runs(const Summary& a, const Summary& b) {
   Comparison out;
   out.configuration_differences =
       configuration_differences(a.json.value("configuration", json()), b.json.value("configuration", json()));
-  const long long seed_a = top_level_count(a, "base_seed"), seed_b = top_level_count(b, "base_seed");
-  const long long per_a = top_level_count(a, "drives_per_scenario"), per_b = top_level_count(b, "drives_per_scenario");
+  const long long seed_a = recorded(a.base_seed, "base_seed"), seed_b = recorded(b.base_seed, "base_seed");
+  const long long per_a = recorded(a.drives_per_scenario, "drives_per_scenario"),
+                  per_b = recorded(b.drives_per_scenario, "drives_per_scenario");
   std::map<std::string, const ScenarioSummary*> in_b;
   for (const ScenarioSummary& s : b.scenarios) in_b[s.name] = &s;
   for (const ScenarioSummary& sa : a.scenarios) {
@@ -109,26 +88,27 @@ Comparison compare_runs(const Summary& a, const Summary& b) {
     }
     c.drives = end - c.first_seed;
     const auto in_range = [&](long long seed) { return seed >= c.first_seed && seed < end; };
-    std::set<long long> failed_a, failed_b;
-    for (const Failure& f : sa.failures) {
-      if (in_range(f.seed)) failed_a.insert(f.seed);
-    }
-    for (const Failure& f : sb.failures) {
-      if (in_range(f.seed)) failed_b.insert(f.seed);
-    }
+    const auto failed_in = [&](const ScenarioSummary& sc) {
+      std::set<long long> seeds;
+      for (const Failure& f : sc.failures) {
+        if (in_range(f.seed)) seeds.insert(f.seed);
+      }
+      return seeds;
+    };
+    const std::set<long long> failed_a = failed_in(sa), failed_b = failed_in(sb);
     c.successes_a = c.drives - static_cast<long long>(failed_a.size());
     c.successes_b = c.drives - static_cast<long long>(failed_b.size());
     std::set_difference(failed_a.begin(), failed_a.end(), failed_b.begin(), failed_b.end(), std::back_inserter(c.fixed));
     std::set_difference(failed_b.begin(), failed_b.end(), failed_a.begin(), failed_a.end(), std::back_inserter(c.broken));
     c.p_value = mcnemar_p_value(static_cast<long long>(c.fixed.size()), static_cast<long long>(c.broken.size()));
-    std::map<long long, long long> cycles_a, cycles_b;
-    const auto total = [&](const std::map<long long, long long>& cycles) {
+    const auto fallback_total = [&](const ScenarioSummary& sc) {
+      if (!sc.fallback_recorded) return -1LL;
       long long sum = 0;
-      for (const auto& [seed, n] : cycles) sum += in_range(seed) ? n : 0;
+      for (const auto& [seed, n] : sc.fallback_cycles) sum += in_range(seed) ? n : 0;
       return sum;
     };
-    if (fallback_cycles(a, sa.name, cycles_a)) c.fallback_a = total(cycles_a);
-    if (fallback_cycles(b, sb.name, cycles_b)) c.fallback_b = total(cycles_b);
+    c.fallback_a = fallback_total(sa);
+    c.fallback_b = fallback_total(sb);
     out.scenarios.push_back(std::move(c));
   }
   for (const ScenarioSummary& sb : b.scenarios) {

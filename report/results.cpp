@@ -154,6 +154,11 @@ Summary load_summary(const fs::path& results_dir) {
     out.configuration_hash = c.string(out.json, "", "configuration_hash");
     c.object(out.json, "", "configuration");
   }
+  for (const auto& [key, field] : {std::pair{"base_seed", &out.base_seed}, std::pair{"drives_per_scenario", &out.drives_per_scenario}}) {
+    if (!out.json.contains(key)) continue;
+    *field = c.integer(out.json, "", key);
+    if (*field < 0) c.fail(key, "must not be negative");
+  }
   const json& scenarios = c.object(out.json, "", "scenarios");
   if (scenarios.empty()) c.fail("scenarios", "no scenario in the run");
   for (const auto& [key, sc] : scenarios.items()) {
@@ -190,6 +195,16 @@ Summary load_summary(const fs::path& results_dir) {
         c.number(by_nx[i], bp, k);
     }
     for (const auto& d : sc["saved_drives"]) s.saved_drives.push_back(d.get<std::string>());
+    if (sc.contains("fallback") && c.object(sc, p, "fallback").contains("per_drive")) {
+      const std::string fp = p + ".fallback";
+      const json& per_drive = c.array(sc.at("fallback"), fp, "per_drive");
+      for (std::size_t i = 0; i < per_drive.size(); ++i) {
+        const std::string dp = Checker::index(fp + ".per_drive", i);
+        if (!per_drive[i].is_object()) c.fail(dp, std::string("expected an object, got ") + type_name(per_drive[i]));
+        s.fallback_cycles[c.integer(per_drive[i], dp, "seed")] += c.integer(per_drive[i], dp, "cycles");
+      }
+      s.fallback_recorded = true;
+    }
     out.scenarios.push_back(std::move(s));
   }
   return out;

@@ -6,6 +6,7 @@
 /// malformed run is reported where it is malformed, not as a blank page in the browser.
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -33,6 +34,10 @@ struct ScenarioSummary {
   double success_rate = 0.0;
   std::vector<Failure> failures;
   std::vector<std::string> saved_drives;  ///< paths relative to the results DIR
+  /// Cycles on the minimal-risk fallback by seed (fallback.per_drive; drives with none are not
+  /// listed); false in summaries that do not record them.
+  bool fallback_recorded = false;
+  std::map<long long, long long> fallback_cycles;
 };
 
 /// summary.json, validated.
@@ -42,6 +47,9 @@ struct Summary {
   /// The hash of the run's effective configuration (`json["configuration"]`); empty in summaries
   /// written before the configuration was recorded.
   std::string configuration_hash;
+  /// The run's first seed and its drives per scenario (base_seed, drives_per_scenario); −1 where
+  /// the summary does not record them.
+  long long base_seed = -1, drives_per_scenario = -1;
 };
 
 /// Dotted keys whose values differ between two recorded configurations (objects mirroring the

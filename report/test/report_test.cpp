@@ -108,7 +108,8 @@ TEST_F(ReportTest, missingDirOrSummaryIsNamed) {
 }
 
 TEST_F(ReportTest, malformedSummaryNamesTheField) {
-  json s = json::parse(slurp(dir_ / "summary.json"));
+  const json clean = json::parse(slurp(dir_ / "summary.json"));
+  json s = clean;
   s["scenarios"]["OA"]["success_rate"] = "high";
   dump(dir_ / "summary.json", s);
   expect_error({"summary.json", "scenarios.OA.success_rate", "expected a number, got a string"});
@@ -122,6 +123,16 @@ TEST_F(ReportTest, malformedSummaryNamesTheField) {
   s["scenarios"]["AL"].erase("by_state_dim");
   dump(dir_ / "summary.json", s);
   expect_error({"scenarios.AL.by_state_dim", "missing field"});
+
+  s = clean;
+  s["scenarios"]["SD"]["fallback"]["per_drive"] = json::array({{{"seed", "3"}, {"cycles", 7}}});
+  dump(dir_ / "summary.json", s);
+  expect_error({"scenarios.SD.fallback.per_drive[0].seed", "expected an integer, got a string"});
+
+  s = clean;
+  s["base_seed"] = -4;
+  dump(dir_ / "summary.json", s);
+  expect_error({"summary.json", "base_seed", "must not be negative"});
 
   std::ofstream(dir_ / "summary.json") << "{ not json";
   expect_error({"summary.json", "not valid JSON"});
