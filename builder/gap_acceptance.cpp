@@ -304,9 +304,9 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
   // round when the side lanes offer none (both shut beside and beyond the obstacle, or one off the
   // road). The side lane is crossed before what stands in it (that is the trap), so only traffic
   // moving in it counts, and it need not stay open for long; the lane beyond is a lane entered.
-  const auto two_over = [&](double near, bool trapped, bool keep) {
-    const double far = near + (near - lane);
-    if (!trapped || !(blocked_at(far) >= reach)) return false;
+  const auto two_over = [&](bool to_left, bool keep) {
+    const double near = to_left ? left : right, far = near + (near - lane);
+    if (!(to_left ? trap_left : trap_right) || !(blocked_at(far) >= reach)) return false;
     return free_side(near, false, true) && free_side(far, !keep);
   };
   // Only a centred ego with both sides free is on the saddle of Avoid's cost between the two
@@ -319,7 +319,7 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     const bool to_left = pass_d_ > lane;
     bool keep = false;
     if (beyond) {
-      keep = two_over(to_left ? left : right, to_left ? trap_left : trap_right, true);
+      keep = two_over(to_left, true);
     } else {
       const bool against_trap = to_left ? trap_right && !trap_left : trap_left && !trap_right;
       keep = free_side(pass_d_) || (against_trap && free_side(pass_d_, false));
@@ -341,9 +341,9 @@ void GapAcceptance::avoid_side(const Observation& obs, const TaskCommand& task) 
     // No side lane is a way round (a trap, and the other side one too or not free): two lanes
     // over, the side the ego leans to first.
     const bool lean_left = lean >= 0.0;
-    if (two_over(lean_left ? left : right, lean_left ? trap_left : trap_right, false)) {
+    if (two_over(lean_left, false)) {
       d = lean_left ? left + s.lane_width : right - s.lane_width;
-    } else if (two_over(lean_left ? right : left, lean_left ? trap_right : trap_left, false)) {
+    } else if (two_over(!lean_left, false)) {
       d = lean_left ? right - s.lane_width : left + s.lane_width;
     } else {
       return;

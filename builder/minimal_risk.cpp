@@ -218,14 +218,15 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
     e.delta = x[idelta];
     return e;
   };
-  const auto brake = [&](double deceleration, double accel_time) {
-    return [&, deceleration, accel_time](int, const double* x, double* u) {
-      const auto [ddelta, da] = brake_in_lane(ego_at(x), obs, deceleration, accel_time);
+  // Braking towards `deceleration` with time constant `accel_time`, steering to offset `d`.
+  const auto brake = [&](double deceleration, double accel_time, double d) {
+    return [&, deceleration, accel_time, d](int, const double* x, double* u) {
+      const auto [ddelta, da] = brake_to(ego_at(x), obs, deceleration, accel_time, d);
       u[0] = ddelta;
       u[1] = da;
     };
   };
-  roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time), brake_z_);
+  roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time, held_d_), brake_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeInLane, brake_z_));
   if (task.longitudinal != LongitudinalTask::kStop) {
     cruise_z_.resize(std::max(cruise_z_.size(), lane_centres.size()));
@@ -243,15 +244,11 @@ FallbackInput MinimalRiskManoeuvre::input(const ocp::Problem& problem, PlanCheck
   }
   // Braking into the task's lane, when braking in lane holds another.
   if (std::abs(task.d_ref - held_d_) > 0.1) {
-    roll_out(problem, x0, stage_dt, [&](int, const double* x, double* u) {
-      const auto [ddelta, da] = brake_to(ego_at(x), obs, settings_.deceleration, settings_.accel_time, task.d_ref);
-      u[0] = ddelta;
-      u[1] = da;
-    }, brake_task_z_);
+    roll_out(problem, x0, stage_dt, brake(settings_.deceleration, settings_.accel_time, task.d_ref), brake_task_z_);
     candidates.push_back(candidate(FallbackKind::kBrakeToLane, brake_task_z_));
   }
   // Hard: to a_min at the jerk limit (a time constant far below any ramp the limit allows).
-  roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02), hard_z_);
+  roll_out(problem, x0, stage_dt, brake(-acceleration_limits(limits_, obs).first, 0.02, held_d_), hard_z_);
   candidates.push_back(candidate(FallbackKind::kBrakeHard, hard_z_));
 
   const auto chosen = [&](const Candidate& c) {
