@@ -103,6 +103,7 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("drop_speed", l.drop_speed, Rule::kNonNegative);
       c.real("urgent_time", l.urgent_time, Rule::kNonNegative);
       c.real("urgent_acceleration", l.urgent_acceleration, Rule::kNonNegative);
+      c.real("urgent_time_gap_scale", l.urgent_time_gap_scale, Rule::kNonNegative);
     });
     g.section("avoid", [&](Fields& c) {
       AvoidPassSettings& a = s.avoid;

@@ -217,6 +217,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
   // ends of the span, it is there throughout.
   const double t_squeeze = s.merge_time + scale * s.squeeze_time;
+  const double time_gaps = urgent_ ? s.urgent_time_gap_scale : 1.0;  // a closing own lane: min_gap suffices
   // Infinite while no vehicle bounds that side: the room is then never short.
   double room_ahead = std::numeric_limits<double>::infinity();
   double room_behind = -std::numeric_limits<double>::infinity();
@@ -233,7 +234,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     const double closing = ahead ? std::min(v_merge, std::max(v, a.vs)) - a.vs : a.vs - v_merge;
     const double gap_end = gap_now - closing * s.merge_time;
     const double need =
-        s.min_gap + (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
+        s.min_gap + time_gaps * (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
     if (gap_now < scale * s.min_gap || gap_end < scale * need) return &a;
     const double at_squeeze = a.s + a.vs * t_squeeze;
     if (end_of(a) >= ego_end) {

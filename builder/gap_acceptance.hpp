@@ -96,6 +96,9 @@ struct LaneChangeGapSettings {
   /// room than this (0: never): staying is then no option, and the merge is judged at
   double urgent_time = 10.0;
   double urgent_acceleration = 3.0;  ///< [m/s²] (the plant's limit) instead of merge_acceleration
+  /// ... and with the time gaps (time_gap_ahead, time_gap_behind) scaled by this: a merge that
+  /// leaves min_gap at matched speeds beats being hit from behind in a lane that has run out.
+  double urgent_time_gap_scale = 0.0;
 };
 
 /// The side an Avoid task passes its obstacle on, where the task gives none. Only on the saddle
@@ -185,7 +188,8 @@ class GapAcceptance {
   /// A vehicle within follow.gap behind the ego in the lane at `d_ref`, faster than `v`.
   bool faster_close_behind(const Observation& obs, double d_ref, double v) const;
   /// The target-lane vehicle that closes the gap (nullptr: the gap is open), the ego merging at
-  /// `merge_acceleration` towards v_ref; `squeeze`: also a gap that closes within squeeze_time;
+  /// `merge_acceleration` towards v_ref (in a closing own lane, urgent(), the time gaps scaled
+  /// by urgent_time_gap_scale); `squeeze`: also a gap that closes within squeeze_time;
   /// `moving_only`: road users standing in the lane (slower than avoid.standing_speed) ignored.
   const AgentObservation* target_lane_blocker(const Observation& obs, const TaskCommand& task, double scale,
                                               double merge_acceleration, bool squeeze = true,

@@ -218,6 +218,7 @@ gap_acceptance:
     urgent_time: 10.0       # the ego's own lane is closing when a faster follower and a slower lead leave
                             #   it less room than this [s] (≥ 0; 0: never); the merge is then judged at
     urgent_acceleration: 3.0 #  this instead of merge_acceleration [m/s²] (≥ 0)
+    urgent_time_gap_scale: 0.0 #  and the time gaps (time_gap_ahead, _behind) scaled by this (≥ 0): min_gap alone
   avoid:                # an Avoid task without a passing side passes on a side lane a lane change would take now
     enabled: true
     lane_width: 3.5         # a passing lane's centre is this far beside the obstacle's lane [m] (> 0)

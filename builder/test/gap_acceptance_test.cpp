@@ -409,6 +409,30 @@ TEST_F(LaneChange, WaitingInAClosingOwnLaneItClosesUpToTheLead) {
   EXPECT_DOUBLE_EQ(urgent.gap, 7.5);
 }
 
+TEST_F(LaneChange, AClosingOwnLaneAcceptsAGapOfTheMinimumBumperGaps) {
+  // Its own lane closes in 7 s (31 m of room between a 17.7 m/s follower and a 13.3 m/s lead).
+  // The target lane's gap, between two cars at the ego's 16.5 m/s, leaves 7.5 m ahead: short
+  // of 3 m + 0.3 s × 21 m/s (the mean speed of an urgent merge), more than min_gap.
+  obs.ego.v = 16.5;
+  gap.apply(obs, keep);
+  obs.agents = {car(2, 125.0, 0.0, 13.3), car(3, 85.0, 0.0, 17.7), car(4, 90.0, -3.5, 16.5),
+                car(5, 112.0, -3.5, 16.5)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_TRUE(gap.urgent());
+  // With the time gaps kept in a closing lane, it waits (and is hit from behind: neither reacts).
+  GapAcceptanceSettings strict;
+  strict.lane_change.urgent_time_gap_scale = 1.0;
+  GapAcceptance kept(strict, kFront, 4.5, 1.8);
+  kept.apply(obs, keep);
+  EXPECT_TRUE((kept.apply(obs, change), kept.waiting_for_gap()));
+  // Without the closing lane the time gaps hold.
+  gap.reset();
+  gap.apply(obs, keep);
+  obs.agents[1].vs = 13.3;
+  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_FALSE(gap.urgent());
+}
+
 TEST_F(LaneChange, AClosingOwnLaneJudgesTheMergeAtThePlantsAcceleration) {
   // The ego at 14 m/s behind its lane's lead (24 m centre to centre, at 14.15 m/s); a target-lane car 13 m behind (8.5 m bumper gap) at 17.66 m/s. Merging at 2 m/s²
   // (mean 17 m/s over the 3 s) it closes 2 m: 6.5 < 3 + 0.3 s × 17.66 = 8.3 needed, wait.
