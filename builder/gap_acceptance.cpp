@@ -426,9 +426,10 @@ void GapAcceptance::collect_crossing_zones(const Observation& obs, const TaskCom
       // Where the ego's footprint meets its place (ego centres), grown by the margin.
       const Interval place{a.s - r - set.crossing_margin - cg_to_front_,
                            a.s + r + set.crossing_margin + (ego_length_ - cg_to_front_)};
-      if (set.paused_crossers && beside <= 0.0 &&
+      if (set.paused_crossers && beside <= set.keep_clear_reach &&
           std::find(crossers_.begin(), crossers_.end(), a.id) != crossers_.end()) {
-        // Paused inside the corridor: its place is taken for the horizon, whichever way it goes.
+        // Paused inside the corridor, or short of it on its way across: its place is taken for
+        // the horizon, whichever way it goes on.
         if (place.exit > obs.ego.s) add_crossing_zone(a.id, place.enter, place.exit, 0.0, set.crossing_horizon);
         continue;
       }

@@ -162,6 +162,29 @@ TEST_F(CrossingPedestrian, OnePausedInTheCorridorHoldsItsPlace) {
   EXPECT_EQ(without.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
 }
 
+TEST_F(CrossingPedestrian, OnePausedShortOfTheCorridorOnItsWayAcrossHoldsItsPlace) {
+  // Seen walking towards the ego's line, then standing 2 m left of it, 0.3 m outside the
+  // corridor: it may walk on into it at any moment, so the ego waits before its place.
+  walker(4.0, -1.0);
+  ASSERT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+  walker(2.0, 0.0);
+  const TaskCommand& t = gap.apply(obs, task);
+  ASSERT_EQ(t.longitudinal, LongitudinalTask::kStop);
+  EXPECT_NEAR(t.s_stop, 58.95 - 0.5 + kFront, 1e-9);
+  // Further off than keep_clear_reach (2.5 m outside the corridor): no zone.
+  GapAcceptance far(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  walker(5.0, -1.0);
+  ASSERT_EQ(far.apply(obs, task).longitudinal, LongitudinalTask::kStop);
+  walker(4.5, 0.0);
+  EXPECT_EQ(far.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  // One that has crossed and stands beside the corridor on the far side: no zone either.
+  GapAcceptance crossed(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
+  walker(-2.5, -1.0);
+  ASSERT_EQ(crossed.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+  walker(-2.0, 0.0);
+  EXPECT_EQ(crossed.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
+}
+
 TEST_F(CrossingPedestrian, OnlyAPedestrianOnItsWayAcrossInTimeCounts) {
   walker(4.0, 1.0);  // walking away from the road
   EXPECT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kConstantSpeed);
