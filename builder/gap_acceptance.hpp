@@ -75,8 +75,9 @@ struct ZoneGapSettings {
   bool keep_clear = true;
   double keep_clear_reach = 2.5;   ///< [m]
   /// A pedestrian that was crossing and stands still inside the corridor, or short of it within
-  /// keep_clear_reach, has paused there and may walk on, or back, at any moment: its place is a zone occupied for crossing_horizon, so
-  /// the ego waits before it instead of driving up to it (and into its way when it goes on).
+  /// keep_clear_reach, has paused there and may walk on, or back, at any moment: its place is a
+  /// zone occupied for crossing_horizon, so the ego waits before it instead of driving up to it
+  /// (and into its way when it goes on).
   bool paused_crossers = true;
 };
 

@@ -171,7 +171,7 @@ TEST_F(CrossingPedestrian, OnePausedShortOfTheCorridorOnItsWayAcrossHoldsItsPlac
   const TaskCommand& t = gap.apply(obs, task);
   ASSERT_EQ(t.longitudinal, LongitudinalTask::kStop);
   EXPECT_NEAR(t.s_stop, 58.95 - 0.5 + kFront, 1e-9);
-  // Further off than keep_clear_reach (2.5 m outside the corridor): no zone.
+  // Paused 2.8 m outside the corridor, beyond keep_clear_reach (2.5 m): no zone.
   GapAcceptance far(GapAcceptanceSettings{}, kFront, 4.5, 1.8);
   walker(5.0, -1.0);
   ASSERT_EQ(far.apply(obs, task).longitudinal, LongitudinalTask::kStop);
