@@ -72,14 +72,14 @@ std::pair<double, double> MinimalRiskManoeuvre::brake_in_lane(const EgoObservati
                                                               const Observation& obs,
                                                               double deceleration,
                                                               double accel_time) const {
-  // Once (nearly) stopped, a small holding deceleration keeps the ego standing without a jerk
-  // into reverse (the plant does not reverse).
   return brake_to(e, obs, deceleration, accel_time, held_d_);
 }
 
 std::pair<double, double> MinimalRiskManoeuvre::brake_to(const EgoObservation& e, const Observation& obs,
                                                          double deceleration, double accel_time,
                                                          double d_target) const {
+  // Once (nearly) stopped, a small holding deceleration keeps the ego standing without a jerk
+  // into reverse (the plant does not reverse).
   return drive_to(e, obs, e.v > 0.1 ? -deceleration : -0.5, d_target, accel_time);
 }
 

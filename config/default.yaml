@@ -199,7 +199,8 @@ gap_acceptance:
     crossing_horizon: 10.0  # ... its walk predicted this far ahead [s] (> 0)
     keep_clear: true        # waiting, the ego's footprint stays out of the way across of a pedestrian standing
     keep_clear_reach: 2.5   # ... within this of its corridor (who may set off at any moment) [m] (≥ 0)
-    paused_crossers: true   # a crossing pedestrian standing still in the corridor (or within keep_clear_reach short of it) holds its place as a zone
+    paused_crossers: true   # a crossing pedestrian standing still in the corridor, or within keep_clear_reach
+                            #   short of it on its way across, holds its place as a zone
   lane_change:          # keep the lane (and follow its lead) until the target lane has a gap
     enabled: true
     merge_time: 3.0         # the ego is assumed to need this to reach the target lane [s] (> 0)

@@ -15,7 +15,9 @@ using json = nlohmann::json;
 
 /// A count summary.json must record for a comparison (−1 in Summary: not recorded).
 long long recorded(long long value, const char* key) {
-  if (value < 0) throw ResultsError(std::string("summary.json: ") + key + ": not recorded (expected a summary of mpcb run)");
+  if (value < 0) {
+    throw ResultsError(std::string("summary.json: ") + key + ": not recorded (expected a summary of mpcb run)");
+  }
   return value;
 }
 
@@ -49,7 +51,8 @@ double mcnemar_p_value(long long fixed, long long broken) {
   double tail = 0.0;
   const double log_all = std::lgamma(static_cast<double>(n) + 1.0) - static_cast<double>(n) * std::log(2.0);
   for (long long i = 0; i <= k; ++i) {
-    tail += std::exp(log_all - std::lgamma(static_cast<double>(i) + 1.0) - std::lgamma(static_cast<double>(n - i) + 1.0));
+    tail += std::exp(log_all - std::lgamma(static_cast<double>(i) + 1.0) -
+                     std::lgamma(static_cast<double>(n - i) + 1.0));
   }
   return std::min(1.0, 2.0 * tail);
 }

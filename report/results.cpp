@@ -154,7 +154,8 @@ Summary load_summary(const fs::path& results_dir) {
     out.configuration_hash = c.string(out.json, "", "configuration_hash");
     c.object(out.json, "", "configuration");
   }
-  for (const auto& [key, field] : {std::pair{"base_seed", &out.base_seed}, std::pair{"drives_per_scenario", &out.drives_per_scenario}}) {
+  for (const auto& [key, field] :
+       {std::pair{"base_seed", &out.base_seed}, std::pair{"drives_per_scenario", &out.drives_per_scenario}}) {
     if (!out.json.contains(key)) continue;
     *field = c.integer(out.json, "", key);
     if (*field < 0) c.fail(key, "must not be negative");
