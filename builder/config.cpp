@@ -104,6 +104,7 @@ void describe(Fields& f, GapAcceptanceSettings& s) {
       c.real("urgent_time", l.urgent_time, Rule::kNonNegative);
       c.real("urgent_acceleration", l.urgent_acceleration, Rule::kNonNegative);
       c.real("urgent_time_gap_scale", l.urgent_time_gap_scale, Rule::kNonNegative);
+      c.real("merge_deceleration", l.merge_deceleration, Rule::kNonNegative);
     });
     g.section("avoid", [&](Fields& c) {
       AvoidPassSettings& a = s.avoid;

@@ -63,6 +63,7 @@ void GapAcceptanceSettings::validate() const {
   check(non_negative(lane_change.drop_speed), "lane_change.drop_speed");
   check(non_negative(lane_change.urgent_time), "lane_change.urgent_time");
   check(non_negative(lane_change.urgent_acceleration), "lane_change.urgent_acceleration");
+  check(non_negative(lane_change.merge_deceleration), "lane_change.merge_deceleration");
   check(positive(avoid.lane_width), "avoid.lane_width");
   check(positive(avoid.standing_speed), "avoid.standing_speed");
   check(non_negative(avoid.trap_time), "avoid.trap_time");
@@ -216,6 +217,13 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   // vehicle beyond the one just ahead closes the room as surely as the nearest ones do. The
   // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
   // ends of the span, it is there throughout.
+  // Closing on a slower vehicle ahead at `dv`, braking to its speed at merge_deceleration: the
+  // distance closed over the merge.
+  const auto closed_behind = [&](double dv) {
+    const double b = s.merge_deceleration, t = s.merge_time;
+    if (dv <= 0.0 || b <= 0.0) return dv * t;
+    return dv <= b * t ? 0.5 * dv * dv / b : dv * t - 0.5 * b * t * t;
+  };
   const double t_squeeze = s.merge_time + scale * s.squeeze_time;
   const double time_gaps = urgent_ ? s.urgent_time_gap_scale : 1.0;  // a closing own lane: min_gap suffices
   // Infinite while no vehicle bounds that side: the room is then never short.
@@ -232,7 +240,7 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     // Behind a vehicle ahead the ego does not speed past it during the merge (the follow rule
     // turns cruising into ACC on it): it closes only from a speed above the vehicle's.
     const double closing = ahead ? std::min(v_merge, std::max(v, a.vs)) - a.vs : a.vs - v_merge;
-    const double gap_end = gap_now - closing * s.merge_time;
+    const double gap_end = gap_now - (ahead ? closed_behind(closing) : closing * s.merge_time);
     const double need =
         s.min_gap + time_gaps * (ahead ? s.time_gap_ahead * v_merge : s.time_gap_behind * std::max(a.vs, 0.0));
     if (gap_now < scale * s.min_gap || gap_end < scale * need) return &a;

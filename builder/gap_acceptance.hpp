@@ -100,6 +100,10 @@ struct LaneChangeGapSettings {
   /// ... and with the time gaps (time_gap_ahead, time_gap_behind) scaled by this: a merge that
   /// leaves min_gap at matched speeds beats being hit from behind in a lane that has run out.
   double urgent_time_gap_scale = 0.0;
+  /// [m/s²] behind a slower vehicle ahead in the target lane the ego brakes towards its speed at
+  /// this over the merge (the follow rule's ACC on it), closing less than at its own speed
+  /// (0: it is assumed to close at its own speed throughout).
+  double merge_deceleration = 2.0;
 };
 
 /// The side an Avoid task passes its obstacle on, where the task gives none. Only on the saddle

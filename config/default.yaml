@@ -220,6 +220,8 @@ gap_acceptance:
                             #   it less room than this [s] (≥ 0; 0: never); the merge is then judged at
     urgent_acceleration: 3.0 #  this instead of merge_acceleration [m/s²] (≥ 0)
     urgent_time_gap_scale: 0.0 #  and the time gaps (time_gap_ahead, _behind) scaled by this (≥ 0): min_gap alone
+    merge_deceleration: 2.0 # behind a slower target-lane vehicle the ego brakes to its speed at this over
+                            #   the merge [m/s²] (≥ 0; 0: assumed to close at its own speed throughout)
   avoid:                # an Avoid task without a passing side passes on a side lane a lane change would take now
     enabled: true
     lane_width: 3.5         # a passing lane's centre is this far beside the obstacle's lane [m] (> 0)

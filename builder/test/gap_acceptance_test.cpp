@@ -339,8 +339,20 @@ TEST_F(LaneChange, GapsCountTheClosingSpeedOverTheMerge) {
   gap.apply(obs, keep);
   obs.agents = {car(1, 120.0, -3.5, 22.5)};  // opens: 17 ≥ 9.6
   EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
-  obs.agents = {car(1, 120.0, -3.5, 17.0)};  // closes 3 m/s (from the ego's 20): 6.5 < 9.6
+  // Closing 4 m/s (from the ego's 20) on a car at 16: braking to its speed at 2 m/s² over the
+  // merge closes 16 / 4 = 4 m: 11.5 ≥ 9.6.
+  obs.agents = {car(1, 120.0, -3.5, 16.0)};
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
+  // Closing 7 m/s: braking 2 m/s² × 3 s matches only 6 m/s of it; 21 − 9 = 12 m closed: 3.5 < 9.6.
+  obs.agents = {car(1, 120.0, -3.5, 13.0)};
   EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  // Assumed to close at its own speed (merge_deceleration 0): 3 m/s × 3 s = 9 m, 6.5 < 9.6.
+  GapAcceptanceSettings own_speed;
+  own_speed.lane_change.merge_deceleration = 0.0;
+  GapAcceptance closing(own_speed, kFront, 4.5, 1.8);
+  closing.apply(obs, keep);
+  obs.agents = {car(1, 120.0, -3.5, 17.0)};
+  EXPECT_TRUE((closing.apply(obs, change), closing.waiting_for_gap()));
 }
 
 TEST_F(LaneChange, BehindAFasterVehicleTheMergeDoesNotCloseOnIt) {
@@ -349,12 +361,18 @@ TEST_F(LaneChange, BehindAFasterVehicleTheMergeDoesNotCloseOnIt) {
   // at that speed, so the gap stays 11 m and it goes.
   obs.agents = {car(1, 115.5, -3.5, 21.0)};
   EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
-  // Faster than the car now (ego 23 m/s, slowing to 22 over the merge): it closes 1 m/s × 3 s:
-  // 8 < 9.6.
-  gap.reset();
+  // Faster than the car now (ego 23 m/s, slowing to 22 over the merge): closing on it at its own
+  // speed, 1 m/s × 3 s: 8 < 9.6.
+  GapAcceptanceSettings own_speed;
+  own_speed.lane_change.merge_deceleration = 0.0;
+  GapAcceptance closing(own_speed, kFront, 4.5, 1.8);
   obs.ego.v = 23.0;
+  closing.apply(obs, keep);
+  EXPECT_TRUE((closing.apply(obs, change), closing.waiting_for_gap()));
+  // Braking to the car's speed instead (the default): 1² / 4 = 0.25 m closed, 10.75 ≥ 9.6.
+  gap.reset();
   gap.apply(obs, keep);
-  EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
+  EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
 }
 
 TEST_F(LaneChange, WaitingNeedsTheLargerGapToGo) {
