@@ -211,12 +211,6 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
   // Where the ego and each vehicle are when the merge ends: which vehicles are ahead of it then.
   const double ego_end = obs.ego.s + v_merge * s.merge_time;
   const auto end_of = [&](const AgentObservation& a) { return a.s + a.vs * s.merge_time; };
-  // A squeeze: squeeze_time after the merge the ego must still fit behind every vehicle that is
-  // ahead of it at the end of the merge and ahead of every one behind it. Other road users do
-  // not react and pass through each other here, so a faster follower further back or a slower
-  // vehicle beyond the one just ahead closes the room as surely as the nearest ones do. The
-  // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
-  // ends of the span, it is there throughout.
   // Closing on a slower vehicle ahead at `dv`, braking to its speed at merge_deceleration: the
   // distance closed over the merge.
   const auto closed_behind = [&](double dv) {
@@ -224,6 +218,12 @@ const AgentObservation* GapAcceptance::target_lane_blocker(const Observation& ob
     if (dv <= 0.0 || b <= 0.0) return dv * t;
     return dv <= b * t ? 0.5 * dv * dv / b : dv * t - 0.5 * b * t * t;
   };
+  // A squeeze: squeeze_time after the merge the ego must still fit behind every vehicle that is
+  // ahead of it at the end of the merge and ahead of every one behind it. Other road users do
+  // not react and pass through each other here, so a faster follower further back or a slower
+  // vehicle beyond the one just ahead closes the room as surely as the nearest ones do. The
+  // bounds are a minimum and a maximum of straight lines in time: if the room is there at both
+  // ends of the span, it is there throughout.
   const double t_squeeze = s.merge_time + scale * s.squeeze_time;
   const double time_gaps = urgent_ ? s.urgent_time_gap_scale : 1.0;  // a closing own lane: min_gap suffices
   // Infinite while no vehicle bounds that side: the room is then never short.

@@ -17,7 +17,7 @@
 ///    a time gap), the ego keeps its lane (LK on the lane it started from) and follows the
 ///    vehicle ahead in it (ACC) instead of the commanded constant speed; then LC as commanded.
 ///    Over the merge the ego closes on a target-lane vehicle ahead only from a speed above that
-///    vehicle's (behind it, the follow rule holds it at the vehicle's speed).
+///    vehicle's (behind it, the follow rule holds it at the vehicle's speed), braking towards it.
 ///    Once the ego has left its lane (lateral offset from it above `started_offset`) the change
 ///    is committed; before that a gap that closes again sends it back to waiting. A gap that
 ///    slower vehicles ahead and faster ones behind close (any of them: others pass through each
