@@ -265,6 +265,13 @@ GapAcceptanceSettings switched_off() {
   return off;
 }
 
+/// The merge judged as closing on a slower vehicle ahead at the ego's own speed throughout.
+GapAcceptanceSettings closing_at_own_speed() {
+  GapAcceptanceSettings s;
+  s.lane_change.merge_deceleration = 0.0;
+  return s;
+}
+
 TEST_F(OneZone, SwitchedOffPassesTheTaskWhereItWouldYield) {
   occupy(3.0, 3.5);
   ASSERT_EQ(gap.apply(obs, task).longitudinal, LongitudinalTask::kStop);  // on: it yields
@@ -347,9 +354,7 @@ TEST_F(LaneChange, GapsCountTheClosingSpeedOverTheMerge) {
   obs.agents = {car(1, 120.0, -3.5, 13.0)};
   EXPECT_TRUE((gap.apply(obs, change), gap.waiting_for_gap()));
   // Assumed to close at its own speed (merge_deceleration 0): 3 m/s × 3 s = 9 m, 6.5 < 9.6.
-  GapAcceptanceSettings own_speed;
-  own_speed.lane_change.merge_deceleration = 0.0;
-  GapAcceptance closing(own_speed, kFront, 4.5, 1.8);
+  GapAcceptance closing(closing_at_own_speed(), kFront, 4.5, 1.8);
   closing.apply(obs, keep);
   obs.agents = {car(1, 120.0, -3.5, 17.0)};
   EXPECT_TRUE((closing.apply(obs, change), closing.waiting_for_gap()));
@@ -363,9 +368,7 @@ TEST_F(LaneChange, BehindAFasterVehicleTheMergeDoesNotCloseOnIt) {
   EXPECT_FALSE((gap.apply(obs, change), gap.waiting_for_gap()));
   // Faster than the car now (ego 23 m/s, slowing to 22 over the merge): closing on it at its own
   // speed, 1 m/s × 3 s: 8 < 9.6.
-  GapAcceptanceSettings own_speed;
-  own_speed.lane_change.merge_deceleration = 0.0;
-  GapAcceptance closing(own_speed, kFront, 4.5, 1.8);
+  GapAcceptance closing(closing_at_own_speed(), kFront, 4.5, 1.8);
   obs.ego.v = 23.0;
   closing.apply(obs, keep);
   EXPECT_TRUE((closing.apply(obs, change), closing.waiting_for_gap()));
